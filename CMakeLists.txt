@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.22)
+project(ardl VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Adaptive Robot Dynamics Learning: rigid-body dynamics, regressors, adaptive control")
+
+option(ARDL_BUILD_TESTS "Build the test suite" ON)
+option(ARDL_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, KDL)" OFF)
+option(ARDL_BUILD_APPS "Build the command-line programs" ON)
+option(ARDL_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG" CACHE STRING "" FORCE)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ardl/version.hpp @ONLY)
+
+add_library(ardl SHARED
+  src/algorithms/common.cpp
+  src/algorithms/coriolis.cpp
+  src/algorithms/energy.cpp
+  src/algorithms/forward_dynamics.cpp
+  src/algorithms/gravity.cpp
+  src/algorithms/inverse_dynamics.cpp
+  src/algorithms/jacobian.cpp
+  src/algorithms/kinematics.cpp
+  src/algorithms/mass_matrix.cpp
+  src/algorithms/workspace.cpp
+  src/io/urdf.cpp
+  src/model/check_inputs.cpp
+  src/model/inertial_parameters.cpp
+  src/model/model.cpp
+  src/model/model_builder.cpp
+)
+add_library(ardl::ardl ALIAS ardl)
+target_include_directories(ardl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ardl PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML2)
+target_include_directories(ardl PRIVATE ${urdfdom_INCLUDE_DIRS})
+# Eigen's alignment decides both object layouts and how Eigen allocates and frees heap memory.
+# Pinning it makes ARDL's ABI independent of -march, so a consumer built with other SIMD flags
+# (or without -march=native) can share Eigen objects with the library safely.
+set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+target_compile_definitions(ardl PUBLIC ${ARDL_EIGEN_DEFINITIONS})
+target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+if(ARDL_NATIVE)
+  target_compile_options(ardl PRIVATE -march=native)
+endif()
+set_target_properties(ardl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# ---- install and package config ---------------------------------------------------------------
+install(TARGETS ardl EXPORT ardlTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ardl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/ardl/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ardl)
+install(FILES models/kuka_lwr4.urdf models/kuka_lwr4.xml models/franka_panda.urdf models/franka_panda.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/ardl/models OPTIONAL)
+install(EXPORT ardlTargets NAMESPACE ardl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ardl)
+configure_package_config_file(cmake/ardlConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ardlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ardl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ardlConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ardlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ardlConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ardl)
+configure_file(cmake/ardl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+set(ARDL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
+
+if(ARDL_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(ARDL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ARDL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

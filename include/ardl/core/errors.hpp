@@ -1,0 +1,82 @@
+// Exception hierarchy of ARDL. Every public entry point reports bad input with one of these.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace ardl {
+
+/// Base of every exception ARDL throws.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// A vector or matrix argument has the wrong size.
+class DimensionError : public Error {
+ public:
+  explicit DimensionError(const std::string& what) : Error("ardl::DimensionError: " + what) {}
+};
+
+/// An input contains NaN or infinity (checked unless Workspace::set_check_finite(false)).
+class NonFiniteError : public Error {
+ public:
+  explicit NonFiniteError(const std::string& what) : Error("ardl::NonFiniteError: " + what) {}
+};
+
+/// A name that the model does not contain, or an argument outside its documented range.
+class InvalidArgumentError : public Error {
+ public:
+  explicit InvalidArgumentError(const std::string& what)
+      : Error("ardl::InvalidArgumentError: " + what) {}
+};
+
+/// A malformed or inconsistent model: bad file, bad XML, missing link, unknown joint type, ...
+/// `file()` is empty for models built in code, `line()` is -1 when unknown.
+class ModelError : public Error {
+ public:
+  ModelError(const std::string& message, std::string file = {}, std::string element = {},
+             int line = -1)
+      : ModelError("ardl::ModelError: ", message, std::move(file), std::move(element), line) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& element() const { return element_; }
+  int line() const { return line_; }
+  /// The message without the class prefix and location.
+  const std::string& message() const { return message_; }
+
+ protected:
+  ModelError(const char* prefix, const std::string& message, std::string file, std::string element,
+             int line)
+      : Error(prefix + compose(message, file, element, line)),
+        file_(std::move(file)),
+        element_(std::move(element)),
+        line_(line),
+        message_(message) {}
+
+ private:
+  static std::string compose(const std::string& message, const std::string& file,
+                             const std::string& element, int line) {
+    std::string where;
+    if (!file.empty()) where += file + (line >= 0 ? ":" + std::to_string(line) : "") + ": ";
+    if (!element.empty()) where += element + ": ";
+    return where + message;
+  }
+
+  std::string file_;
+  std::string element_;
+  int line_;
+  std::string message_;
+};
+
+/// Inertial data that no physical body can have (negative mass, inertia not positive definite,
+/// triangle inequality violated), or a computation that needs physical parameters and got others.
+class PhysicalConsistencyError : public ModelError {
+ public:
+  PhysicalConsistencyError(const std::string& message, std::string file = {},
+                           std::string element = {}, int line = -1)
+      : ModelError("ardl::PhysicalConsistencyError: ", message, std::move(file),
+                   std::move(element), line) {}
+};
+
+}  // namespace ardl

@@ -1,0 +1,33 @@
+#include "common.hpp"
+
+#include <sstream>
+
+namespace ardl::detail {
+
+void check_workspace(const char* function, const Model& model, const Workspace& ws) {
+  if (ws.nv() == model.nv() && ws.num_bodies() == model.num_bodies()) return;
+  std::ostringstream s;
+  s << function << "(): the workspace was made for a model with nv = " << ws.nv() << " and "
+    << ws.num_bodies() << " bodies, but model \"" << model.name() << "\" has nv = " << model.nv()
+    << " and " << model.num_bodies() << " bodies";
+  throw DimensionError(s.str());
+}
+
+void check_output(const char* function, const char* argument, Eigen::Index rows, Eigen::Index cols,
+                  Eigen::Index expected_rows, Eigen::Index expected_cols, const Model& model) {
+  if (rows == expected_rows && cols == expected_cols) return;
+  std::ostringstream s;
+  s << function << "(): " << argument << " is " << rows << " x " << cols << ", expected "
+    << expected_rows << " x " << expected_cols << " (model \"" << model.name() << "\")";
+  throw DimensionError(s.str());
+}
+
+int check_frame(const char* function, const Model& model, int frame) {
+  if (frame >= 0 && frame < static_cast<int>(model.frames().size())) return frame;
+  std::ostringstream s;
+  s << function << "(): frame index " << frame << " outside [0, " << model.frames().size()
+    << ") (model \"" << model.name() << "\")";
+  throw InvalidArgumentError(s.str());
+}
+
+}  // namespace ardl::detail

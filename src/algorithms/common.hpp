@@ -1,0 +1,78 @@
+// Internal helpers shared by the algorithms: argument checks and the joint transforms.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "../detail/body_inertia.hpp"
+#include "../detail/scratch.hpp"
+#include "../model/check_inputs.hpp"
+#include "ardl/algorithms/workspace.hpp"
+#include "ardl/model/model.hpp"
+
+namespace ardl::detail {
+
+/// The workspace must have been made for a model of this shape.
+void check_workspace(const char* function, const Model& model, const Workspace& ws);
+
+/// Size check (always) and finiteness check (when the workspace asks for it) of one argument.
+inline void check_arg(const char* function, const char* argument,
+                      const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index expected,
+                      const char* expected_name, const Model& model, const Workspace& ws) {
+  check_size(function, argument, x.size(), expected, expected_name, model);
+  if (ws.check_finite()) check_finite(function, argument, x, model);
+}
+
+inline void check_q(const char* f, const Eigen::Ref<const Eigen::VectorXd>& q, const Model& m,
+                    const Workspace& ws) {
+  check_arg(f, "q", q, m.nq(), "model.nq()", m, ws);
+}
+inline void check_v(const char* f, const char* name, const Eigen::Ref<const Eigen::VectorXd>& x,
+                    const Model& m, const Workspace& ws) {
+  check_arg(f, name, x, m.nv(), "model.nv()", m, ws);
+}
+inline void check_theta(const char* f, const Eigen::Ref<const Eigen::VectorXd>& theta,
+                        const Model& m, const Workspace& ws) {
+  check_arg(f, "theta", theta, m.num_parameters(), "10 * model.num_bodies()", m, ws);
+}
+void check_output(const char* function, const char* argument, Eigen::Index rows, Eigen::Index cols,
+                  Eigen::Index expected_rows, Eigen::Index expected_cols, const Model& model);
+int check_frame(const char* function, const Model& model, int frame);
+
+/// Joint motion subspace of a body in its own coordinates.
+inline Motion motion_subspace(const Body& b) {
+  if (b.joint_type == JointType::Prismatic) return {Eigen::Vector3d::Zero(), b.axis};
+  return {b.axis, Eigen::Vector3d::Zero()};
+}
+
+/// X_i(q) = X_J(q) X_T: parent body -> body i. For a rotation by angle q about the unit axis a,
+/// the body axes in joint axes are R = c 1 + s [a]x + (1 - c) a a^T (Rodrigues), and E = R^T E_T.
+inline Transform joint_transform(const Body& b, double q) {
+  const Transform& XT = b.joint_placement;
+  if (b.joint_type == JointType::Prismatic)
+    return {XT.rotation, XT.translation + XT.rotation.transpose() * (q * b.axis)};
+  const double c = std::cos(q), s = std::sin(q), t = 1.0 - c;
+  const Eigen::Vector3d& a = b.axis;
+  Eigen::Matrix3d Rt;  // R^T
+  Rt << c + t * a.x() * a.x(), t * a.x() * a.y() + s * a.z(), t * a.x() * a.z() - s * a.y(),
+      t * a.x() * a.y() - s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() + s * a.x(),
+      t * a.x() * a.z() + s * a.y(), t * a.y() * a.z() - s * a.x(), c + t * a.z() * a.z();
+  return {Rt * XT.rotation, XT.translation};
+}
+
+/// Fills scratch.X and scratch.S for all bodies.
+inline void update_joint_transforms(const Model& model, Scratch& s,
+                                    const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const auto& bodies = model.bodies();
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    s.X[i] = joint_transform(bodies[i], q[bodies[i].q_index]);
+    s.S[i] = motion_subspace(bodies[i]);
+  }
+}
+
+/// Acceleration of the base in base coordinates that stands in for gravity: a_0 = -a_g.
+inline Motion base_acceleration(const Model& model) {
+  return {Eigen::Vector3d::Zero(), -model.gravity()};
+}
+
+}  // namespace ardl::detail

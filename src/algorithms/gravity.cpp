@@ -1,0 +1,44 @@
+// Gravity torques: RNEA with qd = qdd = 0, where only the linear accelerations are non-zero.
+#include "ardl/algorithms/dynamics.hpp"
+#include "common.hpp"
+
+namespace ardl {
+
+void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g) {
+  const char* fn = "gravity_torques";
+  detail::check_workspace(fn, model, ws);
+  detail::check_q(fn, q, model, ws);
+  detail::check_theta(fn, theta, model, ws);
+  detail::check_output(fn, "g", g.size(), 1, model.nv(), 1, model);
+  auto& s = ws.scratch();
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  const Eigen::Vector3d a0 = -model.gravity();
+  for (int i = 0; i < nb; ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = detail::joint_transform(b, q[b.q_index]);
+    const int p = b.parent;
+    // a_i = [0; E_i a_p]; f_i = I_i a_i = [h x a; m a].
+    s.a[i].linear = s.X[i].rotation * (p >= 0 ? s.a[p].linear : a0);
+    const double* pi = theta.data() + 10 * i;
+    s.f[i] = {Eigen::Vector3d(pi[1], pi[2], pi[3]).cross(s.a[i].linear), pi[0] * s.a[i].linear};
+  }
+  for (int i = nb - 1; i >= 0; --i) {
+    g[bodies[i].v_index] = dot(detail::motion_subspace(bodies[i]), s.f[i]);
+    const int p = bodies[i].parent;
+    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+  }
+}
+
+const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q,
+                                       const VectorRef& theta) {
+  gravity_torques_into(model, ws, q, theta, ws.g);
+  return ws.g;
+}
+
+const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q) {
+  return gravity_torques(model, ws, q, model.parameters());
+}
+
+}  // namespace ardl

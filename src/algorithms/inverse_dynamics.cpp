@@ -1,0 +1,125 @@
+// Recursive Newton-Euler inverse dynamics and its Slotine-Li form (algorithms.md §1.2, §3.2).
+#include "ardl/algorithms/dynamics.hpp"
+#include "common.hpp"
+
+namespace ardl {
+
+namespace detail {
+
+/// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero.
+void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+          const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  const Motion a0 = with_gravity ? base_acceleration(model) : Motion{};
+  for (int i = 0; i < nb; ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.S[i] = motion_subspace(b);
+    const Motion vJ = s.S[i] * qd[b.v_index];
+    const int p = b.parent;
+    if (p >= 0) {
+      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
+      s.a[i] = s.X[i].apply(s.a[p]) + cross(s.v[i], vJ);
+    } else {
+      s.v[i] = vJ;
+      s.a[i] = s.X[i].apply(a0);
+    }
+    if (qdd) s.a[i] += s.S[i] * qdd[b.v_index];
+    const double* pi = theta + 10 * i;
+    s.f[i] = inertia_times(pi, s.a[i]) + cross(s.v[i], inertia_times(pi, s.v[i]));
+  }
+  for (int i = nb - 1; i >= 0; --i) {
+    tau[bodies[i].v_index] = dot(s.S[i], s.f[i]);
+    const int p = bodies[i].parent;
+    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+  }
+}
+
+/// M qdd_r + C(q, qd) qd_r + g with the Christoffel-consistent C:
+/// f_i = I alpha_i + B(I, v_i) w_i, B(I, v) w = (v x* I w - I (v x w) + w x* I v) / 2.
+void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                     const VectorRef& qd_r, const VectorRef& qdd_r, const double* theta,
+                     Eigen::Ref<Eigen::VectorXd> tau) {
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  const Motion a0 = base_acceleration(model);
+  for (int i = 0; i < nb; ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.S[i] = motion_subspace(b);
+    const Motion vJ = s.S[i] * qd[b.v_index];
+    const Motion wJ = s.S[i] * qd_r[b.v_index];
+    const int p = b.parent;
+    if (p >= 0) {
+      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
+      s.w[i] = s.X[i].apply(s.w[p]) + wJ;
+      s.a[i] = s.X[i].apply(s.a[p]);
+    } else {
+      s.v[i] = vJ;
+      s.w[i] = wJ;
+      s.a[i] = s.X[i].apply(a0);
+    }
+    // The velocity-product term uses the actual velocity v_i (algorithms.md §11).
+    s.a[i] += s.S[i] * qdd_r[b.v_index] + cross(s.v[i], wJ);
+    const double* pi = theta + 10 * i;
+    const Force Iw = inertia_times(pi, s.w[i]);
+    const Force Iv = inertia_times(pi, s.v[i]);
+    s.f[i] = inertia_times(pi, s.a[i]) +
+             (cross(s.v[i], Iw) - inertia_times(pi, cross(s.v[i], s.w[i])) + cross(s.w[i], Iv)) * 0.5;
+  }
+  for (int i = nb - 1; i >= 0; --i) {
+    tau[bodies[i].v_index] = dot(s.S[i], s.f[i]);
+    const int p = bodies[i].parent;
+    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+  }
+}
+
+}  // namespace detail
+
+void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
+                           Eigen::Ref<Eigen::VectorXd> tau) {
+  const char* fn = "inverse_dynamics";
+  detail::check_workspace(fn, model, ws);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qdd", qdd, model, ws);
+  detail::check_theta(fn, theta, model, ws);
+  detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
+}
+
+const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
+                                        const VectorRef& qd, const VectorRef& qdd,
+                                        const VectorRef& theta) {
+  inverse_dynamics_into(model, ws, q, qd, qdd, theta, ws.tau);
+  return ws.tau;
+}
+
+const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
+                                        const VectorRef& qd, const VectorRef& qdd) {
+  return inverse_dynamics(model, ws, q, qd, qdd, model.parameters());
+}
+
+const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
+                                          const VectorRef& qd, const VectorRef& qd_r,
+                                          const VectorRef& qdd_r, const VectorRef& theta) {
+  const char* fn = "slotine_li_torques";
+  detail::check_workspace(fn, model, ws);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qd_r", qd_r, model, ws);
+  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_theta(fn, theta, model, ws);
+  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
+  return ws.tau;
+}
+
+const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
+                                          const VectorRef& qd, const VectorRef& qd_r,
+                                          const VectorRef& qdd_r) {
+  return slotine_li_torques(model, ws, q, qd, qd_r, qdd_r, model.parameters());
+}
+
+}  // namespace ardl

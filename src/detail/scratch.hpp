@@ -1,0 +1,32 @@
+// Internal scratch memory of a Workspace.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ardl/spatial/spatial.hpp"
+
+namespace ardl::detail {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+struct Scratch {
+  explicit Scratch(int nb)
+      : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
+        composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BC(nb),
+        world(nb) {}
+
+  std::vector<Transform> X;      // parent -> body at the current q
+  std::vector<Motion> S;         // joint motion subspace (body coordinates)
+  std::vector<Motion> v, a, w;   // velocities, accelerations, reference velocities
+  std::vector<Motion> Sd;        // v x S
+  std::vector<Force> f, f2, f3;  // body forces
+  std::vector<Force> U;          // ABA: IA S
+  Eigen::VectorXd composite;     // composite inertias, 10 per body
+  std::vector<double> D, u;      // ABA
+  std::vector<Matrix6d> IA, BC;  // articulated inertias / Coriolis composites
+  std::vector<Pose> world;       // body poses in the base frame
+};
+
+}  // namespace ardl::detail

@@ -1,0 +1,154 @@
+#include "ardl/io/urdf.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "ardl/core/errors.hpp"
+#include "ardl/model/model_builder.hpp"
+
+namespace ardl::io {
+
+namespace {
+
+/// Collects console_bridge messages (urdfdom's only error channel) while it is installed.
+class CapturedLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+  }
+  std::string messages;
+};
+
+std::mutex& parser_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+Eigen::Matrix3d rotation_of(const urdf::Rotation& r) {
+  return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+}
+
+Pose pose_of(const urdf::Pose& p) {
+  return {rotation_of(p.rotation), Eigen::Vector3d(p.position.x, p.position.y, p.position.z)};
+}
+
+/// Declaration order and line numbers of the <link> and <joint> elements.
+struct Elements {
+  std::vector<std::pair<std::string, int>> links, joints;
+  std::map<std::string, std::string> joint_type_text;
+};
+
+Elements scan(const tinyxml2::XMLDocument& doc) {
+  Elements e;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return e;
+  for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    e.links.emplace_back(l->Attribute("name") ? l->Attribute("name") : "", l->GetLineNum());
+  for (auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
+    e.joints.emplace_back(name, j->GetLineNum());
+    e.joint_type_text[name] = j->Attribute("type") ? j->Attribute("type") : "";
+  }
+  return e;
+}
+
+JointType joint_type_of(const urdf::Joint& j, const std::string& type_text, const std::string& file,
+                        int line) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: return JointType::Revolute;
+    case urdf::Joint::CONTINUOUS: return JointType::Continuous;
+    case urdf::Joint::PRISMATIC: return JointType::Prismatic;
+    case urdf::Joint::FIXED: return JointType::Fixed;
+    default:
+      throw ModelError("joint type '" + type_text +
+                           "' is not supported (supported: revolute, continuous, prismatic, fixed)",
+                       file, "joint '" + j.name + "'", line);
+  }
+}
+
+}  // namespace
+
+Model load_urdf_string(const std::string& xml, const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw ModelError(std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : "parse error"),
+                     file, "", doc.ErrorLineNum());
+  if (!doc.FirstChildElement("robot"))
+    throw ModelError("no <robot> element: not a URDF file", file, "robot");
+  const Elements elements = scan(doc);
+
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  CapturedLog log;
+  {
+    std::lock_guard<std::mutex> lock(parser_mutex());
+    console_bridge::useOutputHandler(&log);
+    try {
+      urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      log.messages += (log.messages.empty() ? "" : "; ") + std::string(e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (!urdf_model)
+    throw ModelError("urdfdom could not parse the model: " +
+                         (log.messages.empty() ? std::string("no message") : log.messages),
+                     file, "robot");
+
+  ModelBuilder builder(urdf_model->getName(), file);
+  for (const auto& [name, line] : elements.links) {
+    auto link = urdf_model->getLink(name);
+    if (!link) continue;
+    LinkSpec spec;
+    spec.name = name;
+    spec.line = line;
+    if (link->inertial) {
+      const urdf::Inertial& in = *link->inertial;
+      spec.has_inertia = true;
+      spec.inertia.mass = in.mass;
+      spec.inertia.com = {in.origin.position.x, in.origin.position.y, in.origin.position.z};
+      spec.inertia.inertia_com << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      spec.inertia_rotation = rotation_of(in.origin.rotation);
+    }
+    builder.add_link(spec);
+  }
+  for (const auto& [name, line] : elements.joints) {
+    auto joint = urdf_model->getJoint(name);
+    if (!joint) continue;
+    JointSpec spec;
+    spec.name = name;
+    spec.line = line;
+    spec.type = joint_type_of(*joint, elements.joint_type_text.at(name), file, line);
+    spec.parent = joint->parent_link_name;
+    spec.child = joint->child_link_name;
+    spec.origin = pose_of(joint->parent_to_joint_origin_transform);
+    spec.axis = {joint->axis.x, joint->axis.y, joint->axis.z};
+    if (joint->limits) {
+      if (spec.type != JointType::Continuous) {
+        spec.limits.lower = joint->limits->lower;
+        spec.limits.upper = joint->limits->upper;
+      }
+      if (joint->limits->velocity > 0) spec.limits.velocity = joint->limits->velocity;
+      if (joint->limits->effort > 0) spec.limits.effort = joint->limits->effort;
+    }
+    if (joint->dynamics) spec.dynamics = {joint->dynamics->damping, joint->dynamics->friction};
+    builder.add_joint(spec);
+  }
+  return builder.build();
+}
+
+Model load_urdf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError("cannot open the file", path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_urdf_string(buffer.str(), path);
+}
+
+}  // namespace ardl::io

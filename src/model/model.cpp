@@ -1,0 +1,136 @@
+#include "ardl/model/model.hpp"
+
+#include "ardl/core/errors.hpp"
+#include "check_inputs.hpp"
+
+namespace ardl {
+
+const char* to_string(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Fixed: return "fixed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+template <class Items, class NameOf>
+std::optional<int> find_by_name(const Items& items, const std::string& name, NameOf name_of) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (name_of(items[i]) == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+template <class Items, class NameOf>
+[[noreturn]] void throw_unknown(const char* function, const char* what, const std::string& name,
+                                const Items& items, NameOf name_of, const std::string& model) {
+  std::string valid;
+  for (const auto& item : items) valid += (valid.empty() ? "" : ", ") + name_of(item);
+  throw InvalidArgumentError(std::string(function) + "(): no " + what + " named '" + name +
+                             "' in model \"" + model + "\"; valid names: " + valid);
+}
+
+const auto link_of = [](const Body& b) -> const std::string& { return b.name; };
+const auto joint_of = [](const Body& b) -> const std::string& { return b.joint_name; };
+const auto frame_of = [](const Frame& f) -> const std::string& { return f.name; };
+
+}  // namespace
+
+const Body& Model::body(int i) const {
+  if (i < 0 || i >= num_bodies())
+    throw InvalidArgumentError("Model::body(): index " + std::to_string(i) + " outside [0, " +
+                               std::to_string(num_bodies()) + ") (model \"" + name_ + "\")");
+  return bodies_[i];
+}
+
+const Frame& Model::frame(int i) const {
+  if (i < 0 || i >= static_cast<int>(frames_.size()))
+    throw InvalidArgumentError("Model::frame(): index " + std::to_string(i) + " outside [0, " +
+                               std::to_string(frames_.size()) + ") (model \"" + name_ + "\")");
+  return frames_[i];
+}
+
+std::optional<int> Model::find_body(const std::string& n) const {
+  return find_by_name(bodies_, n, link_of);
+}
+std::optional<int> Model::find_joint(const std::string& n) const {
+  return find_by_name(bodies_, n, joint_of);
+}
+std::optional<int> Model::find_frame(const std::string& n) const {
+  return find_by_name(frames_, n, frame_of);
+}
+
+int Model::body_index(const std::string& n) const {
+  if (auto i = find_body(n)) return *i;
+  throw_unknown("Model::body_index", "moving body", n, bodies_, link_of, name_);
+}
+int Model::joint_index(const std::string& n) const {
+  if (auto i = find_joint(n)) return *i;
+  throw_unknown("Model::joint_index", "moving joint", n, bodies_, joint_of, name_);
+}
+int Model::frame_index(const std::string& n) const {
+  if (auto i = find_frame(n)) return *i;
+  throw_unknown("Model::frame_index", "frame", n, frames_, frame_of, name_);
+}
+
+std::vector<std::string> Model::joint_names() const {
+  std::vector<std::string> names;
+  for (const auto& b : bodies_) names.push_back(b.joint_name);
+  return names;
+}
+
+std::vector<std::string> Model::parameter_names() const {
+  std::vector<std::string> names;
+  names.reserve(parameters_.size());
+  for (const auto& b : bodies_)
+    for (const auto& s : inertial_parameter_suffixes()) names.push_back(b.name + "." + s);
+  return names;
+}
+
+Model Model::with_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+  detail::check_size("Model::with_parameters", "theta", theta.size(), num_parameters(),
+                     "10 * model.num_bodies()", *this);
+  detail::check_finite("Model::with_parameters", "theta", theta, *this);
+  Model copy = *this;
+  copy.parameters_ = theta;
+  return copy;
+}
+
+namespace {
+template <class Get>
+Eigen::VectorXd per_joint(const std::vector<Body>& bodies, Get get) {
+  Eigen::VectorXd x(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) x[i] = get(bodies[i]);
+  return x;
+}
+}  // namespace
+
+Eigen::VectorXd Model::lower_position_limits() const {
+  return per_joint(bodies_, [](const Body& b) { return b.limits.lower; });
+}
+Eigen::VectorXd Model::upper_position_limits() const {
+  return per_joint(bodies_, [](const Body& b) { return b.limits.upper; });
+}
+Eigen::VectorXd Model::velocity_limits() const {
+  return per_joint(bodies_, [](const Body& b) { return b.limits.velocity; });
+}
+Eigen::VectorXd Model::effort_limits() const {
+  return per_joint(bodies_, [](const Body& b) { return b.limits.effort; });
+}
+Eigen::VectorXd Model::damping() const {
+  return per_joint(bodies_, [](const Body& b) { return b.dynamics.damping; });
+}
+Eigen::VectorXd Model::friction() const {
+  return per_joint(bodies_, [](const Body& b) { return b.dynamics.friction; });
+}
+
+double Model::total_mass() const {
+  double m = 0.0;
+  for (int i = 0; i < num_bodies(); ++i) m += parameters_[10 * i];
+  return m;
+}
+
+}  // namespace ardl
