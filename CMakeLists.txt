@@ -49,10 +49,13 @@ target_include_directories(ardl PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ardl PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML2)
 target_include_directories(ardl PRIVATE ${urdfdom_INCLUDE_DIRS})
-# Eigen's alignment decides both object layouts and how Eigen allocates and frees heap memory.
-# Pinning it makes ARDL's ABI independent of -march, so a consumer built with other SIMD flags
-# (or without -march=native) can share Eigen objects with the library safely.
-set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+# Eigen's alignment decides both object layouts and how Eigen allocates and frees heap memory:
+# with AVX, Eigen 3.4 over-allocates and stores the original pointer in front of each block, so a
+# matrix allocated by code built with -march=native and freed by code built without it (or the
+# reverse) corrupts the heap. Pinning the alignment to 16 bytes and plain malloc makes ARDL's ABI
+# independent of -march: consumers built with any SIMD flags share Eigen objects with the library.
+set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16
+    EIGEN_MALLOC_ALREADY_ALIGNED=1)
 target_compile_definitions(ardl PUBLIC ${ARDL_EIGEN_DEFINITIONS})
 target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(ARDL_NATIVE)
@@ -79,6 +82,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ardlConfigVersion.c
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ardlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ardlConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ardl)
+# The .pc file finds its prefix relative to itself, so an installed tree can be moved.
+file(RELATIVE_PATH ARDL_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(cmake/ardl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

@@ -1,1 +1,63 @@
+find_package(GTest REQUIRED)
+# Debian's mujoco CMake target names a non-existent include folder (libqhull_r): link the
+# library directly instead.
+find_library(ARDL_MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+find_path(ARDL_MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+# Benchmark chains of LWR IV arms, generated into the build tree (non-degenerate junction).
+set(ARDL_CHAIN_DIR ${CMAKE_BINARY_DIR}/chains)
+set(chain_files)
+foreach(arms 3 29)
+  set(out ${ARDL_CHAIN_DIR}/kuka_lwr4_chain${arms}.urdf)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${Python3_EXECUTABLE} ${ARDL_MODEL_DIR}/tools/make_robot_models.py lwr4-chain
+            ${ARDL_CHAIN_DIR} --arms ${arms} --twist 90 --bend 30 > /dev/null
+    DEPENDS ${ARDL_MODEL_DIR}/tools/make_robot_models.py
+    COMMENT "Generating the ${arms}-arm LWR IV chain")
+  list(APPEND chain_files ${out})
+endforeach()
+add_custom_target(ardl_test_chains DEPENDS ${chain_files})
+
+add_library(ardl_test_support STATIC support/random_robot.cpp support/mujoco_oracle.cpp)
+target_link_libraries(ardl_test_support PUBLIC ardl::ardl GTest::gmock GTest::gtest ${ARDL_MUJOCO_LIBRARY})
+target_include_directories(ardl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ARDL_MUJOCO_INCLUDE})
+target_compile_definitions(ardl_test_support PUBLIC
+  ARDL_MODEL_DIR="${ARDL_MODEL_DIR}" ARDL_CHAIN_DIR="${ARDL_CHAIN_DIR}"
+  ARDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(ardl_test_support ardl_test_chains)
+
+set(ARDL_TEST_SOURCES
+  unit/test_spatial.cpp
+  unit/test_inertial_parameters.cpp
+  unit/test_model_builder.cpp
+  unit/test_urdf.cpp
+  unit/test_kinematics.cpp
+  unit/test_dynamics_identities.cpp
+  unit/test_planar_2r.cpp
+  unit/test_bad_input.cpp
+  oracle/test_vs_mujoco.cpp
+)
+add_executable(ardl_tests ${ARDL_TEST_SOURCES})
+target_link_libraries(ardl_tests PRIVATE ardl_test_support GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(ardl_tests DISCOVERY_TIMEOUT 60)
+
+# The real-time path must not allocate: malloc is interposed in this executable only.
+add_executable(ardl_no_allocation_tests unit/test_no_allocation.cpp)
+target_link_libraries(ardl_no_allocation_tests PRIVATE ardl_test_support GTest::gtest_main)
+gtest_discover_tests(ardl_no_allocation_tests DISCOVERY_TIMEOUT 60)
+
+# A consumer project built against the installed package (CMake and pkg-config), without
+# -march=native, run against a library built with whatever flags this build uses.
+add_test(NAME packaging_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DARDL_BUILD_DIR=${CMAKE_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/packaging
+    -DMODEL_FILE=${ARDL_MODEL_DIR}/kuka_lwr4.urdf
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
+set_tests_properties(packaging_consumer PROPERTIES TIMEOUT 600)

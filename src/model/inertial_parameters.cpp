@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "../detail/body_inertia.hpp"
 #include "ardl/spatial/spatial.hpp"
 
 namespace ardl {
@@ -44,6 +45,13 @@ Eigen::Matrix<double, 6, 6> spatial_inertia_matrix(const Vector10d& pi) {
   const Eigen::Matrix3d h_x = skew(pi.segment<3>(1));
   I << inertia_about_origin(pi), h_x, h_x.transpose(), pi[0] * Eigen::Matrix3d::Identity();
   return I;
+}
+
+Vector10d transform_parameters(const Eigen::Matrix3d& R, const Eigen::Vector3d& p,
+                               const Vector10d& pi_F) {
+  Vector10d out;
+  detail::inertia_to_parent(Transform::from_pose(R, p), pi_F.data(), out.data());
+  return out;
 }
 
 Vector10d to_urdf_order(const Vector10d& pi) {

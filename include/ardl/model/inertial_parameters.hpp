@@ -39,6 +39,11 @@ Eigen::Matrix3d inertia_about_origin(const Vector10d& pi);
 /// The 6x6 spatial inertia [Ibar, h x; (h x)^T, m 1] about the body origin.
 Eigen::Matrix<double, 6, 6> spatial_inertia_matrix(const Vector10d& pi);
 
+/// Parameters of a body given in frame F, expressed in frame B, where `F_in_B` is F's pose in B
+/// (the inertia transforms as X^T I X with X = F_X_B).
+Vector10d transform_parameters(const Eigen::Matrix3d& F_rotation_in_B,
+                               const Eigen::Vector3d& F_origin_in_B, const Vector10d& pi_F);
+
 /// URDF/RBDyn order [m, mcx, mcy, mcz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz] (inertia about the origin).
 Vector10d to_urdf_order(const Vector10d& pi);
 Vector10d from_urdf_order(const Vector10d& urdf);

@@ -1,0 +1,209 @@
+// Dynamics benchmark: ARDL against KDL (Debian's Orocos KDL 1.5) on chains of KUKA LWR IV arms.
+//
+// Protocol: for each chain, 5000 random states are generated once (q uniform within the joint
+// limits, or [-pi, pi] where a joint has none; qd, qdd and the forward-dynamics tau uniform in
+// [-1, 1]; fixed seed) and the timed loop cycles through them, one state per call. The time per
+// iteration is the time per call.
+//
+// Benchmarks are named LIB/FUNCTION/DOF:
+//   ARDL          the public API with its default argument checks (sizes, finiteness)
+//   ARDL-nocheck  the same with ws.set_check_finite(false) (sizes are still checked)
+//   KDL           ChainIdSolver_RNE::CartToJnt (inverse_dynamics), ChainDynParam::JntToMass
+//                 (mass_matrix), ::JntToCoriolis (coriolis_times_velocity), ::JntToGravity
+//                 (gravity_torques); the KDL states are preloaded as KDL::JntArray, so no copies
+//                 are timed.
+// Build definitions: ARDL_BENCH_CHAIN_DIR (where kuka_lwr4_chainN.urdf lie), ARDL_BENCH_ARMS
+// (comma-separated arm counts) and ARDL_BENCH_JUNCTION (a string naming the generator options).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <benchmark/benchmark.h>
+
+#include "ardl/algorithms/dynamics.hpp"
+#include "ardl/algorithms/workspace.hpp"
+#include "ardl/io/urdf.hpp"
+#include "kdl_peer.hpp"
+#include "kdl_specs.hpp"
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr int kStates = 5000;
+constexpr int kArms[] = {ARDL_BENCH_ARMS};
+
+struct Problem {
+  explicit Problem(int arms_, ardl::Model m)
+      : arms(arms_), n(m.nv()), model(std::move(m)), ws(model), ws_nocheck(model),
+        kdl(ardl::bench::make_kdl_peer(model)) {
+    ws_nocheck.set_check_finite(false);
+  }
+  int arms;
+  int n;
+  ardl::Model model;
+  ardl::Workspace ws, ws_nocheck;
+  ardl::bench::KdlPeer kdl;
+  std::vector<VectorXd> q, qd, qdd, tau;
+};
+
+std::vector<std::unique_ptr<Problem>> g_problems;
+
+std::string chain_file(int arms) {
+  return std::string(ARDL_BENCH_CHAIN_DIR) + "/kuka_lwr4_chain" + std::to_string(arms) + ".urdf";
+}
+
+void make_states(Problem& p, unsigned seed) {
+  const int n = p.n;
+  VectorXd lo = p.model.lower_position_limits(), hi = p.model.upper_position_limits();
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) {
+      lo[i] = -M_PI;
+      hi[i] = M_PI;
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0), u11(-1.0, 1.0);
+  std::vector<double> fq(static_cast<std::size_t>(kStates) * n), fqd(fq.size()), fqdd(fq.size());
+  for (int k = 0; k < kStates; ++k) {
+    VectorXd q(n), qd(n), qdd(n), tau(n);
+    for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * u01(rng);
+    for (int i = 0; i < n; ++i) qd[i] = u11(rng);
+    for (int i = 0; i < n; ++i) qdd[i] = u11(rng);
+    for (int i = 0; i < n; ++i) tau[i] = u11(rng);
+    for (int i = 0; i < n; ++i) {
+      const std::size_t o = static_cast<std::size_t>(k) * n + i;
+      fq[o] = q[i];
+      fqd[o] = qd[i];
+      fqdd[o] = qdd[i];
+    }
+    p.q.push_back(std::move(q));
+    p.qd.push_back(std::move(qd));
+    p.qdd.push_back(std::move(qdd));
+    p.tau.push_back(std::move(tau));
+  }
+  p.kdl.load_states(kStates, fq.data(), fqd.data(), fqdd.data());
+}
+
+double rel_err(const Eigen::Ref<const MatrixXd>& a, const Eigen::Ref<const MatrixXd>& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
+}
+
+/// Both libraries must compute the same thing before we time them.
+void cross_check(Problem& p) {
+  const int n = p.n;
+  for (int k : {0, kStates / 2, kStates - 1}) {
+    double worst = 0.0;
+    p.kdl.inverse_dynamics_state(k);
+    worst = std::max(worst, rel_err(ardl::inverse_dynamics(p.model, p.ws, p.q[k], p.qd[k], p.qdd[k]),
+                                    Eigen::Map<const VectorXd>(p.kdl.result(), n)));
+    p.kdl.mass_matrix_state(k);
+    worst = std::max(worst, rel_err(ardl::mass_matrix(p.model, p.ws, p.q[k]),
+                                    Eigen::Map<const MatrixXd>(p.kdl.mass_result(), n, n)));
+    p.kdl.coriolis_state(k);
+    const Eigen::Map<const VectorXd> c_kdl(p.kdl.result(), n);
+    worst = std::max(worst, rel_err(ardl::coriolis_times_velocity(p.model, p.ws, p.q[k], p.qd[k]), c_kdl));
+    worst = std::max(worst, rel_err(ardl::coriolis_matrix(p.model, p.ws, p.q[k], p.qd[k]) * p.qd[k], c_kdl));
+    p.kdl.gravity_state(k);
+    worst = std::max(worst, rel_err(ardl::gravity_torques(p.model, p.ws, p.q[k]),
+                                    Eigen::Map<const VectorXd>(p.kdl.result(), n)));
+    if (!(worst < 1e-9)) {
+      std::fprintf(stderr, "bench_dynamics: ARDL and KDL disagree on %d DOF (state %d): %.3g\n", n,
+                   k, worst);
+      std::exit(2);
+    }
+  }
+}
+
+template <class F>
+void register_one(const std::string& lib, const std::string& fn, Problem* p, F body) {
+  const std::string name = lib + "/" + fn + "/" + std::to_string(p->n);
+  benchmark::RegisterBenchmark(name.c_str(),
+                               [p, body](benchmark::State& st) {
+                                 int k = 0;
+                                 for (auto _ : st) {
+                                   body(*p, k);
+                                   if (++k == kStates) k = 0;
+                                 }
+                                 st.counters["dof"] = p->n;
+                               })
+      ->Unit(benchmark::kNanosecond);
+}
+
+void register_ardl(const std::string& lib, Problem* p, bool check) {
+  auto ws = [check](Problem& pr) -> ardl::Workspace& { return check ? pr.ws : pr.ws_nocheck; };
+  register_one(lib, "inverse_dynamics", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(
+        ardl::inverse_dynamics(pr.model, ws(pr), pr.q[k], pr.qd[k], pr.qdd[k]).data());
+  });
+  register_one(lib, "mass_matrix", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(ardl::mass_matrix(pr.model, ws(pr), pr.q[k]).data());
+  });
+  register_one(lib, "coriolis_matrix", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(ardl::coriolis_matrix(pr.model, ws(pr), pr.q[k], pr.qd[k]).data());
+  });
+  register_one(lib, "coriolis_times_velocity", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(
+        ardl::coriolis_times_velocity(pr.model, ws(pr), pr.q[k], pr.qd[k]).data());
+  });
+  register_one(lib, "gravity_torques", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(ardl::gravity_torques(pr.model, ws(pr), pr.q[k]).data());
+  });
+  register_one(lib, "forward_dynamics", p, [ws](Problem& pr, int k) {
+    benchmark::DoNotOptimize(
+        ardl::forward_dynamics(pr.model, ws(pr), pr.q[k], pr.qd[k], pr.tau[k]).data());
+  });
+}
+
+void register_kdl(Problem* p) {
+  register_one("KDL", "inverse_dynamics", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.kdl.inverse_dynamics_state(k));
+    benchmark::DoNotOptimize(pr.kdl.result());
+  });
+  register_one("KDL", "mass_matrix", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.kdl.mass_matrix_state(k));
+    benchmark::DoNotOptimize(pr.kdl.mass_result());
+  });
+  register_one("KDL", "coriolis_times_velocity", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.kdl.coriolis_state(k));
+    benchmark::DoNotOptimize(pr.kdl.result());
+  });
+  register_one("KDL", "gravity_torques", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.kdl.gravity_state(k));
+    benchmark::DoNotOptimize(pr.kdl.result());
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  unsigned seed = 20240601;
+  for (int arms : kArms) {
+    auto p = std::make_unique<Problem>(arms, ardl::io::load_urdf(chain_file(arms)));
+    make_states(*p, seed++);
+    cross_check(*p);
+    g_problems.push_back(std::move(p));
+  }
+  benchmark::AddCustomContext("states_per_chain", std::to_string(kStates));
+  std::string arms_list;
+  for (int arms : kArms) arms_list += (arms_list.empty() ? "" : ",") + std::to_string(arms);
+  benchmark::AddCustomContext("chain_arms", arms_list);
+  benchmark::AddCustomContext("chain_junction", ARDL_BENCH_JUNCTION);
+  for (auto& p : g_problems) {
+    register_ardl("ARDL", p.get(), true);
+    register_ardl("ARDL-nocheck", p.get(), false);
+    register_kdl(p.get());
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

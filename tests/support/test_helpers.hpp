@@ -1,0 +1,75 @@
+// Shared fixtures of the tests: the robots every identity is checked on, and comparisons.
+#pragma once
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ardl/ardl.hpp"
+#include "random_robot.hpp"
+
+namespace ardl::test {
+
+/// A robot to test on, with the MJCF (file or text) of the same robot for MuJoCo.
+struct TestRobot {
+  std::string label;
+  Model model;
+  std::string mjcf;
+  bool mjcf_is_text = false;
+};
+
+inline std::vector<TestRobot> bundled_robots() {
+  std::vector<TestRobot> r;
+  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf")), model_path("kuka_lwr4.xml")});
+  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf")),
+               model_path("franka_panda.xml")});
+  const std::string chain3 = chain_path(3);
+  r.push_back({"lwr4_chain3", io::load_urdf(chain3), chain3.substr(0, chain3.size() - 5) + ".xml"});
+  return r;
+}
+
+inline std::vector<TestRobot> random_robots(int count = 4) {
+  std::vector<TestRobot> r;
+  for (int k = 0; k < count; ++k) {
+    RandomRobotOptions o;
+    o.moving_joints = 5 + 2 * k;
+    o.trees = k != 0;  // one chain, the rest trees
+    const unsigned seed = 1000u + 17u * static_cast<unsigned>(k);
+    const RandomRobot rr = make_random_robot(seed, o);
+    r.push_back({"random_" + std::to_string(seed), io::load_urdf_string(rr.urdf, "random.urdf"),
+                 rr.mjcf, true});
+  }
+  return r;
+}
+
+inline std::vector<TestRobot> all_robots() {
+  auto r = bundled_robots();
+  for (auto& x : random_robots()) r.push_back(std::move(x));
+  return r;
+}
+
+/// max |a - b| / max(1, max |b|).
+inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
+  return (a - b).cwiseAbs().maxCoeff() / scale;
+}
+
+/// A random joint position within the limits (or [-pi, pi]) and random velocities.
+inline Eigen::VectorXd random_configuration(const Model& m, std::mt19937& rng) {
+  Eigen::VectorXd q(m.nq());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < m.nq(); ++i) {
+    const auto& L = m.body(i).limits;
+    const double lo = std::isfinite(L.lower) ? L.lower : -3.14159;
+    const double hi = std::isfinite(L.upper) ? L.upper : 3.14159;
+    q[i] = lo + (hi - lo) * u(rng);
+  }
+  return q;
+}
+
+}  // namespace ardl::test

@@ -1,0 +1,82 @@
+// The control-loop path does not allocate. malloc (which operator new and Eigen both use) is
+// interposed in this executable and counted while the algorithms run.
+#include <malloc.h>
+
+#include <atomic>
+
+#include "support/test_helpers.hpp"
+
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* malloc(size_t n) {
+  if (counting) ++allocations;
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(size_t n, size_t s) {
+  if (counting) ++allocations;
+  return __libc_calloc(n, s);
+}
+extern "C" void* realloc(void* p, size_t n) {
+  if (counting) ++allocations;
+  return __libc_realloc(p, n);
+}
+
+namespace ardl::test {
+namespace {
+
+template <class F>
+long allocations_during(F f) {
+  allocations = 0;
+  counting = true;
+  f();
+  counting = false;
+  return allocations;
+}
+
+TEST(NoAllocation, InterpositionWorks) {
+  EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);
+}
+
+TEST(NoAllocation, DynamicsAndKinematicsDoNotAllocate) {
+  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(3))}) {
+    Workspace ws(r);
+    std::mt19937 rng(51);
+    const Eigen::VectorXd q = random_configuration(r, rng), qd = random_vector(rng, r.nv()),
+                          qdd = random_vector(rng, r.nv());
+    const Eigen::VectorXd theta = r.parameters();
+    Eigen::VectorXd out(r.nv());
+    Eigen::MatrixXd J(6, r.nv());
+    const long n = allocations_during([&] {
+      inverse_dynamics(r, ws, q, qd, qdd);
+      inverse_dynamics(r, ws, q, qd, qdd, theta);
+      inverse_dynamics_into(r, ws, q, qd, qdd, theta, out);
+      mass_matrix(r, ws, q);
+      coriolis_matrix(r, ws, q, qd);
+      coriolis_times_velocity(r, ws, q, qd);
+      coriolis_transpose_times_velocity(r, ws, q, qd);
+      gravity_torques(r, ws, q);
+      slotine_li_torques(r, ws, q, qd, qd, qdd);
+      forward_dynamics(r, ws, q, qd, qdd);
+      kinetic_energy(r, ws, q, qd);
+      potential_energy(r, ws, q);
+      forward_kinematics(r, ws, q);
+      body_velocities(r, ws, q, qd);
+      frame_pose(r, ws, q, 3);
+      frame_velocity(r, ws, q, qd, 3, ReferenceFrame::LocalWorldAligned);
+      frame_jacobian(r, ws, q, 3);
+      frame_jacobian_into(r, ws, q, 3, ReferenceFrame::Local, J);
+      frame_jacobian_time_derivative(r, ws, q, qd, 3, ReferenceFrame::Local);
+    });
+    EXPECT_EQ(n, 0) << r.name();
+  }
+}
+
+}  // namespace
+}  // namespace ardl::test

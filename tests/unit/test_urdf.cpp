@@ -1,0 +1,139 @@
+// Loading URDF: the bundled robots, fixed-joint merging, and each documented error.
+#include "support/test_helpers.hpp"
+
+namespace ardl::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string bad(const std::string& name) { return std::string(ARDL_TEST_DATA_DIR) + "/bad/" + name; }
+
+TEST(Urdf, LoadsKukaLwr4) {
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  EXPECT_EQ(m.name(), "kuka_lwr4");
+  EXPECT_EQ(m.nq(), 7);
+  EXPECT_EQ(m.nv(), 7);
+  EXPECT_EQ(m.base_name(), "lwr_link_0");
+  EXPECT_EQ(m.body(0).name, "lwr_link_1");
+  EXPECT_EQ(m.body(6).joint_name, "lwr_joint_7");
+  EXPECT_NEAR(m.total_mass(), 12.416003, 1e-6);  // moving mass, models/README.md
+  EXPECT_NEAR(m.body(2).limits.upper, 2.9670597283903604, 0);
+  EXPECT_EQ(m.body(1).limits.effort, 176.0);
+  EXPECT_EQ(m.body(1).dynamics.damping, 0.2);
+  EXPECT_EQ(m.body(1).dynamics.friction, 0.3);
+  EXPECT_EQ(m.body(1).axis, Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(m.frames().size(), 8u);
+  EXPECT_EQ(m.parameter_names()[17], "lwr_link_2.Ixz");
+  // Link 7: mass and first moment from the file (COM (0, 0, -0.0158...)).
+  const Vector10d p7 = m.body_parameters(6);
+  EXPECT_DOUBLE_EQ(p7[0], 0.108688241139613);
+  EXPECT_DOUBLE_EQ(p7[3], 0.108688241139613 * -0.015814675599801);
+}
+
+TEST(Urdf, LoadsFrankaPanda) {
+  const Model m = io::load_urdf(model_path("franka_panda.urdf"));
+  EXPECT_EQ(m.nv(), 7);
+  EXPECT_NEAR(m.total_mass(), 16.062132, 1e-5);
+  // panda_link8 is attached by a fixed joint: merged into link7, kept as a frame.
+  EXPECT_FALSE(m.find_body("panda_link8"));
+  ASSERT_TRUE(m.find_frame("panda_link8"));
+  EXPECT_EQ(m.frames()[m.frame_index("panda_link8")].body, m.body_index("panda_link7"));
+}
+
+TEST(Urdf, ChainOfArmsMergesFixedJunctions) {
+  const Model m = io::load_urdf(chain_path(3));
+  EXPECT_EQ(m.nv(), 21);
+  EXPECT_EQ(m.num_bodies(), 21);
+  EXPECT_NEAR(m.total_mass(), 12.416003 + 2 * 13.626328, 1e-5);
+  EXPECT_EQ(m.frames()[m.frame_index("a01_lwr_link_0")].body, m.body_index("a00_lwr_link_7"));
+}
+
+TEST(Urdf, RotatedInertialFrameIsApplied) {
+  // The same body described with a rotated inertial frame and with the rotated tensor.
+  const std::string a = R"(<robot name="r"><link name="b"/><link name="l"><inertial>
+      <origin xyz="0.1 0.2 0.3" rpy="0.3 -0.5 1.2"/><mass value="2"/>
+      <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.04"/></inertial></link>
+      <joint name="j" type="continuous"><parent link="b"/><child link="l"/><axis xyz="0 0 1"/></joint></robot>)";
+  const Model m = io::load_urdf_string(a);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d Ic = R * Eigen::Vector3d(0.05, 0.03, 0.04).asDiagonal() * R.transpose();
+  const RigidBodyInertia back = inertia_from_parameters(m.body_parameters(0));
+  EXPECT_LT(relative_error(back.inertia_com, Ic), 1e-15);
+  EXPECT_LT(relative_error(back.com, Eigen::Vector3d(0.1, 0.2, 0.3)), 1e-15);
+}
+
+struct BadCase {
+  const char* file;
+  const char* message;
+  bool physical;  // PhysicalConsistencyError (a ModelError too)
+};
+
+class BadUrdf : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadUrdf, RaisesModelErrorNamingFileAndElement) {
+  const BadCase c = GetParam();
+  const std::string path = bad(c.file);
+  ::testing::internal::CaptureStderr();
+  try {
+    io::load_urdf(path);
+    ADD_FAILURE() << "no exception for " << c.file;
+  } catch (const PhysicalConsistencyError& e) {
+    EXPECT_TRUE(c.physical) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(c.message));
+    EXPECT_EQ(e.file(), path);
+  } catch (const ModelError& e) {
+    EXPECT_FALSE(c.physical) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(c.message));
+    EXPECT_EQ(e.file(), path);
+    EXPECT_THAT(e.what(), HasSubstr(path));
+  }
+  // urdfdom's messages are folded into the exception, not printed.
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, BadUrdf,
+    ::testing::Values(
+        BadCase{"missing_link.urdf", "link_missing", false},
+        BadCase{"negative_mass.urdf", "link 'link2': mass -0.5 is not positive", true},
+        BadCase{"triangle_inequality.urdf", "link 'link2': principal moments (0.001, 0.001, 0.005) violate the triangle inequality", true},
+        BadCase{"inertia_not_positive_definite.urdf", "not positive definite", true},
+        BadCase{"unknown_joint_type.urdf", "screw", false},
+        BadCase{"floating_joint.urdf", "joint 'joint2': joint type 'floating' is not supported", false},
+        BadCase{"non_unit_axis.urdf", "joint 'joint2': axis (0, 0, 2) is not a unit vector", false},
+        BadCase{"bad_xml.urdf", "malformed XML", false},
+        BadCase{"duplicate_link.urdf", "link1", false},
+        BadCase{"massless_leaf.urdf", "link 'link2': link and everything it carries is massless", true},
+        BadCase{"inverted_limits.urdf", "lower limit 2 is above upper limit -2", false}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string n = info.param.file;
+      return n.substr(0, n.find('.'));
+    });
+
+TEST(Urdf, ErrorsCarryTheLineOfTheElement) {
+  try {
+    io::load_urdf(bad("negative_mass.urdf"));
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.line(), 11);  // <link name="link2">
+    EXPECT_EQ(e.element(), "link 'link2'");
+    EXPECT_THAT(e.what(), HasSubstr("negative_mass.urdf:11: link 'link2'"));
+  }
+  try {
+    io::load_urdf(bad("bad_xml.urdf"));
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+TEST(Urdf, MissingFileAndNonUrdfText) {
+  EXPECT_THAT([] { io::load_urdf("/nonexistent/robot.urdf"); },
+              ::testing::ThrowsMessage<ModelError>(HasSubstr("/nonexistent/robot.urdf: cannot open the file")));
+  EXPECT_THROW(io::load_urdf_string("<mujoco/>"), ModelError);
+}
+
+}  // namespace
+}  // namespace ardl::test
