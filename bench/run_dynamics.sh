@@ -10,8 +10,9 @@
 #   REPS                  --benchmark_repetitions (default: 5)
 #   MIN_TIME              --benchmark_min_time in seconds (default: 0.25)
 #   ARDL_BENCH_CPU        pin the run to this CPU with taskset (default: no pinning)
-# Outputs: dynamics.json (Google Benchmark JSON, aggregates), dynamics.txt (console) and
-# table.md (the Markdown tables of bench/README.md, from make_table.py).
+# Outputs: dynamics.json (Google Benchmark JSON: every repetition and the aggregates),
+# dynamics.txt (console, aggregates only), table.md (the Markdown tables of bench/README.md,
+# medians) and table_min.md (the same with the fastest repetition), from make_table.py.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${ARDL_BENCH_BUILD_DIR:-$root/build-bench}
@@ -33,9 +34,10 @@ if [[ -n "${ARDL_BENCH_CPU:-}" ]]; then pin=(taskset -c "$ARDL_BENCH_CPU"); fi
   --benchmark_repetitions="$reps" \
   --benchmark_min_time="$min_time" \
   --benchmark_enable_random_interleaving=true \
-  --benchmark_report_aggregates_only=true \
+  --benchmark_display_aggregates_only=true \
   --benchmark_out="$out/dynamics.json" --benchmark_out_format=json \
   "$@" | tee "$out/dynamics.txt"
 
 python3 "$root/bench/make_table.py" "$out/dynamics.json" > "$out/table.md"
-echo "results: $out/dynamics.json, $out/dynamics.txt, $out/table.md"
+python3 "$root/bench/make_table.py" --stat min "$out/dynamics.json" > "$out/table_min.md"
+echo "results: $out/dynamics.json, $out/dynamics.txt, $out/table.md (medians), $out/table_min.md"

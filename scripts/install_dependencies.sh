@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ARDL needs to build, test and benchmark.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config python3
+  libeigen3-dev liburdfdom-dev libtinyxml2-dev
+  libmujoco-dev liborocos-kdl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update
+$sudo apt-get install -y --no-install-recommends "${packages[@]}"
