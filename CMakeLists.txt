@@ -41,6 +41,8 @@ add_library(ardl SHARED
   src/model/inertial_parameters.cpp
   src/model/model.cpp
   src/model/model_builder.cpp
+  src/regressors/parameter_layout.cpp
+  src/regressors/regressors.cpp
 )
 add_library(ardl::ardl ALIAS ardl)
 target_include_directories(ardl PUBLIC

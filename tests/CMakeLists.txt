@@ -39,6 +39,7 @@ set(ARDL_TEST_SOURCES
   unit/test_dynamics_identities.cpp
   unit/test_planar_2r.cpp
   unit/test_bad_input.cpp
+  unit/test_regressors.cpp
   oracle/test_vs_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})

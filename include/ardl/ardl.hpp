@@ -11,5 +11,7 @@
 #include "ardl/model/joint.hpp"
 #include "ardl/model/model.hpp"
 #include "ardl/model/model_builder.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+#include "ardl/regressors/regressors.hpp"
 #include "ardl/spatial/spatial.hpp"
 #include "ardl/version.hpp"

@@ -40,6 +40,29 @@ long allocations_during(F f) {
   return allocations;
 }
 
+TEST(NoAllocation, RegressorsDoNotAllocate) {
+  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(3))}) {
+    JointParameterOptions o;
+    o.viscous = o.coulomb = o.offset = true;
+    const ParameterLayout layout = ParameterLayout::with_joint_parameters(r, o);
+    Workspace ws(r, layout);
+    std::mt19937 rng(52);
+    const Eigen::VectorXd q = random_configuration(r, rng), qd = random_vector(rng, r.nv()),
+                          qdd = random_vector(rng, r.nv()), theta = layout.parameters(r);
+    Eigen::MatrixXd Y(r.nv(), layout.size());
+    const long n = allocations_during([&] {
+      inverse_dynamics_regressor(r, ws, layout, q, qd, qdd);
+      inverse_dynamics_regressor_into(r, ws, layout, q, qd, qdd, Y);
+      slotine_li_regressor(r, ws, layout, q, qd, qd, qdd);
+      inverse_dynamics_regressor_times(r, ws, layout, q, qd, qdd, theta);
+      slotine_li_regressor_times(r, ws, layout, q, qd, qd, qdd, theta);
+      inverse_dynamics_regressor_transpose_times(r, ws, layout, q, qd, qdd, qd);
+      slotine_li_regressor_transpose_times(r, ws, layout, q, qd, qd, qdd, qd);
+    });
+    EXPECT_EQ(n, 0) << r.name();
+  }
+}
+
 TEST(NoAllocation, InterpositionWorks) {
   EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);
 }

@@ -14,13 +14,17 @@ namespace ardl {
 namespace detail {
 struct Scratch;
 }
+class ParameterLayout;
 
 /// Everything the algorithms write. Construct one per model and thread; after construction no
 /// algorithm allocates. The algorithms return const references to the members below, which stay
 /// valid until the next call that writes the same member.
 class Workspace {
  public:
+  /// Workspace for the dynamics and for regressors with the inertial layout (10 per body).
   explicit Workspace(const Model& model);
+  /// Workspace whose regressor results have the columns of `layout`.
+  Workspace(const Model& model, const ParameterLayout& layout);
   ~Workspace();
   Workspace(const Workspace& other);
   Workspace& operator=(const Workspace& other);
@@ -34,6 +38,8 @@ class Workspace {
 
   int nv() const { return nv_; }
   int num_bodies() const { return nb_; }
+  /// Number of regressor columns this workspace was sized for.
+  int num_regressor_columns() const { return static_cast<int>(Y.cols()); }
 
   // Results (sizes fixed at construction).
   Eigen::VectorXd tau;           ///< inverse_dynamics, coriolis_times_velocity, ...: nv
@@ -46,6 +52,8 @@ class Workspace {
   Eigen::MatrixXd jacobian_dot;  ///< frame_jacobian_time_derivative: 6 x nv
   std::vector<Pose> body_poses;          ///< forward_kinematics: pose of each body in the base
   std::vector<Motion> body_velocities;   ///< body_velocities: in body coordinates
+  Eigen::MatrixXd Y;             ///< regressors: nv x layout.size()
+  Eigen::VectorXd regressor_product;  ///< Y^T s products: layout.size()
 
   /// Internal scratch (not part of the API).
   detail::Scratch& scratch() { return *scratch_; }

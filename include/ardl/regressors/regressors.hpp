@@ -1,0 +1,60 @@
+// Regressors: matrices linear in the parameters theta of a ParameterLayout.
+//
+// Structure: the inertial block of body i in the row of joint j is non-zero only when i is in the
+// subtree of j (for a chain: block upper triangular; row j depends on bodies i >= j). The
+// per-joint columns (friction, armature) are diagonal. Only these blocks are computed: the cost is
+// O(n) spatial operations plus a 6 x 10 product per (ancestor, body) pair, O(n d).
+//
+// All functions check sizes (and finiteness, unless ws.set_check_finite(false)), write into the
+// workspace (which must be made with the same layout: Workspace(model, layout)) and allocate
+// nothing. The *_into variants write into a caller's nv x layout.size() matrix.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ardl/algorithms/dynamics.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl {
+
+/// Y(q, qd, qdd) with Y theta = inverse_dynamics(q, qd, qdd; theta) + tau_joint, where
+/// tau_joint = Fv qd + Fc tanh(qd / width) + Fo + Ia qdd. Result in ws.Y.
+const Eigen::MatrixXd& inverse_dynamics_regressor(const Model& model, Workspace& ws,
+                                                  const ParameterLayout& layout, const VectorRef& q,
+                                                  const VectorRef& qd, const VectorRef& qdd);
+void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                     const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                     Eigen::Ref<Eigen::MatrixXd> Y);
+
+/// Slotine-Li regressor Y(q, qd, qd_r, qdd_r) with Y theta = M qdd_r + C(q, qd) qd_r + g + joint
+/// terms on the reference (Fv qd_r + Fc tanh(qd_r / width) + Fo + Ia qdd_r), C the
+/// Christoffel-consistent Coriolis matrix of coriolis_matrix(). Equals the standard regressor for
+/// qd_r = qd, qdd_r = qdd. Result in ws.Y.
+const Eigen::MatrixXd& slotine_li_regressor(const Model& model, Workspace& ws,
+                                            const ParameterLayout& layout, const VectorRef& q,
+                                            const VectorRef& qd, const VectorRef& qd_r,
+                                            const VectorRef& qdd_r);
+void slotine_li_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                               const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                               const VectorRef& qdd_r, Eigen::Ref<Eigen::MatrixXd> Y);
+
+/// Y theta without forming Y, O(n) (a torque for a parameter estimate). Result in ws.tau.
+const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Workspace& ws,
+                                                        const ParameterLayout& layout,
+                                                        const VectorRef& q, const VectorRef& qd,
+                                                        const VectorRef& qdd, const VectorRef& theta);
+const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace& ws,
+                                                  const ParameterLayout& layout, const VectorRef& q,
+                                                  const VectorRef& qd, const VectorRef& qd_r,
+                                                  const VectorRef& qdd_r, const VectorRef& theta);
+
+/// Y^T s without forming Y, O(n) (the adaptation direction). Result in ws.regressor_product.
+/// Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i (algorithms.md §2).
+const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qdd, const VectorRef& s);
+const Eigen::VectorXd& slotine_li_regressor_transpose_times(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s);
+
+}  // namespace ardl

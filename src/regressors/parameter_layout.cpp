@@ -1,0 +1,63 @@
+#include "ardl/regressors/parameter_layout.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "ardl/core/errors.hpp"
+
+namespace ardl {
+
+ParameterLayout ParameterLayout::inertial(const Model& model) {
+  return with_joint_parameters(model, {});
+}
+
+ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
+                                                       const JointParameterOptions& o) {
+  if (o.coulomb && !(o.coulomb_width > 0.0 && std::isfinite(o.coulomb_width)))
+    throw InvalidArgumentError("ParameterLayout::with_joint_parameters(): coulomb_width must be "
+                               "positive and finite");
+  ParameterLayout l;
+  l.nb_ = model.num_bodies();
+  l.nv_ = model.nv();
+  l.options_ = o;
+  const bool on[4] = {o.viscous, o.coulomb, o.offset, o.armature};
+  for (int k = 0; k < 4; ++k)
+    if (on[k]) l.offset_[k] = l.per_joint_++;
+  l.names_ = model.parameter_names();
+  static const char* suffix[4] = {"Fv", "Fc", "Fo", "Ia"};
+  for (const auto& b : model.bodies())
+    for (int k = 0; k < 4; ++k)
+      if (on[k]) l.names_.push_back(b.joint_name + "." + suffix[k]);
+  return l;
+}
+
+int ParameterLayout::column(const std::string& name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == name) return static_cast<int>(i);
+  throw InvalidArgumentError("ParameterLayout::column(): no column named '" + name + "'");
+}
+
+int ParameterLayout::joint_column(int joint, const char* which) const {
+  static const char* suffix[4] = {"Fv", "Fc", "Fo", "Ia"};
+  for (int k = 0; k < 4; ++k)
+    if (std::strcmp(which, suffix[k]) == 0)
+      return offset_[k] < 0 ? -1 : 10 * nb_ + per_joint_ * joint + offset_[k];
+  throw InvalidArgumentError(std::string("ParameterLayout::joint_column(): unknown parameter '") +
+                             which + "' (expected Fv, Fc, Fo or Ia)");
+}
+
+Eigen::VectorXd ParameterLayout::parameters(const Model& model) const {
+  if (!fits(model))
+    throw DimensionError("ParameterLayout::parameters(): the layout was made for another model "
+                         "than \"" + model.name() + "\"");
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(size());
+  theta.head(num_inertial()) = model.parameters();
+  for (int j = 0; j < nv_; ++j) {
+    const auto& d = model.body(j).dynamics;
+    if (offset_[0] >= 0) theta[joint_column(j, "Fv")] = d.damping;
+    if (offset_[1] >= 0) theta[joint_column(j, "Fc")] = d.friction;
+  }
+  return theta;
+}
+
+}  // namespace ardl

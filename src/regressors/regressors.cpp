@@ -1,0 +1,288 @@
+// Standard and Slotine-Li regressors (algorithms.md §2, §3.3) and their O(n) products.
+//
+// Assembly: with K_i the 6 x 10 block giving body i's spatial force f_i = K_i pi_i, the block of
+// body i in the row of joint j is S_j^T jX_i^* K_i. Expressing both S_j and K_i in base
+// coordinates turns every block into one product Sw_j^T Kw_i, and for a run of ancestors with
+// consecutive indices (a whole chain) into one (run x 6) (6 x 10) matrix product.
+#include "ardl/regressors/regressors.hpp"
+
+#include <cmath>
+
+#include "../algorithms/common.hpp"
+#include "regressor_blocks.hpp"
+
+namespace ardl {
+
+namespace detail {
+
+void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+          const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau);
+void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                     const VectorRef& qd_r, const VectorRef& qdd_r, const double* theta,
+                     Eigen::Ref<Eigen::VectorXd> tau);
+
+namespace {
+
+/// Forward pass of both regressors: X, S, v, w (reference velocity), a (acceleration with the
+/// reference: alpha for Slotine-Li). With qd_r == nullptr it is the standard regressor.
+void forward_pass(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                  const double* qd_r, const double* qdd) {
+  const auto& bodies = model.bodies();
+  const Motion a0 = base_acceleration(model);
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.S[i] = motion_subspace(b);
+    const Motion vJ = s.S[i] * qd[b.v_index];
+    const Motion wJ = qd_r ? s.S[i] * qd_r[b.v_index] : vJ;
+    const int p = b.parent;
+    if (p >= 0) {
+      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
+      s.w[i] = s.X[i].apply(s.w[p]) + wJ;
+      s.a[i] = s.X[i].apply(s.a[p]);
+    } else {
+      s.v[i] = vJ;
+      s.w[i] = wJ;
+      s.a[i] = s.X[i].apply(a0);
+    }
+    s.a[i] += s.S[i] * qdd[b.v_index] + cross(s.v[i], wJ);
+  }
+}
+
+/// K_i: f_i = K_i pi_i. Standard: A(a) + v x* A(v). Slotine-Li:
+/// A(alpha) + (v x* A(w) + w x* A(v) - A(v x w)) / 2.
+Matrix6x10 force_block(const Scratch& s, int i, bool slotine_li) {
+  Matrix6x10 K = inertia_regressor(s.a[i]);
+  if (!slotine_li) {
+    add_force_cross(s.v[i], inertia_regressor(s.v[i]), 1.0, K);
+  } else {
+    add_force_cross(s.v[i], inertia_regressor(s.w[i]), 0.5, K);
+    add_force_cross(s.w[i], inertia_regressor(s.v[i]), 0.5, K);
+    K -= 0.5 * inertia_regressor(cross(s.v[i], s.w[i]));
+  }
+  return K;
+}
+
+void assemble(const Model& model, Scratch& s, bool slotine_li, Eigen::Ref<Eigen::MatrixXd> Y) {
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  const int nv = model.nv();
+  // Base-coordinate joint axes and force blocks.
+  for (int i = 0; i < nb; ++i) {
+    const int p = bodies[i].parent;
+    s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
+    const Motion Sw = s.Xw[i].apply_inverse(s.S[i]);
+    s.Sw.row(bodies[i].v_index) << Sw.angular.transpose(), Sw.linear.transpose();
+    const Matrix6x10 K = force_block(s, i, slotine_li);
+    for (int c = 0; c < 10; ++c) {
+      const Force f = s.Xw[i].apply_transpose(Force(K.col(c).head<3>(), K.col(c).tail<3>()));
+      s.Kw.col(10 * i + c) << f.angular, f.linear;
+    }
+  }
+  bool prefix_chain = true;  // ancestors of i are exactly 0..i
+  for (int i = 0; i < nb; ++i) {
+    prefix_chain = prefix_chain && bodies[i].parent == i - 1;
+    const auto Kw = s.Kw.middleCols<10>(10 * i);
+    auto block = Y.middleCols<10>(10 * i);
+    if (prefix_chain) {
+      block.topRows(i + 1).noalias() = s.Sw.topRows(i + 1) * Kw;
+      block.bottomRows(nv - i - 1).setZero();
+    } else {
+      block.setZero();
+      for (int j = i; j >= 0; j = bodies[j].parent)
+        block.row(bodies[j].v_index).noalias() = s.Sw.row(bodies[j].v_index) * Kw;
+    }
+  }
+}
+
+/// The per-joint columns: Fv x, Fc tanh(x / width), Fo, Ia xdd.
+void joint_columns(const Model& model, const ParameterLayout& layout, const double* x,
+                   const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y) {
+  if (layout.per_joint() == 0) return;
+  auto J = Y.rightCols(layout.size() - layout.num_inertial());
+  J.setZero();
+  const double width = layout.options().coulomb_width;
+  const int base = layout.num_inertial();
+  for (int j = 0; j < model.nv(); ++j) {
+    const int v = model.body(j).v_index;
+    if (int c = layout.joint_column(j, "Fv"); c >= 0) Y(v, c) = x[v];
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) Y(v, c) = std::tanh(x[v] / width);
+    if (int c = layout.joint_column(j, "Fo"); c >= 0) Y(v, c) = 1.0;
+    if (int c = layout.joint_column(j, "Ia"); c >= 0) Y(v, c) = xdd[v];
+  }
+  (void)base;
+}
+
+/// tau += joint terms for theta.
+void add_joint_torques(const Model& model, const ParameterLayout& layout, const double* x,
+                       const double* xdd, const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+  if (layout.per_joint() == 0) return;
+  const double width = layout.options().coulomb_width;
+  for (int j = 0; j < model.nv(); ++j) {
+    const int v = model.body(j).v_index;
+    if (int c = layout.joint_column(j, "Fv"); c >= 0) tau[v] += theta[c] * x[v];
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / width);
+    if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(j, "Ia"); c >= 0) tau[v] += theta[c] * xdd[v];
+  }
+}
+
+void add_joint_transpose(const Model& model, const ParameterLayout& layout, const double* x,
+                         const double* xdd, const VectorRef& s, Eigen::Ref<Eigen::VectorXd> out) {
+  if (layout.per_joint() == 0) return;
+  const double width = layout.options().coulomb_width;
+  for (int j = 0; j < model.nv(); ++j) {
+    const int v = model.body(j).v_index;
+    if (int c = layout.joint_column(j, "Fv"); c >= 0) out[c] = x[v] * s[v];
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) out[c] = std::tanh(x[v] / width) * s[v];
+    if (int c = layout.joint_column(j, "Fo"); c >= 0) out[c] = s[v];
+    if (int c = layout.joint_column(j, "Ia"); c >= 0) out[c] = xdd[v] * s[v];
+  }
+}
+
+/// (Y^T s) for the inertial columns: K_i^T u_i with u_i = X_i u_p + S_i s_i.
+void inertial_transpose(const Model& model, Scratch& s, bool slotine_li, const VectorRef& sv,
+                        Eigen::Ref<Eigen::VectorXd> out) {
+  const auto& bodies = model.bodies();
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const int p = bodies[i].parent;
+    const Motion uJ = s.S[i] * sv[bodies[i].v_index];
+    // s.f2 is free here; keep u_i as a motion in s.Sd.
+    s.Sd[i] = p >= 0 ? s.X[i].apply(s.Sd[p]) + uJ : uJ;
+    const Motion& u = s.Sd[i];
+    auto as_force = [](const Motion& m) { return Force(m.angular, m.linear); };
+    Vector10 r = inertia_regressor_transpose_times(s.a[i], as_force(u));
+    if (!slotine_li) {
+      r -= inertia_regressor_transpose_times(s.v[i], as_force(cross(s.v[i], u)));
+    } else {
+      r -= 0.5 * inertia_regressor_transpose_times(s.w[i], as_force(cross(s.v[i], u)));
+      r -= 0.5 * inertia_regressor_transpose_times(s.v[i], as_force(cross(s.w[i], u)));
+      r -= 0.5 * inertia_regressor_transpose_times(cross(s.v[i], s.w[i]), as_force(u));
+    }
+    out.segment<10>(10 * i) = r;
+  }
+}
+
+void check_layout(const char* fn, const Model& model, const Workspace& ws,
+                  const ParameterLayout& layout) {
+  check_workspace(fn, model, ws);
+  if (!layout.fits(model))
+    throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
+                         "than \"" + model.name() + "\"");
+  if (ws.num_regressor_columns() != layout.size())
+    throw DimensionError(std::string(fn) + "(): the workspace was sized for " +
+                         std::to_string(ws.num_regressor_columns()) +
+                         " regressor columns, the layout has " + std::to_string(layout.size()) +
+                         "; construct it as Workspace(model, layout)");
+}
+
+}  // namespace
+}  // namespace detail
+
+void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                     const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                     Eigen::Ref<Eigen::MatrixXd> Y) {
+  const char* fn = "inverse_dynamics_regressor";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qdd", qdd, model, ws);
+  detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
+  detail::forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
+  detail::assemble(model, ws.scratch(), false, Y);
+  detail::joint_columns(model, layout, qd.data(), qdd.data(), Y);
+}
+
+const Eigen::MatrixXd& inverse_dynamics_regressor(const Model& model, Workspace& ws,
+                                                  const ParameterLayout& layout, const VectorRef& q,
+                                                  const VectorRef& qd, const VectorRef& qdd) {
+  inverse_dynamics_regressor_into(model, ws, layout, q, qd, qdd, ws.Y);
+  return ws.Y;
+}
+
+void slotine_li_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                               const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                               const VectorRef& qdd_r, Eigen::Ref<Eigen::MatrixXd> Y) {
+  const char* fn = "slotine_li_regressor";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qd_r", qd_r, model, ws);
+  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
+  detail::forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
+  detail::assemble(model, ws.scratch(), true, Y);
+  detail::joint_columns(model, layout, qd_r.data(), qdd_r.data(), Y);
+}
+
+const Eigen::MatrixXd& slotine_li_regressor(const Model& model, Workspace& ws,
+                                            const ParameterLayout& layout, const VectorRef& q,
+                                            const VectorRef& qd, const VectorRef& qd_r,
+                                            const VectorRef& qdd_r) {
+  slotine_li_regressor_into(model, ws, layout, q, qd, qd_r, qdd_r, ws.Y);
+  return ws.Y;
+}
+
+const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Workspace& ws,
+                                                        const ParameterLayout& layout,
+                                                        const VectorRef& q, const VectorRef& qd,
+                                                        const VectorRef& qdd, const VectorRef& theta) {
+  const char* fn = "inverse_dynamics_regressor_times";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qdd", qdd, model, ws);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, ws.tau);
+  detail::add_joint_torques(model, layout, qd.data(), qdd.data(), theta, ws.tau);
+  return ws.tau;
+}
+
+const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace& ws,
+                                                  const ParameterLayout& layout, const VectorRef& q,
+                                                  const VectorRef& qd, const VectorRef& qd_r,
+                                                  const VectorRef& qdd_r, const VectorRef& theta) {
+  const char* fn = "slotine_li_regressor_times";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qd_r", qd_r, model, ws);
+  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
+  detail::add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
+  return ws.tau;
+}
+
+const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qdd, const VectorRef& s) {
+  const char* fn = "inverse_dynamics_regressor_transpose_times";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qdd", qdd, model, ws);
+  detail::check_v(fn, "s", s, model, ws);
+  detail::forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
+  detail::inertial_transpose(model, ws.scratch(), false, s, ws.regressor_product);
+  detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, ws.regressor_product);
+  return ws.regressor_product;
+}
+
+const Eigen::VectorXd& slotine_li_regressor_transpose_times(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s) {
+  const char* fn = "slotine_li_regressor_transpose_times";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qd_r", qd_r, model, ws);
+  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_v(fn, "s", s, model, ws);
+  detail::forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
+  detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
+  detail::add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+  return ws.regressor_product;
+}
+
+}  // namespace ardl
