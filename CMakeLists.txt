@@ -41,7 +41,12 @@ add_library(ardl SHARED
   src/model/inertial_parameters.cpp
   src/model/model.cpp
   src/model/model_builder.cpp
+  src/regressors/base_parameters.cpp
+  src/regressors/filtered_regressor.cpp
   src/regressors/parameter_layout.cpp
+  src/identification/excitation.cpp
+  src/identification/least_squares.cpp
+  src/identification/physical_identification.cpp
   src/regressors/regressors.cpp
 )
 add_library(ardl::ardl ALIAS ardl)
@@ -51,13 +56,16 @@ target_include_directories(ardl PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ardl PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML2)
 target_include_directories(ardl PRIVATE ${urdfdom_INCLUDE_DIRS})
-# Eigen's alignment decides both object layouts and how Eigen allocates and frees heap memory:
-# with AVX, Eigen 3.4 over-allocates and stores the original pointer in front of each block, so a
-# matrix allocated by code built with -march=native and freed by code built without it (or the
-# reverse) corrupts the heap. Pinning the alignment to 16 bytes and plain malloc makes ARDL's ABI
-# independent of -march: consumers built with any SIMD flags share Eigen objects with the library.
+# Eigen's alignment decides object layouts and how Eigen allocates and frees heap memory: with
+# AVX, Eigen 3.4 over-allocates and stores the original pointer in front of each block, without
+# AVX it calls plain malloc/free, so a matrix allocated on one side and freed on the other
+# corrupts the heap. We pin (1) the alignment Eigen may assume for user objects to 16 bytes, so
+# layouts and loads agree, and (2) Eigen's own over-allocating allocator on both sides: its free()
+# reads the stored pointer and works whichever alignment the allocating side used (plain malloc
+# would not do: Eigen's AVX code assumes its internal buffers are 32/64-byte aligned).
+# Consumers built with any SIMD flags can then share Eigen objects with the library.
 set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16
-    EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    EIGEN_MALLOC_ALREADY_ALIGNED=0)
 target_compile_definitions(ardl PUBLIC ${ARDL_EIGEN_DEFINITIONS})
 target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(ARDL_NATIVE)

@@ -40,6 +40,8 @@ set(ARDL_TEST_SOURCES
   unit/test_planar_2r.cpp
   unit/test_bad_input.cpp
   unit/test_regressors.cpp
+  unit/test_base_parameters.cpp
+  unit/test_filtered_regressor.cpp
   oracle/test_vs_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})

@@ -63,36 +63,54 @@ Matrix6x10 force_block(const Scratch& s, int i, bool slotine_li) {
   return K;
 }
 
-void assemble(const Model& model, Scratch& s, bool slotine_li, Eigen::Ref<Eigen::MatrixXd> Y) {
+/// Base-coordinate transforms and joint axes: s.Xw, s.Sw (and s.Sdw = base-coordinate v_j x S_j).
+void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes) {
   const auto& bodies = model.bodies();
-  const int nb = model.num_bodies();
-  const int nv = model.nv();
-  // Base-coordinate joint axes and force blocks.
-  for (int i = 0; i < nb; ++i) {
+  for (int i = 0; i < model.num_bodies(); ++i) {
     const int p = bodies[i].parent;
     s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
     const Motion Sw = s.Xw[i].apply_inverse(s.S[i]);
     s.Sw.row(bodies[i].v_index) << Sw.angular.transpose(), Sw.linear.transpose();
-    const Matrix6x10 K = force_block(s, i, slotine_li);
-    for (int c = 0; c < 10; ++c) {
-      const Force f = s.Xw[i].apply_transpose(Force(K.col(c).head<3>(), K.col(c).tail<3>()));
-      s.Kw.col(10 * i + c) << f.angular, f.linear;
+    if (velocity_axes) {
+      const Motion Sdw = s.Xw[i].apply_inverse(cross(s.v[i], s.S[i]));
+      s.Sdw.row(bodies[i].v_index) << Sdw.angular.transpose(), Sdw.linear.transpose();
     }
   }
+}
+
+/// s.Kw block i = body force block K (body coordinates) in base coordinates.
+void base_frame_block(Scratch& s, int i, const Matrix6x10& K) {
+  for (int c = 0; c < 10; ++c) {
+    const Force f = s.Xw[i].apply_transpose(Force(K.col(c).head<3>(), K.col(c).tail<3>()));
+    s.Kw.col(10 * i + c) << f.angular, f.linear;
+  }
+}
+
+/// Inertial columns of Y: block (j, i) = axes.row(j) * Kw_i for j an ancestor of i (or i), else 0.
+void assemble_blocks(const Model& model, const Eigen::MatrixXd& axes, const Eigen::MatrixXd& Kw,
+                     Eigen::Ref<Eigen::MatrixXd> Y) {
+  const auto& bodies = model.bodies();
+  const int nv = model.nv();
   bool prefix_chain = true;  // ancestors of i are exactly 0..i
-  for (int i = 0; i < nb; ++i) {
+  for (int i = 0; i < model.num_bodies(); ++i) {
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
-    const auto Kw = s.Kw.middleCols<10>(10 * i);
+    const auto K = Kw.middleCols<10>(10 * i);
     auto block = Y.middleCols<10>(10 * i);
     if (prefix_chain) {
-      block.topRows(i + 1).noalias() = s.Sw.topRows(i + 1) * Kw;
+      block.topRows(i + 1).noalias() = axes.topRows(i + 1) * K;
       block.bottomRows(nv - i - 1).setZero();
     } else {
       block.setZero();
       for (int j = i; j >= 0; j = bodies[j].parent)
-        block.row(bodies[j].v_index).noalias() = s.Sw.row(bodies[j].v_index) * Kw;
+        block.row(bodies[j].v_index).noalias() = axes.row(bodies[j].v_index) * K;
     }
   }
+}
+
+void assemble(const Model& model, Scratch& s, bool slotine_li, Eigen::Ref<Eigen::MatrixXd> Y) {
+  base_frame_axes(model, s, false);
+  for (int i = 0; i < model.num_bodies(); ++i) base_frame_block(s, i, force_block(s, i, slotine_li));
+  assemble_blocks(model, s.Sw, s.Kw, Y);
 }
 
 /// The per-joint columns: Fv x, Fc tanh(x / width), Fo, Ia xdd.
@@ -177,6 +195,25 @@ void check_layout(const char* fn, const Model& model, const Workspace& ws,
 }
 
 }  // namespace
+
+/// Inertial columns of Y1 (Y1 theta = M qd) and Y3 (Y3 theta = C^T qd) at (q, qd):
+/// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (algorithms.md §4.1).
+void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3) {
+  const auto& bodies = model.bodies();
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.S[i] = motion_subspace(b);
+    const Motion vJ = s.S[i] * qd[b.v_index];
+    s.v[i] = b.parent >= 0 ? s.X[i].apply(s.v[b.parent]) + vJ : vJ;
+  }
+  base_frame_axes(model, s, true);
+  for (int i = 0; i < model.num_bodies(); ++i) base_frame_block(s, i, inertia_regressor(s.v[i]));
+  assemble_blocks(model, s.Sw, s.Kw, Y1);
+  assemble_blocks(model, s.Sdw, s.Kw, Y3);
+}
+
 }  // namespace detail
 
 void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,

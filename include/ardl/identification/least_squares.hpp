@@ -1,0 +1,45 @@
+// Batch least-squares identification of base parameters (algorithms.md §7.1-7.2).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ardl/model/model.hpp"
+#include "ardl/regressors/base_parameters.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl {
+
+/// Recorded samples, one column per sample (each n x N).
+struct JointTrajectoryData {
+  Eigen::MatrixXd q, qd, qdd, tau;
+};
+
+/// Stacked regression problem W theta = T: sample k gives rows [k n, (k + 1) n).
+struct RegressionProblem {
+  Eigen::MatrixXd W;
+  Eigen::VectorXd T;
+  int nv = 0;  ///< rows per sample (for per-joint weighting)
+};
+
+struct LeastSquaresResult {
+  Eigen::VectorXd estimate;            ///< the parameters (base parameters if W was reduced)
+  Eigen::VectorXd standard_deviation;  ///< sqrt(diag Cov), Cov = sigma^2 (W^T W)^-1 (or weighted)
+  Eigen::VectorXd joint_noise;         ///< estimated noise standard deviation per joint
+  double condition_number = 0.0;       ///< of W (unweighted)
+  double residual_rms = 0.0;           ///< rms of T - W estimate (unweighted)
+};
+
+/// Standard regressors of the data, reduced to base parameters when `base` is given.
+/// @throws DimensionError for inconsistent data sizes, NonFiniteError for NaN in the data.
+RegressionProblem stack_regressors(const Model& model, const ParameterLayout& layout,
+                                   const JointTrajectoryData& data, const BaseParameters* base = nullptr);
+
+/// Ordinary least squares by column-pivoted QR (no normal equations).
+/// @throws InvalidArgumentError if W has fewer rows than columns or is rank deficient.
+LeastSquaresResult least_squares(const RegressionProblem& problem);
+
+/// Weighted least squares (Gautier): OLS, per-joint noise sigma_j from the residuals, rows of
+/// joint j scaled by 1/sigma_j, solved again; the covariance is (W^T Sigma^-1 W)^-1.
+LeastSquaresResult weighted_least_squares(const RegressionProblem& problem);
+
+}  // namespace ardl

@@ -1,0 +1,56 @@
+// Filtered regressor for composite adaptation and identification without joint accelerations
+// (Slotine & Li 1989; algorithms.md §4).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ardl/algorithms/workspace.hpp"
+#include "ardl/model/model.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl {
+
+/// Holds the state of a first-order low-pass filter F_k[u] = a F_{k-1}[u] + (1 - a) u_k with
+/// pole a = exp(-2 pi f_c dt) (f_c the cut-off frequency in Hz), applied both to the torque and,
+/// through tau = d/dt(Y1 theta) + Y2 theta (Y1 theta = M qd, Y2 theta = g - C^T qd + friction), to
+/// the regressor:
+///
+///   W_k = beta Y1_k - F_k[beta Y1 - Y2],   beta = (1 - a) / (a dt),
+///
+/// so that W_k theta = F_k[tau~] exactly, tau~_k = (Y1_k - Y1_{k-1}) theta / dt + Y2_k theta the
+/// backward-difference torque of the interval (k-1, k]: W_k theta equals the filtered torque up to
+/// O(dt). No joint acceleration is needed. The first update initialises the filter (algorithms.md
+/// §4.3, option A): W_0 = 0 and tau_f,0 = 0.
+///
+/// Per step: call update(q_k, qd_k), then filter_torque(tau) with the torque applied over
+/// (k-1, k]. Both allocate nothing.
+class FilteredRegressor {
+ public:
+  FilteredRegressor(const Model& model, const ParameterLayout& layout, double cutoff_hz, double dt);
+
+  void reset();
+  /// W_k (nv x layout.size()).
+  const Eigen::MatrixXd& update(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& qd);
+  /// tau_f,k.
+  const Eigen::VectorXd& filter_torque(const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+  const Eigen::MatrixXd& regressor() const { return W_; }
+  const Eigen::VectorXd& filtered_torque() const { return tau_f_; }
+  double cutoff_hz() const { return cutoff_hz_; }
+  double pole() const { return a_; }
+  double beta() const { return beta_; }
+  double dt() const { return dt_; }
+  const ParameterLayout& layout() const { return layout_; }
+
+ private:
+  Model model_;
+  ParameterLayout layout_;
+  Workspace ws_;
+  double cutoff_hz_, dt_, a_, beta_;
+  bool started_ = false, torque_started_ = false;
+  Eigen::MatrixXd Y1_, Y2_, Y3_, state_, W_;
+  Eigen::VectorXd tau_f_, zero_;
+};
+
+}  // namespace ardl

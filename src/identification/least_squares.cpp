@@ -1,0 +1,121 @@
+#include "ardl/identification/least_squares.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "ardl/core/errors.hpp"
+#include "ardl/regressors/regressors.hpp"
+
+namespace ardl {
+
+RegressionProblem stack_regressors(const Model& model, const ParameterLayout& layout,
+                                   const JointTrajectoryData& d, const BaseParameters* base) {
+  const int n = model.nv();
+  const Eigen::Index N = d.q.cols();
+  auto check = [&](const Eigen::MatrixXd& x, const char* name) {
+    if (x.rows() != n || x.cols() != N)
+      throw DimensionError(std::string("stack_regressors(): data.") + name + " is " +
+                           std::to_string(x.rows()) + " x " + std::to_string(x.cols()) +
+                           ", expected model.nv() x samples = " + std::to_string(n) + " x " +
+                           std::to_string(N) + " (model \"" + model.name() + "\")");
+    if (!x.allFinite())
+      throw NonFiniteError(std::string("stack_regressors(): data.") + name +
+                           " contains NaN or infinity");
+  };
+  check(d.q, "q");
+  check(d.qd, "qd");
+  check(d.qdd, "qdd");
+  check(d.tau, "tau");
+  if (base && base->full_size() != layout.size())
+    throw DimensionError("stack_regressors(): the base parameters were computed for another layout");
+  RegressionProblem pr;
+  pr.nv = n;
+  pr.W.resize(N * n, base ? base->size() : layout.size());
+  pr.T.resize(N * n);
+  Workspace ws(model, layout);
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const Eigen::MatrixXd& Y = inverse_dynamics_regressor(model, ws, layout, d.q.col(k), d.qd.col(k),
+                                                          d.qdd.col(k));
+    if (base)
+      base->reduce_into(Y, pr.W.middleRows(k * n, n));
+    else
+      pr.W.middleRows(k * n, n) = Y;
+    pr.T.segment(k * n, n) = d.tau.col(k);
+  }
+  return pr;
+}
+
+namespace {
+
+LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, const char* fn) {
+  if (W.rows() < W.cols() || W.rows() != T.size())
+    throw InvalidArgumentError(std::string(fn) + "(): W is " + std::to_string(W.rows()) + " x " +
+                               std::to_string(W.cols()) + " with " + std::to_string(T.size()) +
+                               " targets: need at least as many rows as columns");
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  if (qr.rank() < W.cols())
+    throw InvalidArgumentError(std::string(fn) + "(): W has rank " + std::to_string(qr.rank()) +
+                               " < " + std::to_string(W.cols()) +
+                               " columns: reduce it to base parameters or excite the robot more");
+  LeastSquaresResult r;
+  r.estimate = qr.solve(T);
+  // Covariance (W^T W)^-1 = P R^-1 R^-T P^T.
+  const Eigen::Index p = W.cols();
+  const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(p, p).template triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
+  const Eigen::MatrixXd cov_perm = Rinv * Rinv.transpose();
+  const auto& perm = qr.colsPermutation();
+  const Eigen::MatrixXd cov = perm * cov_perm * perm.transpose();
+  r.standard_deviation = cov.diagonal().cwiseSqrt();
+  return r;
+}
+
+}  // namespace
+
+LeastSquaresResult least_squares(const RegressionProblem& pr) {
+  LeastSquaresResult r = solve(pr.W, pr.T, "least_squares");
+  const Eigen::VectorXd e = pr.T - pr.W * r.estimate;
+  const double dof = static_cast<double>(pr.W.rows() - pr.W.cols());
+  const double sigma = std::sqrt(e.squaredNorm() / dof);
+  r.standard_deviation *= sigma;
+  r.residual_rms = std::sqrt(e.squaredNorm() / static_cast<double>(e.size()));
+  const int n = pr.nv > 0 ? pr.nv : 1;
+  r.joint_noise = Eigen::VectorXd::Constant(n, sigma);
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(pr.W).singularValues();
+  r.condition_number = sv[0] / sv[sv.size() - 1];
+  return r;
+}
+
+LeastSquaresResult weighted_least_squares(const RegressionProblem& pr) {
+  const LeastSquaresResult ols = least_squares(pr);
+  const int n = pr.nv;
+  if (n <= 0 || pr.W.rows() % n != 0)
+    throw InvalidArgumentError("weighted_least_squares(): problem.nv must divide the number of rows");
+  const Eigen::VectorXd e = pr.T - pr.W * ols.estimate;
+  const Eigen::Index samples = pr.W.rows() / n;
+  const double b = static_cast<double>(pr.W.cols());
+  Eigen::VectorXd sigma(n);
+  for (int j = 0; j < n; ++j) {
+    double ss = 0.0;
+    for (Eigen::Index k = 0; k < samples; ++k) ss += e[k * n + j] * e[k * n + j];
+    // Each joint's rows carry about b / n of the fitted parameters.
+    sigma[j] = std::sqrt(ss / std::max(1.0, static_cast<double>(samples) - b / n));
+    if (!(sigma[j] > 0.0)) sigma[j] = std::numeric_limits<double>::min();
+  }
+  Eigen::MatrixXd Ww = pr.W;
+  Eigen::VectorXd Tw = pr.T;
+  for (Eigen::Index k = 0; k < samples; ++k)
+    for (int j = 0; j < n; ++j) {
+      Ww.row(k * n + j) /= sigma[j];
+      Tw[k * n + j] /= sigma[j];
+    }
+  LeastSquaresResult r = solve(Ww, Tw, "weighted_least_squares");
+  r.joint_noise = sigma;
+  const Eigen::VectorXd eu = pr.T - pr.W * r.estimate;
+  r.residual_rms = std::sqrt(eu.squaredNorm() / static_cast<double>(eu.size()));
+  r.condition_number = ols.condition_number;
+  return r;
+}
+
+}  // namespace ardl

@@ -1,0 +1,128 @@
+#include "ardl/identification/physical_identification.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+
+#include "ardl/core/errors.hpp"
+
+namespace ardl {
+
+namespace {
+
+/// E_a = J(e_a): J is linear in the 10 parameters of a body.
+const std::array<Eigen::Matrix4d, 10>& pseudo_inertia_basis() {
+  static const std::array<Eigen::Matrix4d, 10> E = [] {
+    std::array<Eigen::Matrix4d, 10> e;
+    for (int a = 0; a < 10; ++a) e[a] = pseudo_inertia(Vector10d::Unit(a));
+    return e;
+  }();
+  return E;
+}
+
+struct Barrier {
+  double value = 0.0;  // -sum log det (J_i - eps 1)
+  bool feasible = true;
+};
+
+Barrier barrier(const Eigen::VectorXd& theta, int nb, double eps) {
+  Barrier b;
+  for (int i = 0; i < nb; ++i) {
+    const Eigen::Matrix4d J = pseudo_inertia(theta.segment<10>(10 * i)) - eps * Eigen::Matrix4d::Identity();
+    Eigen::LLT<Eigen::Matrix4d> llt(J);
+    if (llt.info() != Eigen::Success) return {0.0, false};
+    const Eigen::Matrix4d L = llt.matrixL();
+    for (int k = 0; k < 4; ++k) {
+      if (!(L(k, k) > 0.0)) return {0.0, false};
+      b.value -= 2.0 * std::log(L(k, k));
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+PhysicalIdentificationResult identify_physically_consistent(const Model& model,
+                                                            const ParameterLayout& layout,
+                                                            const RegressionProblem& problem,
+                                                            const PhysicalIdentificationOptions& o) {
+  const char* fn = "identify_physically_consistent";
+  const int p = layout.size(), nb = model.num_bodies();
+  if (!layout.fits(model) || problem.W.cols() != p || problem.W.rows() != problem.T.size())
+    throw DimensionError(std::string(fn) + "(): W is " + std::to_string(problem.W.rows()) + " x " +
+                         std::to_string(problem.W.cols()) + ", expected rows x layout.size() = " +
+                         std::to_string(p) + " (the full layout, not base parameters)");
+  Eigen::VectorXd theta = o.initial;
+  if (theta.size() == 0) {
+    theta = Eigen::VectorXd::Zero(p);
+    for (int i = 0; i < nb; ++i)
+      theta.segment<10>(10 * i) = parameters_from_inertia({1.0, Eigen::Vector3d::Zero(), 0.01 * Eigen::Matrix3d::Identity()});
+  }
+  if (theta.size() != p)
+    throw DimensionError(std::string(fn) + "(): options.initial has size " + std::to_string(theta.size()) +
+                         ", expected layout.size() = " + std::to_string(p));
+  if (!barrier(theta, nb, o.epsilon).feasible)
+    throw PhysicalConsistencyError(std::string(fn) + "(): options.initial is not physically consistent");
+
+  // 1/2 |W theta - T|^2 = 1/2 theta^T G theta - c^T theta + 1/2 T^T T.
+  const Eigen::MatrixXd G = problem.W.transpose() * problem.W;
+  const Eigen::VectorXd c = problem.W.transpose() * problem.T;
+  const double TT = problem.T.squaredNorm();
+  auto residual = [&](const Eigen::VectorXd& x) { return 0.5 * x.dot(G * x) - c.dot(x) + 0.5 * TT; };
+  const auto& E = pseudo_inertia_basis();
+  const double m = 4.0 * nb;  // barrier degree
+  double t = m / std::max(residual(theta), 1e-300);
+  PhysicalIdentificationResult r;
+  Eigen::MatrixXd H(p, p);
+  Eigen::VectorXd grad(p);
+  for (int outer = 0; outer < 60 && r.newton_iterations < o.max_newton_iterations; ++outer) {
+    for (int it = 0; it < 100 && r.newton_iterations < o.max_newton_iterations; ++it) {
+      ++r.newton_iterations;
+      H = t * G;
+      grad = t * (G * theta - c);
+      for (int i = 0; i < nb; ++i) {
+        const Eigen::Matrix4d J = pseudo_inertia(theta.segment<10>(10 * i)) - o.epsilon * Eigen::Matrix4d::Identity();
+        const Eigen::Matrix4d Ji = J.inverse();
+        std::array<Eigen::Matrix4d, 10> JE;
+        for (int a = 0; a < 10; ++a) JE[a] = Ji * E[a];
+        for (int a = 0; a < 10; ++a) {
+          grad[10 * i + a] -= JE[a].trace();
+          for (int b = 0; b <= a; ++b) {
+            const double h = (JE[a] * JE[b]).trace();
+            H(10 * i + a, 10 * i + b) += h;
+            if (b != a) H(10 * i + b, 10 * i + a) += h;
+          }
+        }
+      }
+      const Eigen::VectorXd step = -H.ldlt().solve(grad);
+      const double decrement = -grad.dot(step);
+      if (!(decrement > 2e-12)) break;
+      const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon).value;
+      double s = 1.0;
+      for (int ls = 0; ls < 60; ++ls, s *= 0.5) {
+        const Eigen::VectorXd trial = theta + s * step;
+        const Barrier bt = barrier(trial, nb, o.epsilon);
+        // The slack absorbs rounding of f at large t.
+        if (bt.feasible && t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0)) break;
+      }
+      theta += s * step;
+    }
+    if (m / t < o.relative_gap * std::max(residual(theta), 1e-300)) {
+      r.converged = true;
+      break;
+    }
+    t *= 10.0;
+  }
+  r.theta = theta;
+  r.residual_rms = std::sqrt(2.0 * std::max(0.0, residual(theta)) / static_cast<double>(problem.T.size()));
+  r.min_pseudo_inertia_eigenvalue.resize(nb);
+  for (int i = 0; i < nb; ++i)
+    r.min_pseudo_inertia_eigenvalue[i] =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(pseudo_inertia(theta.segment<10>(10 * i)),
+                                                       Eigen::EigenvaluesOnly)
+            .eigenvalues()(0);
+  return r;
+}
+
+}  // namespace ardl

@@ -1,0 +1,138 @@
+#include "ardl/regressors/base_parameters.hpp"
+
+#include <Eigen/QR>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "../algorithms/common.hpp"
+#include "ardl/regressors/regressors.hpp"
+
+namespace ardl {
+
+namespace {
+
+/// Random state for the reduction: q within the limits (or [-pi, pi]), qd and qdd in [-2, 2]
+/// (scaled to the velocity limit where one is given).
+void random_state(const Model& model, std::mt19937& rng, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                  Eigen::VectorXd& qdd) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < model.nv(); ++i) {
+    const auto& L = model.body(i).limits;
+    const double lo = std::isfinite(L.lower) ? L.lower : -M_PI;
+    const double hi = std::isfinite(L.upper) ? L.upper : M_PI;
+    q[i] = 0.5 * (lo + hi) + 0.5 * (hi - lo) * u(rng);
+    const double vmax = std::isfinite(L.velocity) ? L.velocity : 2.0;
+    qd[i] = vmax * u(rng);
+    qdd[i] = 2.0 * u(rng);
+  }
+}
+
+}  // namespace
+
+BaseParameters compute_base_parameters(const Model& model, const ParameterLayout& layout,
+                                       const BaseParameterOptions& options) {
+  if (!layout.fits(model))
+    throw DimensionError("compute_base_parameters(): the parameter layout was made for another "
+                         "model than \"" + model.name() + "\"");
+  const int n = model.nv(), p = layout.size();
+  const int samples = options.samples > 0 ? options.samples : std::max(50, (10 * p + n - 1) / n);
+  Eigen::MatrixXd W(static_cast<Eigen::Index>(samples) * n, p);
+  Workspace ws(model, layout);
+  std::mt19937 rng(options.seed);
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (int k = 0; k < samples; ++k) {
+    random_state(model, rng, q, qd, qdd);
+    inverse_dynamics_regressor_into(model, ws, layout, q, qd, qdd, W.middleRows(k * n, n));
+  }
+  // Unit-norm columns: the pivoting then does not depend on units. Zero columns (parameters
+  // that never act) stay zero and come out dependent with zero coefficients.
+  Eigen::VectorXd scale(p);
+  for (int c = 0; c < p; ++c) {
+    const double norm = W.col(c).norm();
+    scale[c] = norm > 0.0 ? norm : 1.0;
+    W.col(c) /= scale[c];
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  const Eigen::MatrixXd R = qr.matrixR().topRows(std::min<Eigen::Index>(W.rows(), p))
+                                .template triangularView<Eigen::Upper>();
+  const double r11 = std::abs(R(0, 0));
+  const double threshold = options.tolerance > 0.0
+                               ? options.tolerance
+                               : 1e3 * static_cast<double>(W.rows()) *
+                                     std::numeric_limits<double>::epsilon();
+  BaseParameters base;
+  base.threshold_ = threshold;
+  base.pivots_.resize(R.rows());
+  int b = 0;
+  for (Eigen::Index k = 0; k < R.rows(); ++k) {
+    base.pivots_[k] = r11 > 0 ? std::abs(R(k, k)) / r11 : 0.0;
+    if (base.pivots_[k] > threshold && b == k) ++b;
+  }
+  const auto& perm = qr.colsPermutation().indices();
+  for (int k = 0; k < p; ++k) (k < b ? base.independent_ : base.dependent_).push_back(perm[k]);
+  // W E_d = W E_b beta with beta_s = R1^{-1} R2 for the scaled columns W D^{-1}, so
+  // beta = D_b^{-1} beta_s D_d.
+  const Eigen::MatrixXd R1 = R.topLeftCorner(b, b);
+  const Eigen::MatrixXd R2 = R.topRightCorner(b, p - b);
+  Eigen::MatrixXd beta(b, p - b);
+  if (b > 0 && p > b) beta = R1.triangularView<Eigen::Upper>().solve(R2);
+  for (int i = 0; i < b; ++i)
+    for (int j = 0; j < p - b; ++j) {
+      double& x = beta(i, j);
+      x *= scale[base.dependent_[j]] / scale[base.independent_[i]];
+      if (std::abs(x) < options.coefficient_tolerance) x = 0.0;
+    }
+  base.beta_ = beta;
+  base.K_ = Eigen::MatrixXd::Zero(b, p);
+  for (int i = 0; i < b; ++i) base.K_(i, base.independent_[i]) = 1.0;
+  for (int j = 0; j < p - b; ++j) base.K_.col(base.dependent_[j]) = beta.col(j);
+  for (int i = 0; i < b; ++i) {
+    std::ostringstream name;
+    name << layout.names()[base.independent_[i]];
+    for (int j = 0; j < p - b; ++j)
+      if (beta(i, j) != 0.0)
+        name << (beta(i, j) < 0 ? " - " : " + ") << std::abs(beta(i, j)) << "*"
+             << layout.names()[base.dependent_[j]];
+    base.names_.push_back(name.str());
+  }
+  return base;
+}
+
+Eigen::VectorXd BaseParameters::project(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+  if (theta.size() != full_size())
+    throw DimensionError("BaseParameters::project(): theta has size " + std::to_string(theta.size()) +
+                         ", expected " + std::to_string(full_size()));
+  return K_ * theta;
+}
+
+void BaseParameters::reduce_into(const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                                 Eigen::Ref<Eigen::MatrixXd> Yb) const {
+  if (Y.cols() != full_size() || Yb.cols() != size() || Yb.rows() != Y.rows())
+    throw DimensionError("BaseParameters::reduce(): Y is " + std::to_string(Y.rows()) + " x " +
+                         std::to_string(Y.cols()) + " and Yb " + std::to_string(Yb.rows()) + " x " +
+                         std::to_string(Yb.cols()) + ", expected r x " + std::to_string(full_size()) +
+                         " and r x " + std::to_string(size()));
+  for (int i = 0; i < size(); ++i) Yb.col(i) = Y.col(independent_[i]);
+}
+
+Eigen::MatrixXd BaseParameters::reduce(const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
+  Eigen::MatrixXd Yb(Y.rows(), size());
+  reduce_into(Y, Yb);
+  return Yb;
+}
+
+Eigen::VectorXd BaseParameters::full_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta_b,
+                                                const Eigen::Ref<const Eigen::VectorXd>& prior) const {
+  if (theta_b.size() != size() || prior.size() != full_size())
+    throw DimensionError("BaseParameters::full_parameters(): theta_b has size " +
+                         std::to_string(theta_b.size()) + " (expected " + std::to_string(size()) +
+                         "), prior " + std::to_string(prior.size()) + " (expected " +
+                         std::to_string(full_size()) + ")");
+  Eigen::VectorXd theta = prior;
+  const Eigen::VectorXd delta = theta_b - K_ * prior;
+  for (int i = 0; i < size(); ++i) theta[independent_[i]] += delta[i];
+  return theta;
+}
+
+}  // namespace ardl

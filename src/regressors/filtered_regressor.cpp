@@ -1,0 +1,77 @@
+#include "ardl/regressors/filtered_regressor.hpp"
+
+#include <cmath>
+
+#include "../algorithms/common.hpp"
+#include "ardl/regressors/regressors.hpp"
+
+namespace ardl {
+
+namespace detail {
+void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3);
+}
+
+FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
+                                     double cutoff_hz, double dt)
+    : model_(model), layout_(layout), ws_(model, layout), cutoff_hz_(cutoff_hz), dt_(dt) {
+  if (!layout.fits(model))
+    throw DimensionError("FilteredRegressor: the parameter layout was made for another model than \"" +
+                         model.name() + "\"");
+  if (!(dt > 0.0 && std::isfinite(dt)) || !(cutoff_hz > 0.0 && std::isfinite(cutoff_hz)))
+    throw InvalidArgumentError("FilteredRegressor: cutoff_hz (" + std::to_string(cutoff_hz) +
+                               ") and dt (" + std::to_string(dt) + ") must be positive and finite");
+  a_ = std::exp(-2.0 * M_PI * cutoff_hz * dt);
+  beta_ = (1.0 - a_) / (a_ * dt);
+  const int n = model.nv(), p = layout.size();
+  Y1_ = Y2_ = Y3_ = state_ = W_ = Eigen::MatrixXd::Zero(n, p);
+  tau_f_ = zero_ = Eigen::VectorXd::Zero(n);
+}
+
+void FilteredRegressor::reset() {
+  started_ = torque_started_ = false;
+  W_.setZero();
+  tau_f_.setZero();
+}
+
+const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  const char* fn = "FilteredRegressor::update";
+  detail::check_q(fn, q, model_, ws_);
+  detail::check_v(fn, "qd", qd, model_, ws_);
+  // Y2 = Y(q, 0, 0) - Y3 + friction columns on qd; Y1 carries the armature column qd.
+  inverse_dynamics_regressor_into(model_, ws_, layout_, q, zero_, zero_, Y2_);
+  detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_);
+  const int ni = layout_.num_inertial();
+  Y2_.leftCols(ni) -= Y3_.leftCols(ni);
+  if (layout_.per_joint() > 0) {
+    Y1_.rightCols(layout_.size() - ni).setZero();
+    const double width = layout_.options().coulomb_width;
+    for (int j = 0; j < model_.nv(); ++j) {
+      if (int c = layout_.joint_column(j, "Fv"); c >= 0) Y2_(j, c) = qd[j];
+      if (int c = layout_.joint_column(j, "Fc"); c >= 0) Y2_(j, c) = std::tanh(qd[j] / width);
+      if (int c = layout_.joint_column(j, "Ia"); c >= 0) Y1_(j, c) = qd[j];
+    }
+  }
+  if (!started_) {
+    state_ = beta_ * Y1_;
+    started_ = true;
+  } else {
+    state_ = a_ * state_ + (1.0 - a_) * (beta_ * Y1_ - Y2_);
+  }
+  W_ = beta_ * Y1_ - state_;
+  return W_;
+}
+
+const Eigen::VectorXd& FilteredRegressor::filter_torque(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  detail::check_v("FilteredRegressor::filter_torque", "tau", tau, model_, ws_);
+  if (!torque_started_) {
+    tau_f_.setZero();
+    torque_started_ = true;
+  } else {
+    tau_f_ = a_ * tau_f_ + (1.0 - a_) * tau;
+  }
+  return tau_f_;
+}
+
+}  // namespace ardl

@@ -1,0 +1,101 @@
+// The filtered regressor (algorithms.md §4.3, §10.8) on a smooth analytic trajectory.
+#include "support/test_helpers.hpp"
+
+namespace ardl::test {
+namespace {
+
+struct Trajectory {
+  Eigen::VectorXd amp, freq, phase;
+  void at(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const {
+    q = (amp.array() * (freq.array() * t + phase.array()).sin()).matrix();
+    qd = (amp.array() * freq.array() * (freq.array() * t + phase.array()).cos()).matrix();
+    qdd = (-amp.array() * freq.array().square() * (freq.array() * t + phase.array()).sin()).matrix();
+  }
+};
+
+Trajectory make_trajectory(int n) {
+  std::mt19937 rng(81);
+  Trajectory tr;
+  tr.amp = 0.5 * (random_vector(rng, n).array() + 1.5).matrix();
+  tr.freq = 2.0 * (random_vector(rng, n).array() + 1.5).matrix();
+  tr.phase = random_vector(rng, n, 3.0);
+  return tr;
+}
+
+/// max over steps of |W theta - F[tau]| / max |F[tau]| against the true torque; also checks the
+/// exact discrete identity with the backward-difference torque.
+double filtered_error(const Model& m, const ParameterLayout& layout, double dt, double duration,
+                      double* identity_error) {
+  FilteredRegressor filter(m, layout, 5.0, dt);
+  const Eigen::VectorXd theta = layout.parameters(m) + 0.1 * Eigen::VectorXd::Ones(layout.size());
+  const Trajectory tr = make_trajectory(m.nv());
+  Workspace ws(m, layout);
+  Eigen::VectorXd q, qd, qdd, tau_tilde_f = Eigen::VectorXd::Zero(m.nv()), Mqd_prev;
+  double worst = 0, scale = 0, worst_identity = 0;
+  const int steps = static_cast<int>(duration / dt);
+  Eigen::VectorXd tau_prev;
+  for (int k = 0; k <= steps; ++k) {
+    tr.at(k * dt, q, qd, qdd);
+    const Eigen::MatrixXd W = filter.update(q, qd);
+    // The true torque at the middle of the interval (k-1, k].
+    Eigen::VectorXd qm, qdm, qddm;
+    tr.at((k - 0.5) * dt, qm, qdm, qddm);
+    const Eigen::VectorXd tau_mid = inverse_dynamics_regressor_times(m, ws, layout, qm, qdm, qddm, theta);
+    const Eigen::VectorXd tau_f = filter.filter_torque(tau_mid);
+    // Backward-difference torque: (M_k qd_k - M_{k-1} qd_{k-1}) / dt + g - C^T qd + friction.
+    const Eigen::VectorXd Mqd = mass_matrix(m, ws, q, theta.head(layout.num_inertial())) * qd;
+    Eigen::VectorXd y2 = gravity_torques(m, ws, q, theta.head(layout.num_inertial())) -
+                         coriolis_transpose_times_velocity(m, ws, q, qd, theta.head(layout.num_inertial()));
+    for (int j = 0; j < m.nv(); ++j) y2[j] += theta[layout.joint_column(j, "Fv")] * qd[j];
+    if (k > 0) {
+      const Eigen::VectorXd tau_tilde = (Mqd - Mqd_prev) / dt + y2;
+      tau_tilde_f = filter.pole() * tau_tilde_f + (1 - filter.pole()) * tau_tilde;
+    }
+    Mqd_prev = Mqd;
+    worst_identity = std::max(worst_identity, relative_error(W * theta, tau_tilde_f));
+    if (k * dt > 1.0) {  // after the start transient of the true-torque comparison
+      worst = std::max(worst, (W * theta - tau_f).cwiseAbs().maxCoeff());
+      scale = std::max(scale, tau_f.cwiseAbs().maxCoeff());
+    }
+  }
+  *identity_error = worst_identity;
+  return worst / scale;
+}
+
+TEST(FilteredRegressor, ExactDiscreteIdentityAndFirstOrderAccuracy) {
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  JointParameterOptions o;
+  o.viscous = true;
+  const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
+  double id1 = 0, id2 = 0;
+  const double e1 = filtered_error(m, layout, 1e-3, 3.0, &id1);
+  const double e2 = filtered_error(m, layout, 0.5e-3, 3.0, &id2);
+  EXPECT_LT(id1, 1e-10);
+  EXPECT_LT(id2, 1e-10);
+  EXPECT_LT(e1, 5e-3);
+  // O(dt): halving dt halves the error.
+  EXPECT_GT(e1 / e2, 1.7);
+  EXPECT_LT(e1 / e2, 2.3);
+  RecordProperty("relative_error_1kHz", std::to_string(e1));
+}
+
+TEST(FilteredRegressor, CutoffIsTheMinus3dBFrequency) {
+  // A sinusoidal torque at the cut-off frequency comes out with gain 1/sqrt(2).
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  const double fc = 4.0, dt = 1e-4;
+  FilteredRegressor filter(m, layout, fc, dt);
+  double peak = 0;
+  for (int k = 0; k < 40000; ++k) {
+    const double u = std::sin(2 * M_PI * fc * k * dt);
+    const double y = filter.filter_torque(Eigen::VectorXd::Constant(7, u))[0];
+    if (k > 20000) peak = std::max(peak, std::abs(y));
+  }
+  EXPECT_NEAR(peak, 1 / std::sqrt(2.0), 2e-3);
+  EXPECT_NEAR(filter.pole(), std::exp(-2 * M_PI * fc * dt), 1e-15);
+  EXPECT_THROW(FilteredRegressor(m, layout, -1.0, dt), InvalidArgumentError);
+  EXPECT_THROW(filter.update(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(7)), DimensionError);
+}
+
+}  // namespace
+}  // namespace ardl::test
