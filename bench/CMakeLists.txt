@@ -1,8 +1,8 @@
 # Benchmarks (ARDL_BUILD_BENCHMARKS=ON): ARDL against KDL on chains of KUKA LWR IV arms.
 #
-#   ardl_kdl_peer    static library: KDL behind a plain-double interface (kdl_peer.hpp). Compiled
-#                    WITHOUT -march=native: Debian's KDL is built for baseline x86-64 and its
-#                    objects must not be touched by AVX-512 code (see kdl_peer.hpp).
+#   ardl_kdl_peer    static library: KDL behind a plain-double interface (kdl_peer.hpp), which
+#                    loads ardl_kdl_peer_module (the KDL code: no -march=native, no ARDL Eigen
+#                    settings) with dlopen, isolated from libardl.so's symbols (see kdl_peer.hpp).
 #   bench_dynamics   Google Benchmark binary (-O3, and -march=native when ARDL_NATIVE is ON).
 #   kdl_oracle_test  GoogleTest: ARDL against KDL to 1e-10 relative (built when GTest is found).
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
@@ -43,16 +43,30 @@ foreach(arms IN LISTS ardl_bench_all_arms)
 endforeach()
 add_custom_target(ardl_bench_chains DEPENDS ${ardl_bench_chain_files})
 
-# ---- the KDL peer: no -march=native, no ARDL (so no ARDL Eigen definitions) -------------------
+# ---- the KDL peer (see kdl_peer.hpp) ----------------------------------------------------------
+# The KDL side: a module loaded with dlopen(RTLD_LOCAL | RTLD_DEEPBIND). No -march=native and no
+# ARDL (so Eigen's default settings, as Debian built liborocos-kdl); hidden visibility and
+# -Bsymbolic so its own Eigen instantiations bind to themselves.
+add_library(ardl_kdl_peer_module MODULE kdl_peer_module.cpp)
+target_include_directories(ardl_kdl_peer_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ardl_kdl_peer_module SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(ardl_kdl_peer_module PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
+target_compile_options(ardl_kdl_peer_module PRIVATE -Wall -Wextra)
+target_link_options(ardl_kdl_peer_module PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
+set_target_properties(ardl_kdl_peer_module PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(CMAKE_CXX_FLAGS MATCHES "-march" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "-march")
+  message(WARNING "CMAKE_CXX_FLAGS carry -march: the KDL peer module will be built with it, and "
+                  "code built for another ISA than Debian's KDL may crash. Use ARDL_NATIVE instead.")
+endif()
+# The ARDL side: a loader with the plain-double KdlPeer class (no Eigen, no KDL). Link this.
 add_library(ardl_kdl_peer STATIC kdl_peer.cpp)
 target_include_directories(ardl_kdl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(ardl_kdl_peer SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(ardl_kdl_peer PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
+target_compile_definitions(ardl_kdl_peer PRIVATE
+  ARDL_KDL_PEER_MODULE_PATH="$<TARGET_FILE:ardl_kdl_peer_module>")
+target_link_libraries(ardl_kdl_peer PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(ardl_kdl_peer PRIVATE -Wall -Wextra)
-if(CMAKE_CXX_FLAGS MATCHES "-march" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "-march")
-  message(WARNING "CMAKE_CXX_FLAGS carry -march: ardl_kdl_peer will be built with it, and code "
-                  "built for another ISA than Debian's KDL may crash. Use ARDL_NATIVE instead.")
-endif()
+add_dependencies(ardl_kdl_peer ardl_kdl_peer_module)
 
 set(ardl_bench_native_flags)
 if(ARDL_NATIVE)
@@ -60,14 +74,8 @@ if(ARDL_NATIVE)
 endif()
 string(REPLACE ";" "," ardl_bench_arms_csv "${ARDL_BENCH_ARMS}")
 
-# WORKAROUND for a library bug, see eigen_cross_instantiations.cpp: libardl.so references Eigen's
-# Vector3d::cross() instantiations that it does not define. Remove with the fix in spatial.hpp.
-add_library(ardl_bench_eigen_cross OBJECT eigen_cross_instantiations.cpp)
-target_link_libraries(ardl_bench_eigen_cross PRIVATE ardl::ardl)
-target_compile_options(ardl_bench_eigen_cross PRIVATE -O3 ${ardl_bench_native_flags})
-
 # ---- the benchmark ------------------------------------------------------------------------------
-add_executable(bench_dynamics bench_dynamics.cpp $<TARGET_OBJECTS:ardl_bench_eigen_cross>)
+add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
 target_compile_options(bench_dynamics PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
 target_compile_definitions(bench_dynamics PRIVATE
@@ -78,7 +86,7 @@ add_dependencies(bench_dynamics ardl_bench_chains)
 
 # ---- ARDL against KDL as a test (the lead may move this into tests/) ---------------------------
 if(GTest_FOUND)
-  add_executable(kdl_oracle_test kdl_oracle_test.cpp $<TARGET_OBJECTS:ardl_bench_eigen_cross>)
+  add_executable(kdl_oracle_test kdl_oracle_test.cpp)
   target_link_libraries(kdl_oracle_test PRIVATE ardl::ardl ardl_kdl_peer GTest::gtest_main)
   # Same flags as the library on purpose: the test exercises the native/baseline boundary.
   target_compile_options(kdl_oracle_test PRIVATE ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)

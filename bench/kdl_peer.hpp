@@ -1,11 +1,20 @@
 // KDL (Orocos KDL 1.5, as packaged by Debian) as a peer for benchmarks and as a test oracle.
 //
-// The interface carries plain doubles only: no Eigen and no KDL type appears here. Debian's
-// liborocos-kdl is built for baseline x86-64, with 16-byte-aligned Eigen members in its classes;
-// code compiled with -march=native (AVX-512) that constructs or touches KDL objects disagrees
-// with the library on their layout and alignment and crashes. kdl_peer.cpp is therefore compiled
-// in its own static library (ardl_kdl_peer) WITHOUT -march=native, and everything that crosses
-// this header is a double array.
+// The interface carries plain doubles only: no Eigen and no KDL type appears here, and KDL runs
+// isolated from ARDL in the same process:
+//  * Debian's liborocos-kdl is built for baseline x86-64 with Eigen's default settings (16-byte
+//    aligned members, plain malloc). Code built with -march=native (AVX-512) that touches KDL
+//    objects disagrees with it on their layout and alignment and crashes.
+//  * ARDL pins other Eigen allocator settings (EIGEN_MALLOC_ALREADY_ALIGNED=0: Eigen's own
+//    over-allocating allocator). Inline Eigen functions (aligned_malloc, resize, ...) have the
+//    same mangled names on both sides, and both libardl.so and liborocos-kdl.so export them as
+//    weak symbols, so in one global symbol scope one side's allocation meets the other side's
+//    free: heap corruption.
+// So the KDL code lives in a module, libardl_kdl_peer_module.so (kdl_peer_module.cpp: built
+// without -march=native and without ARDL's definitions, hidden visibility, -Bsymbolic), which
+// this class loads with dlopen(RTLD_LOCAL | RTLD_DEEPBIND) and calls through a C interface
+// (kdl_peer_module_api.h). The environment variable ARDL_KDL_PEER_MODULE overrides the
+// module's built-in path. The cost is one indirect call per evaluation.
 #pragma once
 
 #include <memory>

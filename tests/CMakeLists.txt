@@ -43,6 +43,7 @@ set(ARDL_TEST_SOURCES
   unit/test_base_parameters.cpp
   unit/test_filtered_regressor.cpp
   oracle/test_vs_mujoco.cpp
+  oracle/test_identification_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})
 target_link_libraries(ardl_tests PRIVATE ardl_test_support GTest::gtest_main)

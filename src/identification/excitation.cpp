@@ -41,7 +41,7 @@ namespace {
 
 /// Scales each joint's coefficients so that the trajectory stays inside the shrunk limits.
 void fit_into_limits(const Model& model, const ExcitationOptions& o, FourierTrajectory& tr) {
-  const int n = model.nv(), grid = 400;
+  const int n = model.nv(), grid = 4000;
   Eigen::VectorXd q(n), qd(n), qdd(n), q_dev = Eigen::VectorXd::Zero(n), v_max = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < grid; ++k) {
     tr.evaluate(tr.period() * k / grid, q, qd, qdd);

@@ -65,11 +65,19 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
   if (!barrier(theta, nb, o.epsilon).feasible)
     throw PhysicalConsistencyError(std::string(fn) + "(): options.initial is not physically consistent");
 
-  // 1/2 |W theta - T|^2 = 1/2 theta^T G theta - c^T theta + 1/2 T^T T.
-  const Eigen::MatrixXd G = problem.W.transpose() * problem.W;
-  const Eigen::VectorXd c = problem.W.transpose() * problem.T;
+  const Eigen::VectorXd prior = o.prior.size() ? o.prior : theta;
+  if (prior.size() != p)
+    throw DimensionError(std::string(fn) + "(): options.prior has size " + std::to_string(prior.size()) +
+                         ", expected layout.size() = " + std::to_string(p));
+  // 1/2 |W theta - T|^2 + delta/2 |theta - prior|^2 = 1/2 theta^T G theta - c^T theta + const.
+  const Eigen::MatrixXd GW = problem.W.transpose() * problem.W;
+  const Eigen::VectorXd cW = problem.W.transpose() * problem.T;
   const double TT = problem.T.squaredNorm();
-  auto residual = [&](const Eigen::VectorXd& x) { return 0.5 * x.dot(G * x) - c.dot(x) + 0.5 * TT; };
+  const double delta = o.regularization * GW.diagonal().mean();
+  const Eigen::MatrixXd G = GW + delta * Eigen::MatrixXd::Identity(p, p);
+  const Eigen::VectorXd c = cW + delta * prior;
+  const double cc = TT + delta * prior.squaredNorm();
+  auto residual = [&](const Eigen::VectorXd& x) { return 0.5 * x.dot(G * x) - c.dot(x) + 0.5 * cc; };
   const auto& E = pseudo_inertia_basis();
   const double m = 4.0 * nb;  // barrier degree
   double t = m / std::max(residual(theta), 1e-300);
@@ -97,7 +105,7 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
       }
       const Eigen::VectorXd step = -H.ldlt().solve(grad);
       const double decrement = -grad.dot(step);
-      if (!(decrement > 2e-12)) break;
+      if (!step.allFinite() || !(decrement > 2e-12)) break;
       const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon).value;
       double s = 1.0;
       for (int ls = 0; ls < 60; ++ls, s *= 0.5) {
@@ -106,6 +114,7 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
         // The slack absorbs rounding of f at large t.
         if (bt.feasible && t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0)) break;
       }
+      if (!barrier(theta + s * step, nb, o.epsilon).feasible) break;
       theta += s * step;
     }
     if (m / t < o.relative_gap * std::max(residual(theta), 1e-300)) {
@@ -115,7 +124,7 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
     t *= 10.0;
   }
   r.theta = theta;
-  r.residual_rms = std::sqrt(2.0 * std::max(0.0, residual(theta)) / static_cast<double>(problem.T.size()));
+  r.residual_rms = std::sqrt((problem.T - problem.W * theta).squaredNorm() / static_cast<double>(problem.T.size()));
   r.min_pseudo_inertia_eigenvalue.resize(nb);
   for (int i = 0; i < nb; ++i)
     r.min_pseudo_inertia_eigenvalue[i] =

@@ -45,13 +45,21 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
     random_state(model, rng, q, qd, qdd);
     inverse_dynamics_regressor_into(model, ws, layout, q, qd, qdd, W.middleRows(k * n, n));
   }
-  // Unit-norm columns: the pivoting then does not depend on units. Zero columns (parameters
-  // that never act) stay zero and come out dependent with zero coefficients.
+  // Unit-norm columns: the pivoting then does not depend on units. Columns at rounding level
+  // (parameters that cannot act, e.g. the mass of a link whose origin stays on the axes before
+  // it) are set to exact zeros first, or scaling would blow their rounding noise up to unit norm.
+  // They come out dependent with zero coefficients.
   Eigen::VectorXd scale(p);
+  const double largest = W.colwise().norm().maxCoeff();
   for (int c = 0; c < p; ++c) {
     const double norm = W.col(c).norm();
-    scale[c] = norm > 0.0 ? norm : 1.0;
-    W.col(c) /= scale[c];
+    if (norm <= 1e-10 * largest) {
+      W.col(c).setZero();
+      scale[c] = 1.0;
+    } else {
+      scale[c] = norm;
+      W.col(c) /= norm;
+    }
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
   const Eigen::MatrixXd R = qr.matrixR().topRows(std::min<Eigen::Index>(W.rows(), p))

@@ -35,8 +35,9 @@ int svd_rank(const Model& m, const ParameterLayout& layout, unsigned seed) {
   for (int k = 0; k < samples; ++k)
     W.middleRows(k * m.nv(), m.nv()) = inverse_dynamics_regressor(
         m, ws, layout, random_configuration(m, rng), random_vector(rng, m.nv(), 2.0), random_vector(rng, m.nv(), 2.0));
+  const double largest = W.colwise().norm().maxCoeff();
   for (int c = 0; c < W.cols(); ++c)
-    if (W.col(c).norm() > 0) W.col(c).normalize();
+    W.col(c) = W.col(c).norm() > 1e-10 * largest ? W.col(c).normalized().eval() : Eigen::VectorXd::Zero(W.rows()).eval();
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(W).singularValues();
   int rank = 0;
   for (int k = 0; k < sv.size(); ++k) rank += sv[k] > 1e-9 * sv[0];

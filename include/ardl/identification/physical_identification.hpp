@@ -13,6 +13,12 @@ struct PhysicalIdentificationOptions {
   /// Feasible starting point (full layout vector); empty: 1 kg, COM at the origin and
   /// 0.01 kg m^2 about every axis for each body, zero joint parameters.
   Eigen::VectorXd initial;
+  /// Parameters that the data do not determine (the null space of W) are drawn towards `prior`
+  /// (default: the starting point) by regularization * mean(diag(W^T W)) / 2 |theta - prior|^2.
+  /// Without it the problem is unbounded: -log det J falls without limit as an unobservable
+  /// inertia (say Ixx of a link turning about z) grows.
+  Eigen::VectorXd prior;
+  double regularization = 1e-8;
   /// Margin: J_i - epsilon 1 must stay positive definite.
   double epsilon = 0.0;
   /// Stop when the barrier's duality-gap bound 4 nb / t is below this fraction of the squared residual.
