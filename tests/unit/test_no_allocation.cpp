@@ -41,7 +41,7 @@ long allocations_during(F f) {
 }
 
 TEST(NoAllocation, RegressorsDoNotAllocate) {
-  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(3))}) {
+  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(29))}) {
     JointParameterOptions o;
     o.viscous = o.coulomb = o.offset = true;
     const ParameterLayout layout = ParameterLayout::with_joint_parameters(r, o);
@@ -60,6 +60,15 @@ TEST(NoAllocation, RegressorsDoNotAllocate) {
       slotine_li_regressor_transpose_times(r, ws, layout, q, qd, qd, qdd, qd);
     });
     EXPECT_EQ(n, 0) << r.name();
+    FilteredRegressor filter(r, layout, 5.0, 1e-3);
+    filter.update(q, qd);  // first call initialises
+    const long m = allocations_during([&] {
+      for (int k = 0; k < 3; ++k) {
+        filter.update(q, qd);
+        filter.filter_torque(qd);
+      }
+    });
+    EXPECT_EQ(m, 0) << r.name();
   }
 }
 
