@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ardl/core/errors.hpp"
+#include "ardl/regressors/filtered_regressor.hpp"
 #include "ardl/regressors/regressors.hpp"
 
 namespace ardl {
@@ -42,6 +43,38 @@ RegressionProblem stack_regressors(const Model& model, const ParameterLayout& la
     else
       pr.W.middleRows(k * n, n) = Y;
     pr.T.segment(k * n, n) = d.tau.col(k);
+  }
+  return pr;
+}
+
+RegressionProblem stack_filtered_regressors(const Model& model, const ParameterLayout& layout,
+                                            const JointTrajectoryData& d, double cutoff_hz, double dt,
+                                            int skip, const BaseParameters* base) {
+  const int n = model.nv();
+  const Eigen::Index N = d.q.cols();
+  for (const auto* x : {&d.q, &d.qd, &d.tau})
+    if (x->rows() != n || x->cols() != N || !x->allFinite())
+      throw DimensionError("stack_filtered_regressors(): data.q, qd and tau must be finite model.nv() x "
+                           "samples matrices (model \"" + model.name() + "\")");
+  if (skip < 0 || skip >= N)
+    throw InvalidArgumentError("stack_filtered_regressors(): skip must be in [0, samples)");
+  if (base && base->full_size() != layout.size())
+    throw DimensionError("stack_filtered_regressors(): the base parameters were computed for another layout");
+  FilteredRegressor filter(model, layout, cutoff_hz, dt);
+  RegressionProblem pr;
+  pr.nv = n;
+  pr.W.resize((N - skip) * n, base ? base->size() : layout.size());
+  pr.T.resize((N - skip) * n);
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const Eigen::MatrixXd& W = filter.update(d.q.col(k), d.qd.col(k));
+    const Eigen::VectorXd& tf = filter.filter_torque(d.tau.col(k));
+    if (k < skip) continue;
+    const Eigen::Index row = (k - skip) * n;
+    if (base)
+      base->reduce_into(W, pr.W.middleRows(row, n));
+    else
+      pr.W.middleRows(row, n) = W;
+    pr.T.segment(row, n) = tf;
   }
   return pr;
 }

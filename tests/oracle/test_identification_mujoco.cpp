@@ -149,6 +149,28 @@ TEST_F(IdentificationOnMujocoData, PhysicallyConsistentEstimateIsPhysicalWhereLe
             << ls.residual_rms << "), Newton iterations " << pc.newton_iterations << "\n";
 }
 
+TEST_F(IdentificationOnMujocoData, IdentificationFromTheFilteredRegressorNeedsNoAcceleration) {
+  // Every step at 1 kHz, torque of the interval (k-1, k]; the O(dt) mismatch of the filtered
+  // identity is the only error: parameters within 0.5 % of the largest base parameter.
+  const std::size_t N = run_->q.size();
+  JointTrajectoryData d;
+  d.q.resize(7, N);
+  d.qd.resize(7, N);
+  d.tau.resize(7, N);
+  for (std::size_t k = 0; k < N; ++k) {
+    d.q.col(k) = run_->q[k];
+    d.qd.col(k) = run_->qd[k];
+    d.tau.col(k) = run_->tau[k > 0 ? k - 1 : 0];
+  }
+  const RegressionProblem pr = stack_filtered_regressors(*model_, *layout_, d, 5.0, 1e-3, 500, base_);
+  const LeastSquaresResult r = least_squares(pr);
+  const Eigen::VectorXd truth = base_->project(run_->theta_true);
+  const double error = (r.estimate - truth).cwiseAbs().maxCoeff() / truth.cwiseAbs().maxCoeff();
+  std::cout << "[ figures  ] filtered identification: max base-parameter error " << error
+            << " of the largest, residual " << r.residual_rms << " N m\n";
+  EXPECT_LT(error, 5e-3);
+}
+
 TEST_F(IdentificationOnMujocoData, FilteredRegressorMatchesFilteredMujocoTorque) {
   // W_k theta against the same filter applied to the torques MuJoCo integrated: O(dt) mismatch.
   auto error_at = [&](double dt) {

@@ -34,6 +34,14 @@ struct LeastSquaresResult {
 RegressionProblem stack_regressors(const Model& model, const ParameterLayout& layout,
                                    const JointTrajectoryData& data, const BaseParameters* base = nullptr);
 
+/// Filtered regressors of consecutive samples taken every `dt` (no joint acceleration needed):
+/// rows W_k and targets tau_f,k of a FilteredRegressor with the given cut-off, skipping the first
+/// `skip` samples (the filter's start). data.tau column k must be the torque applied over
+/// (k-1, k]; data.qdd is not used and may be empty.
+RegressionProblem stack_filtered_regressors(const Model& model, const ParameterLayout& layout,
+                                            const JointTrajectoryData& data, double cutoff_hz,
+                                            double dt, int skip, const BaseParameters* base = nullptr);
+
 /// Ordinary least squares by column-pivoted QR (no normal equations).
 /// @throws InvalidArgumentError if W has fewer rows than columns or is rank deficient.
 LeastSquaresResult least_squares(const RegressionProblem& problem);
