@@ -22,6 +22,20 @@ void check_output(const char* function, const char* argument, Eigen::Index rows,
   throw DimensionError(s.str());
 }
 
+void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes) {
+  const auto& bodies = model.bodies();
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const int p = bodies[i].parent;
+    s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
+    const Motion Sw = s.Xw[i].apply_inverse(s.S[i]);
+    s.Sw.row(bodies[i].v_index) << Sw.angular.transpose(), Sw.linear.transpose();
+    if (velocity_axes) {
+      const Motion Sdw = s.Xw[i].apply_inverse(cross(s.v[i], s.S[i]));
+      s.Sdw.row(bodies[i].v_index) << Sdw.angular.transpose(), Sdw.linear.transpose();
+    }
+  }
+}
+
 int check_frame(const char* function, const Model& model, int frame) {
   if (frame >= 0 && frame < static_cast<int>(model.frames().size())) return frame;
   std::ostringstream s;

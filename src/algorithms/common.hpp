@@ -70,6 +70,20 @@ inline void update_joint_transforms(const Model& model, Scratch& s,
   }
 }
 
+/// Base-coordinate transforms and joint axes from s.X, s.S: s.Xw, s.Sw (rows [angular, linear]),
+/// and with velocity_axes s.Sdw = v_j x S_j in base coordinates (needs s.v).
+void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes);
+
+/// Row layout of a force in base coordinates, for the axis_dot kernels.
+inline void to_array(const Force& f, double* out) {
+  out[0] = f.angular.x();
+  out[1] = f.angular.y();
+  out[2] = f.angular.z();
+  out[3] = f.linear.x();
+  out[4] = f.linear.y();
+  out[5] = f.linear.z();
+}
+
 /// Acceleration of the base in base coordinates that stands in for gravity: a_0 = -a_g.
 inline Motion base_acceleration(const Model& model) {
   return {Eigen::Vector3d::Zero(), -model.gravity()};

@@ -1,4 +1,5 @@
 // Coriolis matrix (Echeandia & Wensing 2021, algorithms.md §3.4), C qd and C^T qd (§4.1).
+#include "../detail/axis_products.hpp"
 #include "../detail/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
@@ -34,26 +35,44 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
     s.BC[i] = 0.5 * (detail::cross_force_matrix(s.v[i]) * I - I * detail::cross_motion_matrix(s.v[i]) +
                      detail::bar_cross_force(detail::inertia_times(theta.data() + 10 * i, s.v[i])));
   }
+  // Composites first (children have larger indices), then the entries. With S_i, v_i x S_i and
+  // the three force vectors of j in base coordinates, each entry of the ancestor loop of
+  // algorithms.md §3.4 is a dot product: C(i, j) = S_i . f1, C(j, i) = Sd_i . f2 + S_i . f3.
   for (int j = nb - 1; j >= 0; --j) {
-    const double* ICj = IC + 10 * j;
-    Force f1 = detail::inertia_times(ICj, s.Sd[j]) + detail::times(s.BC[j], s.S[j]);
-    Force f2 = detail::inertia_times(ICj, s.S[j]);
-    Force f3 = detail::transpose_times(s.BC[j], s.S[j]);
-    const int vj = bodies[j].v_index;
-    C(vj, vj) = dot(s.S[j], f1);
-    for (int k = j; bodies[k].parent >= 0;) {
-      f1 = s.X[k].apply_transpose(f1);
-      f2 = s.X[k].apply_transpose(f2);
-      f3 = s.X[k].apply_transpose(f3);
-      k = bodies[k].parent;
-      const int vk = bodies[k].v_index;
-      C(vk, vj) = dot(s.S[k], f1);
-      C(vj, vk) = dot(s.Sd[k], f2) + dot(s.S[k], f3);
-    }
     const int p = bodies[j].parent;
     if (p >= 0) {
-      detail::add_inertia_to_parent(s.X[j], ICj, IC + 10 * p);
+      detail::add_inertia_to_parent(s.X[j], IC + 10 * j, IC + 10 * p);
       detail::add_congruence(s.X[j], s.BC[j], s.BC[p]);
+    }
+  }
+  detail::base_frame_axes(model, s, true);
+  double* row = s.row_buffer.data();
+  bool prefix_chain = true;
+  for (int j = 0; j < nb; ++j) {
+    prefix_chain = prefix_chain && bodies[j].parent == j - 1;
+    const double* ICj = IC + 10 * j;
+    const Force f1 = detail::inertia_times(ICj, s.Sd[j]) + detail::times(s.BC[j], s.S[j]);
+    const Force f2 = detail::inertia_times(ICj, s.S[j]);
+    const Force f3 = detail::transpose_times(s.BC[j], s.S[j]);
+    const int vj = bodies[j].v_index;
+    C(vj, vj) = dot(s.S[j], f1);
+    if (bodies[j].parent < 0) continue;
+    double F1[6], F2[6], F3[6];
+    detail::to_array(s.Xw[j].apply_transpose(f1), F1);
+    detail::to_array(s.Xw[j].apply_transpose(f2), F2);
+    detail::to_array(s.Xw[j].apply_transpose(f3), F3);
+    if (prefix_chain) {
+      detail::axis_dot_rows(s.Sw, 0, j, F1, &C(0, vj));
+      detail::axis_dot_rows(s.Sdw, 0, j, F2, row);
+      double* row3 = row + model.nv();
+      detail::axis_dot_rows(s.Sw, 0, j, F3, row3);
+      for (int i = 0; i < j; ++i) C(vj, i) = row[i] + row3[i];
+    } else {
+      for (int i = bodies[j].parent; i >= 0; i = bodies[i].parent) {
+        const int vi = bodies[i].v_index;
+        C(vi, vj) = detail::axis_dot(s.Sw, vi, F1);
+        C(vj, vi) = detail::axis_dot(s.Sdw, vi, F2) + detail::axis_dot(s.Sw, vi, F3);
+      }
     }
   }
   for (int j = 0; j < nb; ++j)

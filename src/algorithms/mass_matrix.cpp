@@ -1,5 +1,6 @@
 // Composite rigid-body algorithm (Featherstone 2008, §6.2).
 #include "ardl/algorithms/dynamics.hpp"
+#include "../detail/axis_products.hpp"
 #include "common.hpp"
 
 namespace ardl {
@@ -18,18 +19,26 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
   s.composite = theta;
   double* Ic = s.composite.data();
   for (int i = nb - 1; i >= 0; --i) {
-    // All children of i have larger indices, so Ic_i is complete here.
-    Force F = detail::inertia_times(Ic + 10 * i, s.S[i]);
-    const int vi = bodies[i].v_index;
-    M(vi, vi) = dot(s.S[i], F);
-    for (int j = i; bodies[j].parent >= 0;) {
-      F = s.X[j].apply_transpose(F);
-      j = bodies[j].parent;
-      const int vj = bodies[j].v_index;
-      M(vj, vi) = M(vi, vj) = dot(s.S[j], F);
-    }
     const int p = bodies[i].parent;
     if (p >= 0) detail::add_inertia_to_parent(s.X[i], Ic + 10 * i, Ic + 10 * p);
+  }
+  // M(j, i) = S_j . (Ic_i S_i) for j an ancestor of i (or i): one dot product per entry with
+  // both in base coordinates; for a chain, one vectorised loop per column.
+  detail::base_frame_axes(model, s, false);
+  bool prefix_chain = true;
+  for (int i = 0; i < nb; ++i) {
+    prefix_chain = prefix_chain && bodies[i].parent == i - 1;
+    double F[6];
+    detail::to_array(s.Xw[i].apply_transpose(detail::inertia_times(Ic + 10 * i, s.S[i])), F);
+    const int vi = bodies[i].v_index;
+    if (prefix_chain) {
+      double* col = &M(0, vi);
+      detail::axis_dot_rows(s.Sw, 0, i + 1, F, col);
+      for (int j = 0; j < i; ++j) M(vi, j) = col[j];
+    } else {
+      for (int j = i; j >= 0; j = bodies[j].parent)
+        M(bodies[j].v_index, vi) = M(vi, bodies[j].v_index) = detail::axis_dot(s.Sw, bodies[j].v_index, F);
+    }
   }
   // Entries of bodies in different branches are zero. Bodies are numbered depth-first, so the
   // subtree of j is [j, subtree_end); for a chain there is nothing to do.

@@ -15,7 +15,8 @@ struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BC(nb),
-        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), Kw(6, 10 * static_cast<Eigen::Index>(nb)) {}
+        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), Kw(6, 10 * static_cast<Eigen::Index>(nb)),
+        row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -31,6 +32,7 @@ struct Scratch {
   Eigen::MatrixXd Sw;            // regressors: joint motion axes in base coordinates, nv x 6
   Eigen::MatrixXd Sdw;           // filtered regressor: v_j x S_j in base coordinates
   Eigen::MatrixXd Kw;            // regressors: body force blocks in base coordinates, 6 x 10 nb
+  Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
 };
 
 }  // namespace ardl::detail

@@ -9,7 +9,10 @@
 #include <cmath>
 
 #include "../algorithms/common.hpp"
+#include "../detail/axis_products.hpp"
 #include "regressor_blocks.hpp"
+
+#include <algorithm>
 
 namespace ardl {
 
@@ -63,21 +66,6 @@ Matrix6x10 force_block(const Scratch& s, int i, bool slotine_li) {
   return K;
 }
 
-/// Base-coordinate transforms and joint axes: s.Xw, s.Sw (and s.Sdw = base-coordinate v_j x S_j).
-void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes) {
-  const auto& bodies = model.bodies();
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const int p = bodies[i].parent;
-    s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
-    const Motion Sw = s.Xw[i].apply_inverse(s.S[i]);
-    s.Sw.row(bodies[i].v_index) << Sw.angular.transpose(), Sw.linear.transpose();
-    if (velocity_axes) {
-      const Motion Sdw = s.Xw[i].apply_inverse(cross(s.v[i], s.S[i]));
-      s.Sdw.row(bodies[i].v_index) << Sdw.angular.transpose(), Sdw.linear.transpose();
-    }
-  }
-}
-
 /// s.Kw block i = body force block K (body coordinates) in base coordinates.
 void base_frame_block(Scratch& s, int i, const Matrix6x10& K) {
   for (int c = 0; c < 10; ++c) {
@@ -94,15 +82,16 @@ void assemble_blocks(const Model& model, const Eigen::MatrixXd& axes, const Eige
   bool prefix_chain = true;  // ancestors of i are exactly 0..i
   for (int i = 0; i < model.num_bodies(); ++i) {
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
-    const auto K = Kw.middleCols<10>(10 * i);
-    auto block = Y.middleCols<10>(10 * i);
-    if (prefix_chain) {
-      block.topRows(i + 1).noalias() = axes.topRows(i + 1) * K;
-      block.bottomRows(nv - i - 1).setZero();
-    } else {
-      block.setZero();
-      for (int j = i; j >= 0; j = bodies[j].parent)
-        block.row(bodies[j].v_index).noalias() = axes.row(bodies[j].v_index) * K;
+    for (int c = 0; c < 10; ++c) {
+      const double* k = Kw.col(10 * i + c).data();
+      double* y = Y.col(10 * i + c).data();
+      if (prefix_chain) {
+        axis_dot_rows(axes, 0, i + 1, k, y);
+        std::fill(y + i + 1, y + nv, 0.0);
+      } else {
+        std::fill(y, y + nv, 0.0);
+        for (int j = i; j >= 0; j = bodies[j].parent) y[bodies[j].v_index] = axis_dot(axes, bodies[j].v_index, k);
+      }
     }
   }
 }
