@@ -37,13 +37,40 @@ inline Vector10 inertia_regressor_transpose_times(const Motion& x, const Force& 
   return r;
 }
 
-/// Adds v x* (each column of A) to K.
-inline void add_force_cross(const Motion& v, const Matrix6x10& A, double scale, Matrix6x10& K) {
-  for (int c = 0; c < 10; ++c) {
-    const Force f = cross(v, Force(A.col(c).head<3>(), A.col(c).tail<3>()));
-    K.col(c).head<3>() += scale * f.angular;
-    K.col(c).tail<3>() += scale * f.linear;
-  }
+using Matrix3x10 = Eigen::Matrix<double, 3, 10>;
+
+/// L(w) (3 x 6) with L(w) (Ixx, Ixy, Iyy, Ixz, Iyz, Izz) = Ibar w.
+inline Eigen::Matrix<double, 3, 6> inertia_rate_matrix(const Eigen::Vector3d& w) {
+  Eigen::Matrix<double, 3, 6> L;
+  L << w.x(), w.y(), 0, w.z(), 0, 0,  //
+      0, w.x(), w.y(), 0, w.z(), 0,   //
+      0, 0, 0, w.x(), w.y(), w.z();
+  return L;
 }
+
+/// The force block K of a body as its top (moment) and bottom (force) rows, written out from
+/// A(x) = [0, -[u]x, L(w); u, [w]x, 0] (so that I(pi) x = A(x) pi) and
+/// B(x, y) = x x* A(y) = [u x u', [u]x[w']x - [w]x[u']x, [w]x L(w'); w x u', [w]x[w']x, 0]
+/// for x = (w, u), y = (w', u'):
+///   standard   K = A(a) + B(v, v)
+///   Slotine-Li K = A(alpha - v x w / 2) + (B(v, w) + B(w, v)) / 2.
+struct ForceBlock {
+  Matrix3x10 top = Matrix3x10::Zero(), bottom = Matrix3x10::Zero();
+
+  void add_A(const Motion& x) {
+    top.block<3, 3>(0, 1) -= skew(x.linear);
+    top.block<3, 6>(0, 4) += inertia_rate_matrix(x.angular);
+    bottom.col(0) += x.linear;
+    bottom.block<3, 3>(0, 1) += skew(x.angular);
+  }
+  void add_B(const Motion& x, const Motion& y, double scale) {
+    const Eigen::Matrix3d wx = skew(x.angular);
+    top.col(0) += scale * x.linear.cross(y.linear);
+    top.block<3, 3>(0, 1) += scale * (skew(x.linear) * skew(y.angular) - wx * skew(y.linear));
+    top.block<3, 6>(0, 4) += scale * (wx * inertia_rate_matrix(y.angular));
+    bottom.col(0) += scale * x.angular.cross(y.linear);
+    bottom.block<3, 3>(0, 1) += scale * (wx * skew(y.angular));
+  }
+};
 
 }  // namespace ardl::detail

@@ -52,26 +52,29 @@ void forward_pass(const Model& model, Scratch& s, const VectorRef& q, const Vect
   }
 }
 
-/// K_i: f_i = K_i pi_i. Standard: A(a) + v x* A(v). Slotine-Li:
-/// A(alpha) + (v x* A(w) + w x* A(v) - A(v x w)) / 2.
-Matrix6x10 force_block(const Scratch& s, int i, bool slotine_li) {
-  Matrix6x10 K = inertia_regressor(s.a[i]);
-  if (!slotine_li) {
-    add_force_cross(s.v[i], inertia_regressor(s.v[i]), 1.0, K);
-  } else {
-    add_force_cross(s.v[i], inertia_regressor(s.w[i]), 0.5, K);
-    add_force_cross(s.w[i], inertia_regressor(s.v[i]), 0.5, K);
-    K -= 0.5 * inertia_regressor(cross(s.v[i], s.w[i]));
-  }
-  return K;
+/// s.Kw block i = X^T K (body block K in base coordinates): bottom' = E^T bottom,
+/// top' = E^T top + r x bottom'.
+void store_in_base(Scratch& s, int i, const ForceBlock& K) {
+  const Eigen::Matrix3d Et = s.Xw[i].rotation.transpose();
+  auto top = s.Kw.block<3, 10>(0, 10 * i);
+  auto bottom = s.Kw.block<3, 10>(3, 10 * i);
+  bottom.noalias() = Et * K.bottom;
+  top.noalias() = Et * K.top;
+  top.noalias() += skew(s.Xw[i].translation) * bottom;
 }
 
-/// s.Kw block i = body force block K (body coordinates) in base coordinates.
-void base_frame_block(Scratch& s, int i, const Matrix6x10& K) {
-  for (int c = 0; c < 10; ++c) {
-    const Force f = s.Xw[i].apply_transpose(Force(K.col(c).head<3>(), K.col(c).tail<3>()));
-    s.Kw.col(10 * i + c) << f.angular, f.linear;
+/// K_i (f_i = K_i pi_i) of body i.
+ForceBlock force_block(const Scratch& s, int i, bool slotine_li) {
+  ForceBlock K;
+  if (!slotine_li) {
+    K.add_A(s.a[i]);
+    K.add_B(s.v[i], s.v[i], 1.0);
+  } else {
+    K.add_A(s.a[i] - cross(s.v[i], s.w[i]) * 0.5);
+    K.add_B(s.v[i], s.w[i], 0.5);
+    K.add_B(s.w[i], s.v[i], 0.5);
   }
+  return K;
 }
 
 /// Inertial columns of Y: block (j, i) = axes.row(j) * Kw_i for j an ancestor of i (or i), else 0.
@@ -98,7 +101,7 @@ void assemble_blocks(const Model& model, const Eigen::MatrixXd& axes, const Eige
 
 void assemble(const Model& model, Scratch& s, bool slotine_li, Eigen::Ref<Eigen::MatrixXd> Y) {
   base_frame_axes(model, s, false);
-  for (int i = 0; i < model.num_bodies(); ++i) base_frame_block(s, i, force_block(s, i, slotine_li));
+  for (int i = 0; i < model.num_bodies(); ++i) store_in_base(s, i, force_block(s, i, slotine_li));
   assemble_blocks(model, s.Sw, s.Kw, Y);
 }
 
@@ -198,7 +201,11 @@ void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, con
     s.v[i] = b.parent >= 0 ? s.X[i].apply(s.v[b.parent]) + vJ : vJ;
   }
   base_frame_axes(model, s, true);
-  for (int i = 0; i < model.num_bodies(); ++i) base_frame_block(s, i, inertia_regressor(s.v[i]));
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    ForceBlock A;  // A(v_i): I(pi) v_i = A(v_i) pi
+    A.add_A(s.v[i]);
+    store_in_base(s, i, A);
+  }
   assemble_blocks(model, s.Sw, s.Kw, Y1);
   assemble_blocks(model, s.Sdw, s.Kw, Y3);
 }
