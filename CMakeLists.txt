@@ -71,6 +71,8 @@ target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitia
 if(ARDL_NATIVE)
   target_compile_options(ardl PRIVATE -march=native)
 endif()
+target_link_options(ardl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/ardl.map)
+set_target_properties(ardl PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ardl.map)
 set_target_properties(ardl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # ---- install and package config ---------------------------------------------------------------
