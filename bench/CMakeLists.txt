@@ -4,12 +4,10 @@
 #                    loads ardl_kdl_peer_module (the KDL code: no -march=native, no ARDL Eigen
 #                    settings) with dlopen, isolated from libardl.so's symbols (see kdl_peer.hpp).
 #   bench_dynamics   Google Benchmark binary (-O3, and -march=native when ARDL_NATIVE is ON).
-#   kdl_oracle_test  GoogleTest: ARDL against KDL to 1e-10 relative (built when GTest is found).
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
-find_package(GTest QUIET)
 
 set(ARDL_BENCH_ARMS 1 2 4 8 15 20 29 CACHE STRING "Arm counts of the LWR IV chains to benchmark")
 set(ARDL_BENCH_TWIST 90 CACHE STRING "Chain junction twist (degrees, make_robot_models.py --twist)")
@@ -43,30 +41,7 @@ foreach(arms IN LISTS ardl_bench_all_arms)
 endforeach()
 add_custom_target(ardl_bench_chains DEPENDS ${ardl_bench_chain_files})
 
-# ---- the KDL peer (see kdl_peer.hpp) ----------------------------------------------------------
-# The KDL side: a module loaded with dlopen(RTLD_LOCAL | RTLD_DEEPBIND). No -march=native and no
-# ARDL (so Eigen's default settings, as Debian built liborocos-kdl); hidden visibility and
-# -Bsymbolic so its own Eigen instantiations bind to themselves.
-add_library(ardl_kdl_peer_module MODULE kdl_peer_module.cpp)
-target_include_directories(ardl_kdl_peer_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(ardl_kdl_peer_module SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(ardl_kdl_peer_module PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
-target_compile_options(ardl_kdl_peer_module PRIVATE -Wall -Wextra)
-target_link_options(ardl_kdl_peer_module PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
-set_target_properties(ardl_kdl_peer_module PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-if(CMAKE_CXX_FLAGS MATCHES "-march" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "-march")
-  message(WARNING "CMAKE_CXX_FLAGS carry -march: the KDL peer module will be built with it, and "
-                  "code built for another ISA than Debian's KDL may crash. Use ARDL_NATIVE instead.")
-endif()
-# The ARDL side: a loader with the plain-double KdlPeer class (no Eigen, no KDL). Link this.
-add_library(ardl_kdl_peer STATIC kdl_peer.cpp)
-target_include_directories(ardl_kdl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(ardl_kdl_peer PRIVATE
-  ARDL_KDL_PEER_MODULE_PATH="$<TARGET_FILE:ardl_kdl_peer_module>")
-target_link_libraries(ardl_kdl_peer PRIVATE ${CMAKE_DL_LIBS})
-target_compile_options(ardl_kdl_peer PRIVATE -Wall -Wextra)
-add_dependencies(ardl_kdl_peer ardl_kdl_peer_module)
+include(${CMAKE_CURRENT_SOURCE_DIR}/kdl_peer.cmake)
 
 set(ardl_bench_native_flags)
 if(ARDL_NATIVE)
@@ -84,15 +59,13 @@ target_compile_definitions(bench_dynamics PRIVATE
   ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
 add_dependencies(bench_dynamics ardl_bench_chains)
 
-# ---- ARDL against KDL as a test (the lead may move this into tests/) ---------------------------
-if(GTest_FOUND)
-  add_executable(kdl_oracle_test kdl_oracle_test.cpp)
-  target_link_libraries(kdl_oracle_test PRIVATE ardl::ardl ardl_kdl_peer GTest::gtest_main)
-  # Same flags as the library on purpose: the test exercises the native/baseline boundary.
-  target_compile_options(kdl_oracle_test PRIVATE ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
-  target_compile_definitions(kdl_oracle_test PRIVATE
-    ARDL_MODEL_DIR="${ARDL_MODEL_DIR}"
-    ARDL_KDL_ORACLE_CHAIN_URDF="${ARDL_BENCH_CHAIN_DIR}/kuka_lwr4_chain3.urdf")
-  add_dependencies(kdl_oracle_test ardl_bench_chains)
-  add_test(NAME kdl_oracle_test COMMAND kdl_oracle_test)
-endif()
+add_executable(bench_regressors bench_regressors.cpp)
+target_link_libraries(bench_regressors PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
+target_compile_options(bench_regressors PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
+target_compile_definitions(bench_regressors PRIVATE
+  ARDL_BENCH_CHAIN_DIR="${ARDL_BENCH_CHAIN_DIR}"
+  ARDL_BENCH_ARMS=${ardl_bench_arms_csv}
+  ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
+add_dependencies(bench_regressors ardl_bench_chains)
+
+# ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

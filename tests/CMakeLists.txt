@@ -65,3 +65,13 @@ add_test(NAME packaging_consumer
     -DMODEL_FILE=${ARDL_MODEL_DIR}/kuka_lwr4.urdf
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging_consumer PROPERTIES TIMEOUT 600)
+
+# KDL (Debian's Orocos KDL, loaded in isolation: see bench/kdl_peer.hpp) as a second oracle.
+include(${CMAKE_SOURCE_DIR}/bench/kdl_peer.cmake)
+add_executable(ardl_kdl_oracle_tests oracle/test_vs_kdl.cpp)
+target_link_libraries(ardl_kdl_oracle_tests PRIVATE ardl::ardl ardl_kdl_peer GTest::gtest_main)
+target_compile_definitions(ardl_kdl_oracle_tests PRIVATE
+  ARDL_MODEL_DIR="${ARDL_MODEL_DIR}"
+  ARDL_KDL_ORACLE_CHAIN_URDF="${ARDL_CHAIN_DIR}/kuka_lwr4_chain3.urdf")
+add_dependencies(ardl_kdl_oracle_tests ardl_test_chains)
+gtest_discover_tests(ardl_kdl_oracle_tests DISCOVERY_TIMEOUT 60)

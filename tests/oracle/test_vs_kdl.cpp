@@ -1,7 +1,9 @@
 // KDL (Debian's Orocos KDL 1.5) as an independent oracle for ARDL's dynamics on serial chains:
 // tau = RNEA, M, C qd, g, plus C(q, qd) qd from the Coriolis matrix and forward dynamics checked
-// through KDL's M and bias. KDL is reached only through the plain-double KdlPeer (kdl_peer.hpp,
-// compiled without -march=native), so this file may be built with any flags.
+// through KDL's M and bias. KDL is reached only through the plain-double KdlPeer (kdl_peer.hpp;
+// the KDL code is a module built without -march=native and loaded in isolation), so this file
+// may be built with any flags. Link the targets ardl_kdl_peer and ardl_kdl_peer_module (see
+// bench/kdl_peer.cmake, included by tests/CMakeLists.txt).
 //
 // Build definitions: ARDL_MODEL_DIR (the bundled models) and, optionally,
 // ARDL_KDL_ORACLE_CHAIN_URDF (a generated 3-arm chain, `make_robot_models.py lwr4-chain DIR
