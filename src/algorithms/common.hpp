@@ -33,7 +33,9 @@ inline void check_v(const char* f, const char* name, const Eigen::Ref<const Eige
 }
 inline void check_theta(const char* f, const Eigen::Ref<const Eigen::VectorXd>& theta,
                         const Model& m, const Workspace& ws) {
-  check_arg(f, "theta", theta, m.num_parameters(), "10 * model.num_bodies()", m, ws);
+  check_size(f, "theta", theta.size(), m.num_parameters(), "10 * model.num_bodies()", m);
+  // The model's own parameters were checked when it was built.
+  if (ws.check_finite() && theta.data() != m.parameters().data()) check_finite(f, "theta", theta, m);
 }
 void check_output(const char* function, const char* argument, Eigen::Index rows, Eigen::Index cols,
                   Eigen::Index expected_rows, Eigen::Index expected_cols, const Model& model);
@@ -47,7 +49,7 @@ inline Motion motion_subspace(const Body& b) {
 
 /// X_i(q) = X_J(q) X_T: parent body -> body i. For a rotation by angle q about the unit axis a,
 /// the body axes in joint axes are R = c 1 + s [a]x + (1 - c) a a^T (Rodrigues), and E = R^T E_T.
-inline Transform joint_transform(const Body& b, double q) {
+__attribute__((always_inline)) inline Transform joint_transform(const Body& b, double q) {
   const Transform& XT = b.joint_placement;
   if (b.joint_type == JointType::Prismatic)
     return {XT.rotation, XT.translation + XT.rotation.transpose() * (q * b.axis)};
