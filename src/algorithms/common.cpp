@@ -22,6 +22,31 @@ void check_output(const char* function, const char* argument, Eigen::Index rows,
   throw DimensionError(s.str());
 }
 
+void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qd_r,
+                            const double* qdd) {
+  const auto& bodies = model.bodies();
+  const Motion a0 = base_acceleration(model);
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = bodies[i];
+    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.S[i] = motion_subspace(b);
+    const Motion vJ = s.S[i] * qd[b.v_index];
+    const Motion wJ = qd_r ? s.S[i] * qd_r[b.v_index] : vJ;
+    const int p = b.parent;
+    if (p >= 0) {
+      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
+      s.w[i] = s.X[i].apply(s.w[p]) + wJ;
+      s.a[i] = s.X[i].apply(s.a[p]);
+    } else {
+      s.v[i] = vJ;
+      s.w[i] = wJ;
+      s.a[i] = s.X[i].apply(a0);
+    }
+    s.a[i] += s.S[i] * qdd[b.v_index] + cross(s.v[i], wJ);
+  }
+}
+
 void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes) {
   const auto& bodies = model.bodies();
   for (int i = 0; i < model.num_bodies(); ++i) {

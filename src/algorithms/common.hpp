@@ -72,6 +72,14 @@ inline void update_joint_transforms(const Model& model, Scratch& s,
   }
 }
 
+/// Forward pass with a reference velocity: s.X, s.S, s.v (from qd), s.w (from qd_r; = v when
+/// qd_r is null) and s.a = X a_parent + S qdd + v x S qd_r (from the base acceleration standing
+/// in for gravity). The velocity-product term uses the actual velocity v (algorithms.md §11).
+/// Used by the Slotine-Li torques and by both regressors.
+void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qd_r,
+                            const double* qdd);
+
 /// Base-coordinate transforms and joint axes from s.X, s.S: s.Xw, s.Sw (rows [angular, linear]),
 /// and with velocity_axes s.Sdw = v_j x S_j in base coordinates (needs s.v).
 void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes);

@@ -43,25 +43,8 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
                      Eigen::Ref<Eigen::VectorXd> tau) {
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
-  const Motion a0 = base_acceleration(model);
+  reference_forward_pass(model, s, q, qd, qd_r.data(), qdd_r.data());
   for (int i = 0; i < nb; ++i) {
-    const Body& b = bodies[i];
-    s.X[i] = joint_transform(b, q[b.q_index]);
-    s.S[i] = motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
-    const Motion wJ = s.S[i] * qd_r[b.v_index];
-    const int p = b.parent;
-    if (p >= 0) {
-      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
-      s.w[i] = s.X[i].apply(s.w[p]) + wJ;
-      s.a[i] = s.X[i].apply(s.a[p]);
-    } else {
-      s.v[i] = vJ;
-      s.w[i] = wJ;
-      s.a[i] = s.X[i].apply(a0);
-    }
-    // The velocity-product term uses the actual velocity v_i (algorithms.md §11).
-    s.a[i] += s.S[i] * qdd_r[b.v_index] + cross(s.v[i], wJ);
     const double* pi = theta + 10 * i;
     const Force Iw = inertia_times(pi, s.w[i]);
     const Force Iv = inertia_times(pi, s.v[i]);

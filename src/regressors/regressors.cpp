@@ -26,32 +26,6 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
 
 namespace {
 
-/// Forward pass of both regressors: X, S, v, w (reference velocity), a (acceleration with the
-/// reference: alpha for Slotine-Li). With qd_r == nullptr it is the standard regressor.
-void forward_pass(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-                  const double* qd_r, const double* qdd) {
-  const auto& bodies = model.bodies();
-  const Motion a0 = base_acceleration(model);
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const Body& b = bodies[i];
-    s.X[i] = joint_transform(b, q[b.q_index]);
-    s.S[i] = motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
-    const Motion wJ = qd_r ? s.S[i] * qd_r[b.v_index] : vJ;
-    const int p = b.parent;
-    if (p >= 0) {
-      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
-      s.w[i] = s.X[i].apply(s.w[p]) + wJ;
-      s.a[i] = s.X[i].apply(s.a[p]);
-    } else {
-      s.v[i] = vJ;
-      s.w[i] = wJ;
-      s.a[i] = s.X[i].apply(a0);
-    }
-    s.a[i] += s.S[i] * qdd[b.v_index] + cross(s.v[i], wJ);
-  }
-}
-
 /// s.Kw block i = X^T K (body block K in base coordinates): bottom' = E^T bottom,
 /// top' = E^T top + r x bottom'.
 void store_in_base(Scratch& s, int i, const ForceBlock& K) {
@@ -221,7 +195,7 @@ void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const Pa
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
+  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
   detail::assemble(model, ws.scratch(), false, Y);
   detail::joint_columns(model, layout, qd.data(), qdd.data(), Y);
 }
@@ -243,7 +217,7 @@ void slotine_li_regressor_into(const Model& model, Workspace& ws, const Paramete
   detail::check_v(fn, "qd_r", qd_r, model, ws);
   detail::check_v(fn, "qdd_r", qdd_r, model, ws);
   detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
+  detail::reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
   detail::assemble(model, ws.scratch(), true, Y);
   detail::joint_columns(model, layout, qd_r.data(), qdd_r.data(), Y);
 }
@@ -296,7 +270,7 @@ const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_v(fn, "s", s, model, ws);
-  detail::forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
+  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
   detail::inertial_transpose(model, ws.scratch(), false, s, ws.regressor_product);
   detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, ws.regressor_product);
   return ws.regressor_product;
@@ -312,7 +286,7 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
   detail::check_v(fn, "qd_r", qd_r, model, ws);
   detail::check_v(fn, "qdd_r", qdd_r, model, ws);
   detail::check_v(fn, "s", s, model, ws);
-  detail::forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
+  detail::reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
   detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
   detail::add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
   return ws.regressor_product;
