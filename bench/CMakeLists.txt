@@ -4,6 +4,7 @@
 #                    loads ardl_kdl_peer_module (the KDL code: no -march=native, no ARDL Eigen
 #                    settings) with dlopen, isolated from libardl.so's symbols (see kdl_peer.hpp).
 #   bench_dynamics   Google Benchmark binary (-O3, and -march=native when ARDL_NATIVE is ON).
+#   bench_regressors Google Benchmark binary for the regressors (same flags; see its header).
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)

@@ -10,6 +10,7 @@
 #   REPS                  --benchmark_repetitions (default: 5)
 #   MIN_TIME              --benchmark_min_time in seconds (default: 0.25)
 #   ARDL_BENCH_CPU        pin the run to this CPU with taskset (default: no pinning)
+#   ARDL_BENCH_NO_BUILD   set to 1 to skip configure and build (binary already built)
 # Outputs: dynamics.json (Google Benchmark JSON: every repetition and the aggregates),
 # dynamics.txt (console, aggregates only), table.md (the Markdown tables of bench/README.md,
 # medians) and table_min.md (the same with the fastest repetition), from make_table.py.
@@ -21,9 +22,11 @@ jobs=${JOBS:-1}
 reps=${REPS:-5}
 min_time=${MIN_TIME:-0.25}
 
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DARDL_NATIVE=ON \
-  -DARDL_BUILD_BENCHMARKS=ON -DARDL_BUILD_TESTS=OFF -DARDL_BUILD_APPS=OFF
-cmake --build "$build" --target bench_dynamics -j "$jobs"
+if [[ "${ARDL_BENCH_NO_BUILD:-0}" != 1 ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DARDL_NATIVE=ON \
+    -DARDL_BUILD_BENCHMARKS=ON -DARDL_BUILD_TESTS=OFF -DARDL_BUILD_APPS=OFF
+  cmake --build "$build" --target bench_dynamics -j "$jobs"
+fi
 
 mkdir -p "$out"
 pin=()

@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""Markdown tables from bench_regressors' Google Benchmark JSON (standard library only).
+
+    python3 bench/make_regressor_table.py regressors.json [--stat median|mean|min] [--time cpu|real]
+
+Uses the aggregate rows (--benchmark_repetitions) when present, else the plain rows (the minimum
+over them for --stat min, the mean otherwise). Prints (1) ns per call for every function and size;
+(2) ratios between them; (3) the growth exponent of the standard regressor (and of its
+references); (4) the targets, met or not, and the Pinocchio 3.7 context figures (measured
+elsewhere on this machine class, not by this benchmark).
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+from collections import defaultdict
+
+FUNCS = [
+    ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd)"),
+    ("ARDL", "slotine_li_regressor", "Slotine-Li regressor Y(q, qd, qd_r, qdd_r)"),
+    ("ARDL", "regressor_times", "Y theta (O(n), no Y)"),
+    ("ARDL", "regressor_transpose_times", "Y^T s (O(n), no Y)"),
+    ("ARDL", "slotine_li_transpose_times", "Y_SL^T s (O(n), no Y)"),
+    ("ARDL", "filtered_regressor_update", "filtered regressor W_k update"),
+    ("ARDL", "base_reduction", "base reduction Y E_b"),
+    ("ref", "inverse_dynamics", "ref: ARDL inverse dynamics (RNEA)"),
+    ("ref", "naive_regressor", "ref: naive Y (10 nb RNEA calls)"),
+    ("ref", "zero_matrix", "ref: setZero() of nv x 10 nb"),
+    ("KDL", "inverse_dynamics", "KDL ChainIdSolver_RNE"),
+]
+Y = ("ARDL", "inverse_dynamics_regressor")
+SL = ("ARDL", "slotine_li_regressor")
+ID = ("ref", "inverse_dynamics")
+ZERO = ("ref", "zero_matrix")
+NAIVE = ("ref", "naive_regressor")
+KDL = ("KDL", "inverse_dynamics")
+PRODUCTS = [("ARDL", "regressor_times"), ("ARDL", "regressor_transpose_times"),
+            ("ARDL", "slotine_li_transpose_times")]
+RATIOS = [
+    ("Y / zero_matrix", Y, ZERO),
+    ("Y / ref ID", Y, ID),
+    ("SL / Y", SL, Y),
+    ("Y theta / ref ID", PRODUCTS[0], ID),
+    ("Y^T s / ref ID", PRODUCTS[1], ID),
+    ("Y_SL^T s / ref ID", PRODUCTS[2], ID),
+    ("Y / KDL ID", Y, KDL),
+    ("naive / Y", NAIVE, Y),
+]
+# Context, not measured by us: Pinocchio 3.7 computeJointTorqueRegressor, zeroing and Debian KDL
+# on this machine class, ns.
+PIN_REGRESSOR = {7: 1280, 203: 735000}
+PIN_GROWTH = 1.9
+ZERO_CONTEXT = {7: 33, 203: 31000}
+KDL_ID_CONTEXT = {7: 1170}
+PAPER_SPEEDUP_AT_200 = 10.0
+# Targets.
+Y_MAX_7 = 320.0           # ns, standard regressor at 7 DOF
+Y_OVER_KDL_7 = 0.3        # about 0.3x KDL ID at 7 DOF, same run
+Y_OVER_ZERO_203 = 1.6     # standard regressor / zeroing at 203 DOF
+SL_OVER_Y = 1.3           # every size
+PRODUCT_OVER_ID = 2.0     # every size
+TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def fmt(ns):
+    if ns is None:
+        return "-"
+    if ns < 1e4:
+        return f"{ns:,.0f}"
+    if ns < 1e6:
+        return f"{ns / 1e3:,.1f} us"
+    return f"{ns / 1e6:,.2f} ms"
+
+
+def load(path, stat, which):
+    with open(path) as f:
+        data = json.load(f)
+    agg, plain = {}, defaultdict(list)
+    for b in data["benchmarks"]:
+        if b.get("error_occurred"):
+            continue
+        t = b[f"{which}_time"] * TO_NS[b.get("time_unit", "ns")]
+        name = b.get("run_name", b["name"])
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == stat:
+                agg[name] = t
+        else:
+            plain[name].append(t)
+    times = {}
+    for name, ts in plain.items():
+        times[name] = min(ts) if stat == "min" else statistics.mean(ts)
+    times.update(agg)
+    res = {}
+    for name, t in times.items():
+        lib, fn, dof = name.split("/")
+        res[(lib, fn, int(dof))] = t
+    return data.get("context", {}), res
+
+
+def slope(points):
+    """Least-squares slope of log t against log n."""
+    xs = [math.log(n) for n, _ in points]
+    ys = [math.log(t) for _, t in points]
+    mx, my = statistics.mean(xs), statistics.mean(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else None
+
+
+def ok(cond):
+    return "met" if cond else "**not met**"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("json")
+    ap.add_argument("--stat", default="median", choices=["median", "mean", "min"])
+    ap.add_argument("--time", default="cpu", choices=["cpu", "real"])
+    a = ap.parse_args()
+    ctx, r = load(a.json, a.stat, a.time)
+    dofs = sorted({d for (_, _, d) in r})
+    get = lambda key, d: r.get((key[0], key[1], d))
+    out = sys.stdout
+
+    out.write(f"Times: {a.stat} of the repetitions, {a.time} time, ns per call unless marked "
+              f"us or ms. Measured by this benchmark.\n\n")
+    out.write("| function | " + " | ".join(f"{d} DOF" for d in dofs) + " |\n")
+    out.write("|---|" + "---:|" * len(dofs) + "\n")
+    for lib, fn, label in FUNCS:
+        out.write(f"| {label} | " + " | ".join(fmt(r.get((lib, fn, d))) for d in dofs) + " |\n")
+    out.write("\n")
+
+    out.write("Ratios (time / time, same run):\n\n")
+    out.write("| ratio | " + " | ".join(f"{d}" for d in dofs) + " |\n")
+    out.write("|---|" + "---:|" * len(dofs) + "\n")
+    for label, num, den in RATIOS:
+        cells = []
+        for d in dofs:
+            n_, d_ = get(num, d), get(den, d)
+            cells.append(f"{n_ / d_:.2f}" if (n_ and d_) else "-")
+        out.write(f"| {label} | " + " | ".join(cells) + " |\n")
+    out.write("\n")
+
+    out.write("Growth exponent k in t ~ n^k (least squares of log t vs log n over all sizes; "
+              "and two-point between 105 and 203 DOF):\n\n")
+    out.write("| function | k, all sizes | k, 105 -> 203 |\n|---|---:|---:|\n")
+    growth = {}
+    for key, label in [(Y, "standard regressor"), (SL, "Slotine-Li regressor"),
+                       (ZERO, "setZero() nv x 10 nb"), (ID, "ARDL inverse dynamics"),
+                       (NAIVE, "naive regressor"), (KDL, "KDL inverse dynamics")]:
+        pts = [(d, get(key, d)) for d in dofs if get(key, d)]
+        k_all = slope(pts) if len(pts) >= 2 else None
+        t105, t203 = get(key, 105), get(key, 203)
+        k_hi = math.log(t203 / t105) / math.log(203 / 105) if (t105 and t203) else None
+        growth[key] = (k_all, k_hi)
+        out.write(f"| {label} | {'-' if k_all is None else f'{k_all:.2f}'} | "
+                  f"{'-' if k_hi is None else f'{k_hi:.2f}'} |\n")
+    out.write(f"| Pinocchio 3.7 computeJointTorqueRegressor (context) | {PIN_GROWTH} | - |\n\n")
+
+    out.write("Targets (measured here):\n\n")
+    y7, kdl7 = get(Y, 7), get(KDL, 7)
+    if y7 is not None:
+        out.write(f"- standard regressor <= {Y_MAX_7:.0f} ns at 7 DOF: {fmt(y7)} ns: "
+                  f"{ok(y7 <= Y_MAX_7)}\n")
+    if y7 and kdl7:
+        out.write(f"- standard regressor about {Y_OVER_KDL_7}x KDL ID at 7 DOF (same run): "
+                  f"{y7 / kdl7:.2f}x (KDL {fmt(kdl7)} ns): {ok(y7 / kdl7 <= Y_OVER_KDL_7)}\n")
+    y203, z203 = get(Y, 203), get(ZERO, 203)
+    if y203 and z203:
+        out.write(f"- standard regressor <= {Y_OVER_ZERO_203}x setZero() at 203 DOF: "
+                  f"{y203 / z203:.2f}x ({fmt(y203)} vs {fmt(z203)}): "
+                  f"{ok(y203 / z203 <= Y_OVER_ZERO_203)}\n")
+    sl = [(d, get(SL, d) / get(Y, d)) for d in dofs if get(SL, d) and get(Y, d)]
+    if sl:
+        worst = max(sl, key=lambda x: x[1])
+        out.write(f"- Slotine-Li within {SL_OVER_Y}x of standard at every size: worst "
+                  f"{worst[1]:.2f}x at {worst[0]} DOF: {ok(worst[1] <= SL_OVER_Y)}\n")
+    for key in PRODUCTS:
+        pr = [(d, get(key, d) / get(ID, d)) for d in dofs if get(key, d) and get(ID, d)]
+        if pr:
+            worst = max(pr, key=lambda x: x[1])
+            out.write(f"- {key[1]} within {PRODUCT_OVER_ID}x of one inverse dynamics call at "
+                      f"every size: worst {worst[1]:.2f}x at {worst[0]} DOF: "
+                      f"{ok(worst[1] <= PRODUCT_OVER_ID)}\n")
+    out.write("\n")
+
+    out.write("Context figures (measured elsewhere on this machine class, NOT by this "
+              "benchmark) against ours:\n\n")
+    out.write("| figure | DOF | context | ours | context / ours |\n|---|---:|---:|---:|---:|\n")
+    for label, table, key in [("Pinocchio 3.7 computeJointTorqueRegressor", PIN_REGRESSOR, Y),
+                              ("setZero() nv x 10 nb", ZERO_CONTEXT, ZERO),
+                              ("KDL ChainIdSolver_RNE", KDL_ID_CONTEXT, KDL)]:
+        for d, ns in table.items():
+            ours = get(key, d)
+            out.write(f"| {label} | {d} | {fmt(ns)} | {fmt(ours)} | "
+                      f"{f'{ns / ours:.2f}' if ours else '-'} |\n")
+    if y203:
+        sp = PIN_REGRESSOR[203] / y203
+        out.write(f"\nThe paper claims {PAPER_SPEEDUP_AT_200:.0f}x over Pinocchio at 200 DOF: "
+                  f"Pinocchio (context) / ours at 203 DOF = {sp:.1f}x: "
+                  f"{ok(sp >= PAPER_SPEEDUP_AT_200)} (needs <= "
+                  f"{fmt(PIN_REGRESSOR[203] / PAPER_SPEEDUP_AT_200)}; depends on the context "
+                  f"figure, not measured here).\n")
+    if ctx:
+        out.write("\nRun context: " + ", ".join(
+            f"{k}={ctx[k]}" for k in ("date", "host_name", "num_cpus", "mhz_per_cpu",
+                                       "library_build_type", "chain_junction",
+                                       "states_per_chain") if k in ctx) + "\n")
+
+
+if __name__ == "__main__":
+    main()
