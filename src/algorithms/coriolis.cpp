@@ -30,10 +30,7 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
   double* IC = s.composite.data();
   for (int i = 0; i < nb; ++i) {
     s.Sd[i] = cross(s.v[i], s.S[i]);
-    // B(I, v) = ((v x*) I - I (v x) + (I v) bar x*) / 2
-    const detail::Matrix6d I = spatial_inertia_matrix(theta.segment<10>(10 * i));
-    s.BC[i] = 0.5 * (detail::cross_force_matrix(s.v[i]) * I - I * detail::cross_motion_matrix(s.v[i]) +
-                     detail::bar_cross_force(detail::inertia_times(theta.data() + 10 * i, s.v[i])));
+    detail::coriolis_block(theta.data() + 10 * i, s.v[i], s.BCtop[i], s.BCbottom[i]);
   }
   // Composites first (children have larger indices), then the entries. With S_i, v_i x S_i and
   // the three force vectors of j in base coordinates, each entry of the ancestor loop of
@@ -42,7 +39,8 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
     const int p = bodies[j].parent;
     if (p >= 0) {
       detail::add_inertia_to_parent(s.X[j], IC + 10 * j, IC + 10 * p);
-      detail::add_congruence(s.X[j], s.BC[j], s.BC[p]);
+      detail::add_coriolis_block_to_parent(s.X[j], s.BCtop[j], s.BCbottom[j], s.BCtop[p],
+                                           s.BCbottom[p]);
     }
   }
   detail::base_frame_axes(model, s, true);
@@ -51,9 +49,12 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
   for (int j = 0; j < nb; ++j) {
     prefix_chain = prefix_chain && bodies[j].parent == j - 1;
     const double* ICj = IC + 10 * j;
-    const Force f1 = detail::inertia_times(ICj, s.Sd[j]) + detail::times(s.BC[j], s.S[j]);
+    // B S = [top; bottom] S_ang and B^T S = [top^T S_ang + bottom^T S_lin; 0].
+    const Force BS(s.BCtop[j] * s.S[j].angular, s.BCbottom[j] * s.S[j].angular);
+    const Force f1 = detail::inertia_times(ICj, s.Sd[j]) + BS;
     const Force f2 = detail::inertia_times(ICj, s.S[j]);
-    const Force f3 = detail::transpose_times(s.BC[j], s.S[j]);
+    const Force f3(s.BCtop[j].transpose() * s.S[j].angular + s.BCbottom[j].transpose() * s.S[j].linear,
+                   Eigen::Vector3d::Zero());
     const int vj = bodies[j].v_index;
     C(vj, vj) = dot(s.S[j], f1);
     if (bodies[j].parent < 0) continue;

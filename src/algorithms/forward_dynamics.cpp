@@ -47,7 +47,7 @@ void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
     const Eigen::Matrix<double, 6, 1> U = s.U[i].vector();
     const detail::Matrix6d Ia = s.IA[i] - U * U.transpose() / s.D[i];
     const Force pa = s.f[i] + detail::times(Ia, s.a[i]) + s.U[i] * (s.u[i] / s.D[i]);
-    detail::add_congruence(s.X[i], Ia, s.IA[p]);
+    detail::add_symmetric_congruence(s.X[i], Ia, s.IA[p]);
     s.f[p] += s.X[i].apply_transpose(pa);
   }
   // Pass 3: accelerations, root to leaves.

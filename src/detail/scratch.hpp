@@ -14,7 +14,7 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
-        composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BC(nb),
+        composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), Kw(6, 10 * static_cast<Eigen::Index>(nb)),
         row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
 
@@ -26,7 +26,8 @@ struct Scratch {
   std::vector<Force> U;          // ABA: IA S
   Eigen::VectorXd composite;     // composite inertias, 10 per body
   std::vector<double> D, u;      // ABA
-  std::vector<Matrix6d> IA, BC;  // articulated inertias / Coriolis composites
+  std::vector<Matrix6d> IA;      // articulated inertias
+  std::vector<Eigen::Matrix3d> BCtop, BCbottom;  // Coriolis composites B = [top, 0; bottom, 0]
   std::vector<Pose> world;       // body poses in the base frame
   std::vector<Transform> Xw;     // base -> body transforms
   Eigen::MatrixXd Sw;            // regressors: joint motion axes in base coordinates, nv x 6
