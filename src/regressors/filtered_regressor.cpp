@@ -13,8 +13,9 @@ void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, con
 }
 
 FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
-                                     double cutoff_hz, double dt)
-    : model_(model), layout_(layout), ws_(model, layout), cutoff_hz_(cutoff_hz), dt_(dt) {
+                                     double cutoff_hz, double dt, FilterStart start)
+    : model_(model), layout_(layout), ws_(model, layout), cutoff_hz_(cutoff_hz), dt_(dt),
+      start_(start) {
   if (!layout.fits(model))
     throw DimensionError("FilteredRegressor: the parameter layout was made for another model than \"" +
                          model.name() + "\"");
@@ -55,6 +56,7 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   }
   if (!started_) {
     state_ = beta_ * Y1_;
+    if (start_ == FilterStart::AtRest) state_ -= Y2_;
     started_ = true;
   } else {
     state_ = a_ * state_ + (1.0 - a_) * (beta_ * Y1_ - Y2_);
@@ -66,7 +68,10 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
 const Eigen::VectorXd& FilteredRegressor::filter_torque(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   detail::check_v("FilteredRegressor::filter_torque", "tau", tau, model_, ws_);
   if (!torque_started_) {
-    tau_f_.setZero();
+    if (start_ == FilterStart::AtRest)
+      tau_f_ = tau;
+    else
+      tau_f_.setZero();
     torque_started_ = true;
   } else {
     tau_f_ = a_ * tau_f_ + (1.0 - a_) * tau;

@@ -79,6 +79,32 @@ TEST(FilteredRegressor, ExactDiscreteIdentityAndFirstOrderAccuracy) {
   RecordProperty("relative_error_1kHz", std::to_string(e1));
 }
 
+TEST(FilteredRegressor, StartingAtRestBothInitialisationsAgree) {
+  // From rest (qd = qdd = 0 at t = 0) ARDL's initialisation leaves no transient (algorithms.md §4.3).
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  Workspace ws(m, layout);
+  FilteredRegressor exact(m, layout, 5.0, 1e-3), at_rest(m, layout, 5.0, 1e-3, FilterStart::AtRest);
+  const Eigen::VectorXd theta = m.parameters();
+  double worst = 0, scale = 0, start_gap = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = k * 1e-3;
+    // q(t) = q0 + c t^3: starts at rest with zero acceleration.
+    const Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(7, 0.2, 0.8);
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(7, 0.3) + c * t * t * t, qd = 3 * c * t * t,
+                          qdd = 6 * c * t;
+    const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, qd, qdd);
+    const Eigen::VectorXd e1 = exact.update(q, qd) * theta - exact.filter_torque(tau);
+    const Eigen::VectorXd e2 = at_rest.update(q, qd) * theta - at_rest.filter_torque(tau);
+    worst = std::max(worst, (e1 - e2).cwiseAbs().maxCoeff());
+    scale = std::max(scale, tau.cwiseAbs().maxCoeff());
+    if (k == 0) start_gap = (at_rest.regressor() * theta - tau).cwiseAbs().maxCoeff();
+  }
+  EXPECT_LT(start_gap, 1e-12 * scale);  // W_0 theta = g = tau_0 at rest
+  // Afterwards the two differ by a^k (Y2_0 theta - tau_0) = 0: the same errors.
+  EXPECT_LT(worst, 1e-10 * scale);
+}
+
 TEST(FilteredRegressor, CutoffIsTheMinus3dBFrequency) {
   // A sinusoidal torque at the cut-off frequency comes out with gain 1/sqrt(2).
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));

@@ -10,6 +10,15 @@
 
 namespace ardl {
 
+/// How the filters start (algorithms.md §4.3).
+enum class FilterStart {
+  /// W_0 = 0 and tau_f,0 = 0: W_k theta = F_k[tau~] holds exactly from the first step.
+  Exact,
+  /// ARDL's choice: the regressor filter starts at beta Y1_0 - Y2_0 and tau_f,0 = tau_0. It leaves
+  /// a transient a^k (M qdd + Mdot qd)(0) in W_k theta - tau_f,k: none if the robot starts at rest.
+  AtRest,
+};
+
 /// Holds the state of a first-order low-pass filter F_k[u] = a F_{k-1}[u] + (1 - a) u_k with
 /// pole a = exp(-2 pi f_c dt) (f_c the cut-off frequency in Hz), applied both to the torque and,
 /// through tau = d/dt(Y1 theta) + Y2 theta (Y1 theta = M qd, Y2 theta = g - C^T qd + friction), to
@@ -19,14 +28,15 @@ namespace ardl {
 ///
 /// so that W_k theta = F_k[tau~] exactly, tau~_k = (Y1_k - Y1_{k-1}) theta / dt + Y2_k theta the
 /// backward-difference torque of the interval (k-1, k]: W_k theta equals the filtered torque up to
-/// O(dt). No joint acceleration is needed. The first update initialises the filter (algorithms.md
-/// §4.3, option A): W_0 = 0 and tau_f,0 = 0.
+/// O(dt). No joint acceleration is needed. The first update initialises the filter as `start`
+/// says.
 ///
 /// Per step: call update(q_k, qd_k), then filter_torque(tau) with the torque applied over
 /// (k-1, k]. Both allocate nothing.
 class FilteredRegressor {
  public:
-  FilteredRegressor(const Model& model, const ParameterLayout& layout, double cutoff_hz, double dt);
+  FilteredRegressor(const Model& model, const ParameterLayout& layout, double cutoff_hz, double dt,
+                    FilterStart start = FilterStart::Exact);
 
   void reset();
   /// W_k (nv x layout.size()).
@@ -48,6 +58,7 @@ class FilteredRegressor {
   ParameterLayout layout_;
   Workspace ws_;
   double cutoff_hz_, dt_, a_, beta_;
+  FilterStart start_;
   bool started_ = false, torque_started_ = false;
   Eigen::MatrixXd Y1_, Y2_, Y3_, state_, W_;
   Eigen::VectorXd tau_f_, zero_;
