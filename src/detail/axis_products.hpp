@@ -7,8 +7,11 @@
 
 namespace ardl::detail {
 
+/// Joint axes (or their derivatives) in base coordinates, one row per joint: [angular, linear].
+using AxisMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+
 /// y[r] = sum_k axes(r0 + r, k) f[k] for r in [0, rows): axes is nv x 6, column-major.
-inline void axis_dot_rows(const Eigen::MatrixXd& axes, Eigen::Index r0, Eigen::Index rows,
+inline void axis_dot_rows(const AxisMatrix& axes, Eigen::Index r0, Eigen::Index rows,
                           const double* f, double* y) {
   const double* a0 = axes.col(0).data() + r0;
   const double* a1 = axes.col(1).data() + r0;
@@ -22,7 +25,7 @@ inline void axis_dot_rows(const Eigen::MatrixXd& axes, Eigen::Index r0, Eigen::I
 }
 
 /// Single entry: axes.row(r) . f.
-inline double axis_dot(const Eigen::MatrixXd& axes, Eigen::Index r, const double* f) {
+inline double axis_dot(const AxisMatrix& axes, Eigen::Index r, const double* f) {
   const Eigen::Index n = axes.rows();
   const double* a = axes.data() + r;
   return a[0] * f[0] + a[n] * f[1] + a[2 * n] * f[2] + a[3 * n] * f[3] + a[4 * n] * f[4] +

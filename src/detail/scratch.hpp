@@ -30,8 +30,8 @@ struct Scratch {
   std::vector<Eigen::Matrix3d> BCtop, BCbottom;  // Coriolis composites B = [top, 0; bottom, 0]
   std::vector<Pose> world;       // body poses in the base frame
   std::vector<Transform> Xw;     // base -> body transforms
-  Eigen::MatrixXd Sw;            // regressors: joint motion axes in base coordinates, nv x 6
-  Eigen::MatrixXd Sdw;           // filtered regressor: v_j x S_j in base coordinates
+  Eigen::Matrix<double, Eigen::Dynamic, 6> Sw;            // regressors: joint motion axes in base coordinates, nv x 6
+  Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
   Eigen::MatrixXd Kw;            // regressors: body force blocks in base coordinates, 6 x 10 nb
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
 };

@@ -52,7 +52,7 @@ ForceBlock force_block(const Scratch& s, int i, bool slotine_li) {
 }
 
 /// Inertial columns of Y: block (j, i) = axes.row(j) * Kw_i for j an ancestor of i (or i), else 0.
-void assemble_blocks(const Model& model, const Eigen::MatrixXd& axes, const Eigen::MatrixXd& Kw,
+void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::MatrixXd& Kw,
                      Eigen::Ref<Eigen::MatrixXd> Y) {
   const auto& bodies = model.bodies();
   const int nv = model.nv();
