@@ -19,13 +19,6 @@ std::string num(double x) {
 }
 std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
-/// URDF rpy of R = Rz(y) Ry(p) Rx(r).
-Eigen::Vector3d rpy_of(const Eigen::Matrix3d& R) {
-  const double p = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double r = std::atan2(R(2, 1), R(2, 2));
-  const double y = std::atan2(R(1, 0), R(0, 0));
-  return {r, p, y};
-}
 Eigen::Matrix3d from_rpy(const Eigen::Vector3d& e) {
   return (Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
@@ -156,7 +149,6 @@ RandomRobot make_random_robot(unsigned seed, const RandomRobotOptions& o) {
   mj << "    <body name=\"base\">\n";
   body(0, 1);
   mj << "    </body>\n  </worldbody>\n</mujoco>\n";
-  (void)rpy_of;
   return {urdf.str(), mj.str()};
 }
 

@@ -19,7 +19,8 @@ void frame_jacobian_into(const Model& model, Workspace& ws,
 
 /// dJ/dt along (q, qd) for the same frame and coordinates, so that the frame's acceleration in
 /// those coordinates is J qdd + Jdot qd (for LocalWorldAligned the linear rows give the
-/// classical acceleration of the frame origin). Result in ws.jacobian_dot.
+/// classical acceleration of the frame origin). Result in ws.jacobian_dot; for Local it also
+/// overwrites ws.jacobian (with the world-aligned Jacobian it needs).
 const Eigen::MatrixXd& frame_jacobian_time_derivative(const Model& model, Workspace& ws,
                                                       const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
