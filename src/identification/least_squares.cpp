@@ -60,7 +60,9 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
     throw InvalidArgumentError("stack_filtered_regressors(): skip must be in [0, samples)");
   if (base && base->full_size() != layout.size())
     throw DimensionError("stack_filtered_regressors(): the base parameters were computed for another layout");
-  FilteredRegressor filter(model, layout, cutoff_hz, dt);
+  // In base coordinates the filter state is nv x b (algorithms.md §4.3).
+  FilteredRegressor filter = base ? FilteredRegressor(model, layout, *base, cutoff_hz, dt)
+                                  : FilteredRegressor(model, layout, cutoff_hz, dt);
   RegressionProblem pr;
   pr.nv = n;
   pr.W.resize((N - skip) * n, base ? base->size() : layout.size());
@@ -70,10 +72,7 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
     const Eigen::VectorXd& tf = filter.filter_torque(d.tau.col(k));
     if (k < skip) continue;
     const Eigen::Index row = (k - skip) * n;
-    if (base)
-      base->reduce_into(W, pr.W.middleRows(row, n));
-    else
-      pr.W.middleRows(row, n) = W;
+    pr.W.middleRows(row, n) = W;
     pr.T.segment(row, n) = tf;
   }
   return pr;

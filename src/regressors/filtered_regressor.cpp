@@ -29,6 +29,20 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
   tau_f_ = zero_ = Eigen::VectorXd::Zero(n);
 }
 
+FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
+                                     const BaseParameters& base, double cutoff_hz, double dt,
+                                     FilterStart start)
+    : FilteredRegressor(model, layout, cutoff_hz, dt, start) {
+  if (base.full_size() != layout.size())
+    throw DimensionError("FilteredRegressor: the base parameters were computed for a layout with " +
+                         std::to_string(base.full_size()) + " columns, this one has " +
+                         std::to_string(layout.size()));
+  reduced_ = true;
+  base_ = base;
+  const int n = model.nv(), b = base.size();
+  Y1b_ = Y2b_ = state_ = W_ = Eigen::MatrixXd::Zero(n, b);
+}
+
 void FilteredRegressor::reset() {
   started_ = torque_started_ = false;
   W_.setZero();
@@ -54,14 +68,20 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
       if (int c = layout_.joint_column(j, "Ia"); c >= 0) Y1_(j, c) = qd[j];
     }
   }
+  if (reduced_) {
+    base_.reduce_into(Y1_, Y1b_);
+    base_.reduce_into(Y2_, Y2b_);
+  }
+  const Eigen::MatrixXd& Y1 = reduced_ ? Y1b_ : Y1_;
+  const Eigen::MatrixXd& Y2 = reduced_ ? Y2b_ : Y2_;
   if (!started_) {
-    state_ = beta_ * Y1_;
-    if (start_ == FilterStart::AtRest) state_ -= Y2_;
+    state_ = beta_ * Y1;
+    if (start_ == FilterStart::AtRest) state_ -= Y2;
     started_ = true;
   } else {
-    state_ = a_ * state_ + (1.0 - a_) * (beta_ * Y1_ - Y2_);
+    state_ = a_ * state_ + (1.0 - a_) * (beta_ * Y1 - Y2);
   }
-  W_ = beta_ * Y1_ - state_;
+  W_ = beta_ * Y1 - state_;
   return W_;
 }
 

@@ -105,6 +105,29 @@ TEST(FilteredRegressor, StartingAtRestBothInitialisationsAgree) {
   EXPECT_LT(worst, 1e-10 * scale);
 }
 
+TEST(FilteredRegressor, BaseCoordinatesGiveTheSameFilteredTorque) {
+  // The null spaces of Y, Y1 and Y2 coincide, so filtering the kept columns only loses nothing.
+  const Model m = io::load_urdf(model_path("franka_panda.urdf"));
+  JointParameterOptions o;
+  o.viscous = o.coulomb = true;
+  const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
+  const BaseParameters base = compute_base_parameters(m, layout);
+  FilteredRegressor full(m, layout, 5.0, 1e-3), reduced(m, layout, base, 5.0, 1e-3);
+  const Trajectory tr = make_trajectory(m.nv());
+  std::mt19937 rng(83);
+  const Eigen::VectorXd theta = random_vector(rng, layout.size()), theta_b = base.project(theta);
+  Eigen::VectorXd q, qd, qdd;
+  double worst = 0;
+  for (int k = 0; k < 500; ++k) {
+    tr.at(k * 1e-3, q, qd, qdd);
+    const Eigen::VectorXd tf = full.update(q, qd) * theta;
+    const Eigen::MatrixXd& Wb = reduced.update(q, qd);
+    ASSERT_EQ(Wb.cols(), base.size());
+    worst = std::max(worst, relative_error(Wb * theta_b, tf));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(FilteredRegressor, CutoffIsTheMinus3dBFrequency) {
   // A sinusoidal torque at the cut-off frequency comes out with gain 1/sqrt(2).
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));

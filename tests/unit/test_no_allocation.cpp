@@ -61,11 +61,14 @@ TEST(NoAllocation, RegressorsDoNotAllocate) {
     });
     EXPECT_EQ(n, 0) << r.name();
     FilteredRegressor filter(r, layout, 5.0, 1e-3);
+    FilteredRegressor reduced(r, layout, compute_base_parameters(r, layout), 5.0, 1e-3);
     filter.update(q, qd);  // first call initialises
+    reduced.update(q, qd);
     const long m = allocations_during([&] {
       for (int k = 0; k < 3; ++k) {
         filter.update(q, qd);
         filter.filter_torque(qd);
+        reduced.update(q, qd);
       }
     });
     EXPECT_EQ(m, 0) << r.name();

@@ -6,6 +6,7 @@
 
 #include "ardl/algorithms/workspace.hpp"
 #include "ardl/model/model.hpp"
+#include "ardl/regressors/base_parameters.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 
 namespace ardl {
@@ -37,9 +38,13 @@ class FilteredRegressor {
  public:
   FilteredRegressor(const Model& model, const ParameterLayout& layout, double cutoff_hz, double dt,
                     FilterStart start = FilterStart::Exact);
+  /// Filters in base coordinates (algorithms.md §4.3): W_k is nv x base.size() and
+  /// W_k theta_b = W_k^full theta for theta_b = base.project(theta); the filter state is nv x b.
+  FilteredRegressor(const Model& model, const ParameterLayout& layout, const BaseParameters& base,
+                    double cutoff_hz, double dt, FilterStart start = FilterStart::Exact);
 
   void reset();
-  /// W_k (nv x layout.size()).
+  /// W_k (nv x layout.size(), or nv x base.size() in base coordinates).
   const Eigen::MatrixXd& update(const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const Eigen::Ref<const Eigen::VectorXd>& qd);
   /// tau_f,k.
@@ -59,8 +64,10 @@ class FilteredRegressor {
   Workspace ws_;
   double cutoff_hz_, dt_, a_, beta_;
   FilterStart start_;
+  bool reduced_ = false;
+  BaseParameters base_;
   bool started_ = false, torque_started_ = false;
-  Eigen::MatrixXd Y1_, Y2_, Y3_, state_, W_;
+  Eigen::MatrixXd Y1_, Y2_, Y3_, Y1b_, Y2b_, state_, W_;
   Eigen::VectorXd tau_f_, zero_;
 };
 
