@@ -19,32 +19,4 @@
 # (fastest repetition).
 # bench_regressors checks Y theta == RNEA on every chain before timing and exits 2 otherwise.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${ARDL_BENCH_BUILD_DIR:-$root/build-bench}
-out=${ARDL_BENCH_OUT:-$build/bench-results}
-jobs=${JOBS:-1}
-reps=${REPS:-5}
-min_time=${MIN_TIME:-0.25}
-
-if [[ "${ARDL_BENCH_NO_BUILD:-0}" != 1 ]]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DARDL_NATIVE=ON \
-    -DARDL_BUILD_BENCHMARKS=ON -DARDL_BUILD_TESTS=OFF -DARDL_BUILD_APPS=OFF
-  cmake --build "$build" --target bench_regressors -j "$jobs"
-fi
-
-mkdir -p "$out"
-pin=()
-if [[ -n "${ARDL_BENCH_CPU:-}" ]]; then pin=(taskset -c "$ARDL_BENCH_CPU"); fi
-"${pin[@]}" "$build/bench/bench_regressors" \
-  --benchmark_repetitions="$reps" \
-  --benchmark_min_time="$min_time" \
-  --benchmark_enable_random_interleaving=true \
-  --benchmark_display_aggregates_only=true \
-  --benchmark_out="$out/regressors.json" --benchmark_out_format=json \
-  "$@" | tee "$out/regressors.txt"
-
-python3 "$root/bench/make_regressor_table.py" "$out/regressors.json" > "$out/regressors_table.md"
-python3 "$root/bench/make_regressor_table.py" --stat min "$out/regressors.json" \
-  > "$out/regressors_table_min.md"
-echo "results: $out/regressors.json, $out/regressors.txt, $out/regressors_table.md (medians)," \
-  "$out/regressors_table_min.md"
+exec "$(dirname "${BASH_SOURCE[0]}")/run_benchmark.sh" bench_regressors regressors make_regressor_table.py regressors_table "$@"
