@@ -59,16 +59,27 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::Ma
   bool prefix_chain = true;  // ancestors of i are exactly 0..i
   for (int i = 0; i < model.num_bodies(); ++i) {
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
+    if (prefix_chain) {
+      // Register-blocked: 8 rows x 10 columns per step (fixed-size products), then the rest.
+      const Eigen::Map<const Eigen::Matrix<double, 6, 10>> K(Kw.col(10 * i).data());
+      const int rows = i + 1;
+      int r0 = 0;
+      for (; r0 + 8 <= rows; r0 += 8) {
+        const Eigen::Matrix<double, 8, 6> A = axes.block<8, 6>(r0, 0);
+        Y.block<8, 10>(r0, 10 * i).noalias() = A.lazyProduct(K);
+      }
+      for (int c = 0; c < 10; ++c) {
+        double* y = Y.col(10 * i + c).data();
+        axis_dot_rows(axes, r0, rows - r0, Kw.col(10 * i + c).data(), y + r0);
+        std::fill(y + rows, y + nv, 0.0);
+      }
+      continue;
+    }
     for (int c = 0; c < 10; ++c) {
       const double* k = Kw.col(10 * i + c).data();
       double* y = Y.col(10 * i + c).data();
-      if (prefix_chain) {
-        axis_dot_rows(axes, 0, i + 1, k, y);
-        std::fill(y + i + 1, y + nv, 0.0);
-      } else {
-        std::fill(y, y + nv, 0.0);
-        for (int j = i; j >= 0; j = bodies[j].parent) y[bodies[j].v_index] = axis_dot(axes, bodies[j].v_index, k);
-      }
+      std::fill(y, y + nv, 0.0);
+      for (int j = i; j >= 0; j = bodies[j].parent) y[bodies[j].v_index] = axis_dot(axes, bodies[j].v_index, k);
     }
   }
 }
