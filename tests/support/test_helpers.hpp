@@ -53,6 +53,34 @@ inline std::vector<TestRobot> all_robots() {
   return r;
 }
 
+/// A planar arm of two links turning about z: link1 at the base, link2 at (l1, 0, 0) of link1.
+/// Inertias are about each link's COM in link axes.
+struct Planar2RSpec {
+  double m1, m2, l1;
+  Eigen::Vector3d com1, com2;
+  Eigen::Matrix3d inertia1, inertia2;
+  Eigen::Vector3d gravity;
+};
+
+inline Model planar_2r_model(const Planar2RSpec& a) {
+  ModelBuilder b("planar_2r");
+  b.set_gravity(a.gravity);
+  b.add_link("base", 1.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 0.01);
+  b.add_link("link1", a.m1, a.com1, a.inertia1);
+  b.add_link("link2", a.m2, a.com2, a.inertia2);
+  JointSpec j1;
+  j1.name = "joint1";
+  j1.parent = "base";
+  j1.child = "link1";
+  j1.type = JointType::Continuous;
+  JointSpec j2 = j1;
+  j2.name = "joint2";
+  j2.parent = "link1";
+  j2.child = "link2";
+  j2.origin.translation = {a.l1, 0, 0};
+  return b.add_joint(j1).add_joint(j2).build();
+}
+
 /// max |a - b| / max(1, max |b|).
 inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());

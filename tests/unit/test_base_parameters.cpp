@@ -7,23 +7,9 @@ namespace ardl::test {
 namespace {
 
 Model planar_2r(const Eigen::Vector3d& gravity) {
-  ModelBuilder b("planar_2r");
-  b.set_gravity(gravity);
+  // COMs off the link axes, so that every first moment acts.
   const Eigen::Matrix3d I = Eigen::Vector3d(0.01, 0.02, 0.025).asDiagonal();
-  b.add_link("base", 1.0, Eigen::Vector3d::Zero(), I);
-  b.add_link("link1", 1.3, {0.3, 0.02, 0.01}, I);
-  b.add_link("link2", 0.8, {0.25, -0.03, 0.02}, I);
-  JointSpec j1;
-  j1.name = "joint1";
-  j1.parent = "base";
-  j1.child = "link1";
-  j1.type = JointType::Continuous;
-  JointSpec j2 = j1;
-  j2.name = "joint2";
-  j2.parent = "link1";
-  j2.child = "link2";
-  j2.origin.translation = {0.7, 0, 0};
-  return b.add_joint(j1).add_joint(j2).build();
+  return planar_2r_model({1.3, 0.8, 0.7, {0.3, 0.02, 0.01}, {0.25, -0.03, 0.02}, I, I, gravity});
 }
 
 int svd_rank(const Model& m, const ParameterLayout& layout, unsigned seed) {

@@ -9,24 +9,10 @@ struct Arm2R {
   double m1 = 1.3, m2 = 0.8, l1 = 0.7, lc1 = 0.3, lc2 = 0.25, I1 = 0.06, I2 = 0.03, g0 = 9.81;
 
   Model model() const {
-    ModelBuilder b("planar_2r");
-    b.set_gravity({0, -g0, 0});
     // Thin cylinders along x: moments (I_axis_small, I, I) about the COM; the z one is what counts.
-    b.add_link("base", 1.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 0.01);
-    b.add_link("link1", m1, {lc1, 0, 0}, Eigen::Vector3d(0.001, I1, I1).asDiagonal());
-    b.add_link("link2", m2, {lc2, 0, 0}, Eigen::Vector3d(0.001, I2, I2).asDiagonal());
-    JointSpec j1;
-    j1.name = "joint1";
-    j1.parent = "base";
-    j1.child = "link1";
-    j1.type = JointType::Continuous;
-    JointSpec j2 = j1;
-    j2.name = "joint2";
-    j2.parent = "link1";
-    j2.child = "link2";
-    j2.origin.translation = {l1, 0, 0};
-    b.add_joint(j1).add_joint(j2);
-    return b.build();
+    return planar_2r_model({m1, m2, l1, {lc1, 0, 0}, {lc2, 0, 0},
+                            Eigen::Vector3d(0.001, I1, I1).asDiagonal(),
+                            Eigen::Vector3d(0.001, I2, I2).asDiagonal(), {0, -g0, 0}});
   }
   Eigen::Matrix2d M(const Eigen::Vector2d& q) const {
     const double c2 = std::cos(q[1]);
