@@ -10,11 +10,10 @@ references); (4) the targets, met or not, and the Pinocchio 3.7 context figures 
 elsewhere on this machine class, not by this benchmark).
 """
 import argparse
-import json
 import math
 import statistics
 import sys
-from collections import defaultdict
+from bench_results import fmt, load
 
 FUNCS = [
     ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd)"),
@@ -60,44 +59,6 @@ Y_OVER_KDL_7 = 0.3        # about 0.3x KDL ID at 7 DOF, same run
 Y_OVER_ZERO_203 = 1.6     # standard regressor / zeroing at 203 DOF
 SL_OVER_Y = 1.3           # every size
 PRODUCT_OVER_ID = 2.0     # every size
-TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
-
-
-def fmt(ns):
-    if ns is None:
-        return "-"
-    if ns < 1e4:
-        return f"{ns:,.0f}"
-    if ns < 1e6:
-        return f"{ns / 1e3:,.1f} us"
-    return f"{ns / 1e6:,.2f} ms"
-
-
-def load(path, stat, which):
-    with open(path) as f:
-        data = json.load(f)
-    agg, plain = {}, defaultdict(list)
-    for b in data["benchmarks"]:
-        if b.get("error_occurred"):
-            continue
-        t = b[f"{which}_time"] * TO_NS[b.get("time_unit", "ns")]
-        name = b.get("run_name", b["name"])
-        if b.get("run_type") == "aggregate":
-            if b.get("aggregate_name") == stat:
-                agg[name] = t
-        else:
-            plain[name].append(t)
-    times = {}
-    for name, ts in plain.items():
-        times[name] = min(ts) if stat == "min" else statistics.mean(ts)
-    times.update(agg)
-    res = {}
-    for name, t in times.items():
-        lib, fn, dof = name.split("/")
-        res[(lib, fn, int(dof))] = t
-    return data.get("context", {}), res
-
-
 def slope(points):
     """Least-squares slope of log t against log n."""
     xs = [math.log(n) for n, _ in points]

@@ -9,10 +9,8 @@ Prints (1) ns per call for every function and size, ARDL vs KDL; (2) the targets
 DOF against the Pinocchio 3.7 context figures (measured elsewhere, not by this benchmark).
 """
 import argparse
-import json
-import statistics
 import sys
-from collections import defaultdict
+from bench_results import fmt, load
 
 FUNCS = [
     ("inverse_dynamics", "inverse dynamics (RNEA)", "inverse_dynamics"),
@@ -42,40 +40,6 @@ PIN_FACTOR = {"inverse_dynamics": 1.0, "mass_matrix": 1.0, "coriolis_matrix": 0.
               "gravity_torques": 1.0, "forward_dynamics": 1.0}
 KDL_SPEEDUP = {"inverse_dynamics": 2.0, "mass_matrix": 4.0, "coriolis_times_velocity": 2.0,
                "gravity_torques": 2.0}
-TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
-
-
-def fmt(ns):
-    if ns is None:
-        return "-"
-    if ns < 1e4:
-        return f"{ns:,.0f}"
-    return f"{ns / 1e3:,.1f} us"
-
-
-def load(path, stat, which):
-    with open(path) as f:
-        data = json.load(f)
-    agg, plain = {}, defaultdict(list)
-    for b in data["benchmarks"]:
-        t = b[f"{which}_time"] * TO_NS[b.get("time_unit", "ns")]
-        name = b.get("run_name", b["name"])
-        if b.get("run_type") == "aggregate":
-            if b.get("aggregate_name") == stat:
-                agg[name] = t
-        else:
-            plain[name].append(t)
-    times = {}
-    for name, ts in plain.items():
-        times[name] = min(ts) if stat == "min" else statistics.mean(ts)
-    times.update(agg)
-    res = {}
-    for name, t in times.items():
-        lib, fn, dof = name.split("/")
-        res[(lib, fn, int(dof))] = t
-    return data.get("context", {}), res
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("json")
