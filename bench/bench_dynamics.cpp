@@ -29,6 +29,7 @@
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/algorithms/workspace.hpp"
 #include "ardl/io/urdf.hpp"
+#include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
 
@@ -37,8 +38,9 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr int kStates = 5000;
-constexpr int kArms[] = {ARDL_BENCH_ARMS};
+using ardl::bench::chain_file;
+using ardl::bench::kArms;
+using ardl::bench::kStates;
 
 struct Problem {
   explicit Problem(int arms_, ardl::Model m)
@@ -55,10 +57,6 @@ struct Problem {
 };
 
 std::vector<std::unique_ptr<Problem>> g_problems;
-
-std::string chain_file(int arms) {
-  return std::string(ARDL_BENCH_CHAIN_DIR) + "/kuka_lwr4_chain" + std::to_string(arms) + ".urdf";
-}
 
 void make_states(Problem& p, unsigned seed) {
   const int n = p.n;
@@ -124,17 +122,7 @@ void cross_check(Problem& p) {
 
 template <class F>
 void register_one(const std::string& lib, const std::string& fn, Problem* p, F body) {
-  const std::string name = lib + "/" + fn + "/" + std::to_string(p->n);
-  benchmark::RegisterBenchmark(name.c_str(),
-                               [p, body](benchmark::State& st) {
-                                 int k = 0;
-                                 for (auto _ : st) {
-                                   body(*p, k);
-                                   if (++k == kStates) k = 0;
-                                 }
-                                 st.counters["dof"] = p->n;
-                               })
-      ->Unit(benchmark::kNanosecond);
+  ardl::bench::register_cycling(lib + "/" + fn, p, body);
 }
 
 void register_ardl(const std::string& lib, Problem* p, bool check) {

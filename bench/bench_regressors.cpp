@@ -25,6 +25,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ardl/ardl.hpp"
+#include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
 
@@ -33,8 +34,8 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr int kStates = 5000;
-constexpr int kArms[] = {ARDL_BENCH_ARMS};
+using ardl::bench::kArms;
+using ardl::bench::kStates;
 
 struct Problem {
   Problem(ardl::Model m)
@@ -100,16 +101,7 @@ void cross_check(Problem& p) {
 
 template <class F>
 void add(const std::string& name, Problem* p, F body) {
-  benchmark::RegisterBenchmark((name + "/" + std::to_string(p->n)).c_str(),
-                               [p, body](benchmark::State& st) {
-                                 int k = 0;
-                                 for (auto _ : st) {
-                                   body(*p, k);
-                                   if (++k == kStates) k = 0;
-                                 }
-                                 st.counters["dof"] = p->n;
-                               })
-      ->Unit(benchmark::kNanosecond);
+  ardl::bench::register_cycling(name, p, body);
 }
 
 void register_all(Problem* p) {
@@ -171,8 +163,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   unsigned seed = 20240607;
   for (int arms : kArms) {
-    auto p = std::make_unique<Problem>(ardl::io::load_urdf(std::string(ARDL_BENCH_CHAIN_DIR) +
-                                                           "/kuka_lwr4_chain" + std::to_string(arms) + ".urdf"));
+    auto p = std::make_unique<Problem>(ardl::io::load_urdf(ardl::bench::chain_file(arms)));
     make_states(*p, seed++);
     cross_check(*p);
     p->filter.update(p->q[0], p->qd[0]);
