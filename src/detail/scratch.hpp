@@ -11,12 +11,19 @@ namespace ardl::detail {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+/// Regressors: a body's state in base coordinates (src/regressors/base_frame_blocks.cpp).
+struct BaseFrameBody {
+  Eigen::Matrix3d R;  // body -> base rotation
+  Eigen::Vector3d p;  // body origin
+  Motion V, W, A;     // velocity, reference velocity, reference acceleration (about the base origin)
+};
+
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), Kw(6, 10 * static_cast<Eigen::Index>(nb)),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), base_bodies(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -34,6 +41,7 @@ struct Scratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
   Eigen::MatrixXd Kw;            // regressors: body force blocks in base coordinates, 6 x 10 nb
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
+  std::vector<BaseFrameBody> base_bodies;  // regressors
 };
 
 }  // namespace ardl::detail

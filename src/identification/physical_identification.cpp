@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "ardl/core/errors.hpp"
 
@@ -85,6 +86,7 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
   Eigen::MatrixXd H(p, p);
   Eigen::VectorXd grad(p);
   for (int outer = 0; outer < 60 && r.newton_iterations < o.max_newton_iterations; ++outer) {
+    double previous_decrement = std::numeric_limits<double>::infinity();
     for (int it = 0; it < 100 && r.newton_iterations < o.max_newton_iterations; ++it) {
       ++r.newton_iterations;
       H = t * G;
@@ -105,17 +107,26 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
       }
       const Eigen::VectorXd step = -H.ldlt().solve(grad);
       const double decrement = -grad.dot(step);
-      if (!step.allFinite() || !(decrement > 2e-12)) break;
+      // decrement / 2 bounds the distance to the centre of t * residual + barrier (1e-8 / t in
+      // residual units). Near the centre Newton shrinks it by orders of magnitude per step; when
+      // it stops shrinking it sits on the rounding floor of t * residual at large t (the
+      // ill-conditioned H along poorly observed directions), and further steps only creep.
+      if (!step.allFinite() || !(decrement > 1e-8)) break;
+      if (decrement < 1e-3 && decrement > 0.5 * previous_decrement) break;
+      previous_decrement = decrement;
       const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon).value;
       double s = 1.0;
-      for (int ls = 0; ls < 60; ++ls, s *= 0.5) {
+      bool accepted = false;
+      for (int ls = 0; ls < 60 && !accepted; ++ls, s *= 0.5) {
         const Eigen::VectorXd trial = theta + s * step;
         const Barrier bt = barrier(trial, nb, o.epsilon);
         // The slack absorbs rounding of f at large t.
-        if (bt.feasible && t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0)) break;
+        accepted = bt.feasible &&
+                   t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0);
+        if (accepted) theta = trial;
       }
-      if (!barrier(theta + s * step, nb, o.epsilon).feasible) break;
-      theta += s * step;
+      // No decrease left that rounding can resolve: this t is centred as well as it can be.
+      if (!accepted) break;
     }
     if (m / t < o.relative_gap * std::max(residual(theta), 1e-300)) {
       r.converged = true;

@@ -10,7 +10,9 @@
 
 #include "../algorithms/common.hpp"
 #include "../detail/axis_products.hpp"
+#include "base_frame_blocks.hpp"
 #include "regressor_blocks.hpp"
+#include "regressor_entries.hpp"
 
 #include <algorithm>
 
@@ -37,20 +39,6 @@ void store_in_base(Scratch& s, int i, const ForceBlock& K) {
   top.noalias() += skew(s.Xw[i].translation) * bottom;
 }
 
-/// K_i (f_i = K_i pi_i) of body i.
-ForceBlock force_block(const Scratch& s, int i, bool slotine_li) {
-  ForceBlock K;
-  if (!slotine_li) {
-    K.add_A(s.a[i]);
-    K.add_B(s.v[i], s.v[i], 1.0);
-  } else {
-    K.add_A(s.a[i] - cross(s.v[i], s.w[i]) * 0.5);
-    K.add_B(s.v[i], s.w[i], 0.5);
-    K.add_B(s.w[i], s.v[i], 0.5);
-  }
-  return K;
-}
-
 /// Inertial columns of Y: block (j, i) = axes.row(j) * Kw_i for j an ancestor of i (or i), else 0.
 void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::MatrixXd& Kw,
                      Eigen::Ref<Eigen::MatrixXd> Y) {
@@ -60,19 +48,7 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::Ma
   for (int i = 0; i < model.num_bodies(); ++i) {
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
     if (prefix_chain) {
-      // Register-blocked: 8 rows x 10 columns per step (fixed-size products), then the rest.
-      const Eigen::Map<const Eigen::Matrix<double, 6, 10>> K(Kw.col(10 * i).data());
-      const int rows = i + 1;
-      int r0 = 0;
-      for (; r0 + 8 <= rows; r0 += 8) {
-        const Eigen::Matrix<double, 8, 6> A = axes.block<8, 6>(r0, 0);
-        Y.block<8, 10>(r0, 10 * i).noalias() = A.lazyProduct(K);
-      }
-      for (int c = 0; c < 10; ++c) {
-        double* y = Y.col(10 * i + c).data();
-        axis_dot_rows(axes, r0, rows - r0, Kw.col(10 * i + c).data(), y + r0);
-        std::fill(y + rows, y + nv, 0.0);
-      }
+      chain_block(axes, i + 1, nv, Kw.col(10 * i).data(), Y.col(10 * i).data(), Y.outerStride());
       continue;
     }
     for (int c = 0; c < 10; ++c) {
@@ -84,9 +60,10 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::Ma
   }
 }
 
-void assemble(const Model& model, Scratch& s, bool slotine_li, Eigen::Ref<Eigen::MatrixXd> Y) {
-  base_frame_axes(model, s, false);
-  for (int i = 0; i < model.num_bodies(); ++i) store_in_base(s, i, force_block(s, i, slotine_li));
+/// Inertial columns of the standard (qd_r == nullptr) or Slotine-Li regressor.
+void assemble(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+              const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y) {
+  base_frame_force_blocks(model, s, q.data(), qd.data(), qd_r, qdd_r);
   assemble_blocks(model, s.Sw, s.Kw, Y);
 }
 
@@ -206,8 +183,7 @@ void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const Pa
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
-  detail::assemble(model, ws.scratch(), false, Y);
+  detail::assemble(model, ws.scratch(), q, qd, nullptr, qdd.data(), Y);
   detail::joint_columns(model, layout, qd.data(), qdd.data(), Y);
 }
 
@@ -228,8 +204,7 @@ void slotine_li_regressor_into(const Model& model, Workspace& ws, const Paramete
   detail::check_v(fn, "qd_r", qd_r, model, ws);
   detail::check_v(fn, "qdd_r", qdd_r, model, ws);
   detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
-  detail::assemble(model, ws.scratch(), true, Y);
+  detail::assemble(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data(), Y);
   detail::joint_columns(model, layout, qd_r.data(), qdd_r.data(), Y);
 }
 
