@@ -2,7 +2,9 @@
 // (7 to 203 DOF), one state per call, cycling.
 //
 // Benchmarks are named LIB/FUNCTION/DOF:
-//   ARDL/inverse_dynamics_regressor     Y(q, qd, qdd), nv x 10 nb, every entry written
+//   ARDL/inverse_dynamics_regressor     Y(q, qd, qdd) into ws.Y (structural zeros kept from
+//                                       construction: only the subtree blocks are written)
+//   ARDL/inverse_dynamics_regressor_into Y(q, qd, qdd) into a caller's matrix, every entry written
 //   ARDL/slotine_li_regressor           Y(q, qd, qd_r, qdd_r)
 //   ARDL/regressor_times                Y theta without forming Y (O(n))
 //   ARDL/regressor_transpose_times      Y^T s without forming Y (O(n))
@@ -108,6 +110,10 @@ void register_all(Problem* p) {
   add("ARDL/inverse_dynamics_regressor", p, [](Problem& r, int k) {
     benchmark::DoNotOptimize(
         ardl::inverse_dynamics_regressor(r.model, r.ws, r.layout, r.q[k], r.qd[k], r.qdd[k]).data());
+  });
+  add("ARDL/inverse_dynamics_regressor_into", p, [](Problem& r, int k) {
+    ardl::inverse_dynamics_regressor_into(r.model, r.ws, r.layout, r.q[k], r.qd[k], r.qdd[k], r.Z);
+    benchmark::DoNotOptimize(r.Z.data());
   });
   add("ARDL/slotine_li_regressor", p, [](Problem& r, int k) {
     benchmark::DoNotOptimize(ardl::slotine_li_regressor(r.model, r.ws, r.layout, r.q[k], r.qd[k],

@@ -16,7 +16,8 @@ import sys
 from bench_results import fmt, load
 
 FUNCS = [
-    ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd)"),
+    ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd), into ws.Y"),
+    ("ARDL", "inverse_dynamics_regressor_into", "standard regressor, into a caller's matrix"),
     ("ARDL", "slotine_li_regressor", "Slotine-Li regressor Y(q, qd, qd_r, qdd_r)"),
     ("ARDL", "regressor_times", "Y theta (O(n), no Y)"),
     ("ARDL", "regressor_transpose_times", "Y^T s (O(n), no Y)"),
@@ -29,6 +30,7 @@ FUNCS = [
     ("KDL", "inverse_dynamics", "KDL ChainIdSolver_RNE"),
 ]
 Y = ("ARDL", "inverse_dynamics_regressor")
+Y_INTO = ("ARDL", "inverse_dynamics_regressor_into")
 SL = ("ARDL", "slotine_li_regressor")
 ID = ("ref", "inverse_dynamics")
 ZERO = ("ref", "zero_matrix")
@@ -38,6 +40,7 @@ PRODUCTS = [("ARDL", "regressor_times"), ("ARDL", "regressor_transpose_times"),
             ("ARDL", "slotine_li_transpose_times")]
 RATIOS = [
     ("Y / zero_matrix", Y, ZERO),
+    ("Y_into / zero_matrix", Y_INTO, ZERO),
     ("Y / ref ID", Y, ID),
     ("SL / Y", SL, Y),
     ("Y theta / ref ID", PRODUCTS[0], ID),
@@ -131,6 +134,10 @@ def main():
         out.write(f"- standard regressor <= {Y_OVER_ZERO_203}x setZero() at 203 DOF: "
                   f"{y203 / z203:.2f}x ({fmt(y203)} vs {fmt(z203)}): "
                   f"{ok(y203 / z203 <= Y_OVER_ZERO_203)}\n")
+        yi = get(Y_INTO, 203)
+        if yi:
+            out.write(f"  - into a caller's matrix (every entry written): {yi / z203:.2f}x "
+                      f"({fmt(yi)}): {ok(yi / z203 <= Y_OVER_ZERO_203)}\n")
     sl = [(d, get(SL, d) / get(Y, d)) for d in dofs if get(SL, d) and get(Y, d)]
     if sl:
         worst = max(sl, key=lambda x: x[1])

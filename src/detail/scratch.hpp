@@ -18,11 +18,29 @@ struct BaseFrameBody {
   Motion V, W, A;     // velocity, reference velocity, reference acceleration (about the base origin)
 };
 
+/// Regressors: every body's force block in base coordinates, as a structure of arrays over the
+/// bodies (padded to a multiple of 8 so that the loop building them runs in full SIMD lanes).
+/// Row e of an array holds entry e of every body: element (e, i) is at e * stride + i.
+struct BodyForceBlocks {
+  explicit BodyForceBlocks(int nb)
+      : stride((nb + 7) / 8 * 8),
+        kinematics(Eigen::VectorXd::Zero(kKinematicsRows * stride)),
+        K(Eigen::VectorXd::Zero(kBlockRows * stride)) {}
+  /// R (9, column-major), p, w, w_r, psi, c (3 each): see src/regressors/base_frame_blocks.cpp.
+  static constexpr int kKinematicsRows = 24;
+  /// Columns m, hx, hy, hz (moment and force, 6 each), then Ixx, Ixy, Iyy, Ixz, Iyz, Izz (moment
+  /// only, 3 each: rotational inertia produces no force).
+  static constexpr int kBlockRows = 42;
+  Eigen::Index stride;
+  Eigen::VectorXd kinematics;
+  Eigen::VectorXd K;
+};
+
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BCtop(nb), BCbottom(nb),
-        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), Kw(6, 10 * static_cast<Eigen::Index>(nb)),
+        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
         row_buffer(2 * static_cast<Eigen::Index>(nb)), base_bodies(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
@@ -39,7 +57,7 @@ struct Scratch {
   std::vector<Transform> Xw;     // base -> body transforms
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sw;            // regressors: joint motion axes in base coordinates, nv x 6
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
-  Eigen::MatrixXd Kw;            // regressors: body force blocks in base coordinates, 6 x 10 nb
+  BodyForceBlocks blocks;        // regressors: body force blocks in base coordinates
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   std::vector<BaseFrameBody> base_bodies;  // regressors
 };

@@ -8,9 +8,13 @@
 //   h:    moment h x c,             force W h, W = [psi]x + (w w_r^T + w_r w^T) / 2 - (w . w_r) 1
 //   Ibar: moment Ibar psi + (w x Ibar w_r + w_r x Ibar w) / 2,  force 0
 // with psi = alpha_a - w x w_r / 2. For the standard regressor (v_r = v, alpha = a) c is the
-// classical acceleration of O, psi = wdot and W = [wdot]x + [w]x[w]x. Moments are moved to the
-// base origin with n_0 = n + p x f. Because Ibar only ever produces a moment, the bottom rows of
-// the six inertia columns are zero, which the entry kernels use.
+// classical acceleration of O, psi = wdot and W = [wdot]x + [w]x[w]x. The momentum I v is the
+// same with w = w_r = 0 in the quadratic terms, psi = w and c = v_O. Moments are moved to the
+// base origin with n_0 = n + p x f.
+//
+// Two passes: the recursion over the tree (scalar, in s.base_bodies) leaves R, p, w, w_r, psi, c
+// of every body in s.blocks.kinematics; the blocks then follow body by body with no dependence
+// between bodies, eight at a time in SIMD lanes over the structure of arrays.
 #include "base_frame_blocks.hpp"
 
 #include <cmath>
@@ -23,14 +27,13 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Matrix3x6 = Eigen::Matrix<double, 3, 6>;
 
 /// Body -> base rotation after the joint, G R_J(q) with G = R_parent E_T^T and R_J the rotation by
 /// q about the unit axis a (body coordinates). For a = +-e_k only two columns of G turn (the
 /// common case of URDF arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are
 /// products with an exact rotation, so rounding does not grow along a long chain (the shortcut
 /// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
-Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
+inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
   const double c = std::cos(q), s = std::sin(q);
   for (int k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
@@ -50,33 +53,17 @@ Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
   return G * RJ;
 }
 
-/// a x col of L(b), accumulated with a scale: block += scale [a]x L(b), where L(b) pi_I = Ibar b
-/// for pi_I = (Ixx, Ixy, Iyy, Ixz, Iyz, Izz).
-void add_cross_L(const Vector3d& a, const Vector3d& b, double scale, Matrix3x6& block) {
-  const Vector3d ax(0.0, a.z(), -a.y()), ay(-a.z(), 0.0, a.x()), az(a.y(), -a.x(), 0.0);
-  block.col(0) += (scale * b.x()) * ax;
-  block.col(1) += scale * (b.y() * ax + b.x() * ay);
-  block.col(2) += (scale * b.y()) * ay;
-  block.col(3) += scale * (b.z() * ax + b.x() * az);
-  block.col(4) += scale * (b.z() * ay + b.y() * az);
-  block.col(5) += (scale * b.z()) * az;
-}
-
-/// L(b): Ibar b = L(b) pi_I.
-Matrix3x6 rate_matrix(const Vector3d& b) {
-  Matrix3x6 L;
-  L << b.x(), b.y(), 0, b.z(), 0, 0,  //
-      0, b.x(), b.y(), 0, b.z(), 0,   //
-      0, 0, 0, b.x(), b.y(), b.z();
-  return L;
-}
-
-template <bool kSlotineLi>
-void force_blocks(const Model& model, Scratch& s, const double* q, const double* qd,
+/// The recursion: poses, axes, velocities and the reference acceleration about the base origin.
+template <BlockKind kKind>
+void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
                   const double* qd_r, const double* qdd_r) {
+  constexpr bool kSlotineLi = kKind == BlockKind::kSlotineLi;
+  constexpr bool kMomentum = kKind == BlockKind::kMomentum;
   const auto& bodies = model.bodies();
   const Motion a0 = base_acceleration(model);
   const Motion zero{Vector3d::Zero(), Vector3d::Zero()};
+  const Eigen::Index n = s.blocks.stride;
+  double* kin = s.blocks.kinematics.data();
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
     BaseFrameBody& x = s.base_bodies[i];
@@ -98,53 +85,118 @@ void force_blocks(const Model& model, Scratch& s, const double* q, const double*
       x.R = rotate_about_axis(G, b.axis, qi);
       S = {z, x.p.cross(z)};
     }
-    s.Sw.row(b.v_index) << S.angular.transpose(), S.linear.transpose();
+    const int v = b.v_index;
+    s.Sw.row(v) << S.angular.transpose(), S.linear.transpose();
 
     // Velocities and reference acceleration about the base origin: no frame changes needed.
-    const int v = b.v_index;
     x.V = (root ? zero : parent->V) + S * qd[v];
-    const Motion SqdR = kSlotineLi ? S * qd_r[v] : S * qd[v];
-    if (kSlotineLi) x.W = (root ? zero : parent->W) + SqdR;
-    x.A = (root ? a0 : parent->A) + S * qdd_r[v] + cross(x.V, SqdR);
-
-    // The quantities of the derivation at the body origin.
     const Vector3d& w = x.V.angular;
-    const Vector3d& wr = kSlotineLi ? x.W.angular : w;
     const Vector3d vO = x.V.linear + w.cross(x.p);
-    const Vector3d c = x.A.linear + x.A.angular.cross(x.p) + wr.cross(vO);
-    const Vector3d psi = kSlotineLi ? Vector3d(x.A.angular - 0.5 * w.cross(wr)) : x.A.angular;
-    const Vector3d w_b = x.R.transpose() * w;
-    const Vector3d wr_b = kSlotineLi ? Vector3d(x.R.transpose() * wr) : w_b;
-    const Vector3d psi_b = x.R.transpose() * psi;
-    const double w_wr = w.dot(wr);
-
-    auto K = s.Kw.block<6, 10>(0, 10 * i);
-    K.col(0) << x.p.cross(c), c;
-    for (int k = 0; k < 3; ++k) {
-      const Vector3d r = x.R.col(k);  // h = e_k in the body frame
-      const Vector3d f = psi.cross(r) + 0.5 * (wr_b[k] * w + w_b[k] * wr) - w_wr * r;
-      K.col(1 + k) << r.cross(c) + x.p.cross(f), f;
-    }
-    Matrix3x6 inertia = rate_matrix(psi_b);
-    if (kSlotineLi) {
-      add_cross_L(w_b, wr_b, 0.5, inertia);
-      add_cross_L(wr_b, w_b, 0.5, inertia);
+    Vector3d wr, psi, c;
+    if constexpr (kMomentum) {
+      const Motion Sd = cross(x.V, S);
+      s.Sdw.row(v) << Sd.angular.transpose(), Sd.linear.transpose();
+      wr.setZero();
+      psi = w;
+      c = vO;
     } else {
-      add_cross_L(w_b, w_b, 1.0, inertia);
+      const Motion SqdR = S * (kSlotineLi ? qd_r[v] : qd[v]);
+      if constexpr (kSlotineLi) x.W = (root ? zero : parent->W) + SqdR;
+      x.A = (root ? a0 : parent->A) + S * qdd_r[v] + cross(x.V, SqdR);
+      wr = kSlotineLi ? x.W.angular : w;
+      c = x.A.linear + x.A.angular.cross(x.p) + wr.cross(vO);
+      psi = kSlotineLi ? Vector3d(x.A.angular - 0.5 * w.cross(wr)) : x.A.angular;
     }
-    K.block<3, 6>(0, 4).noalias() = x.R * inertia;
-    K.block<3, 6>(3, 4).setZero();
+    const Vector3d& wq = kMomentum ? wr : w;  // no quadratic terms in the momentum
+    for (int e = 0; e < 9; ++e) kin[e * n + i] = x.R(e % 3, e / 3);
+    for (int k = 0; k < 3; ++k) {
+      kin[(9 + k) * n + i] = x.p[k];
+      kin[(12 + k) * n + i] = wq[k];
+      kin[(15 + k) * n + i] = wr[k];
+      kin[(18 + k) * n + i] = psi[k];
+      kin[(21 + k) * n + i] = c[k];
+    }
+  }
+}
+
+/// Eight bodies at a time: one SIMD lane each (AVX-512: one register; narrower ISAs: several).
+using Lanes = Eigen::Array<double, 8, 1>;
+
+void cross(const Lanes* a, const Lanes* b, Lanes* r) {
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/// The blocks from the kinematics, every body independently.
+void blocks_from_kinematics(BodyForceBlocks& blocks) {
+  const Eigen::Index n = blocks.stride;
+  const double* in = blocks.kinematics.data();
+  double* out = blocks.K.data();
+  for (Eigen::Index i = 0; i < n; i += 8) {
+    auto get = [&](int e) -> Lanes { return Eigen::Map<const Lanes>(in + e * n + i); };
+    auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
+    Lanes R[3][3];  // R[row][col]
+    for (int e = 0; e < 9; ++e) R[e % 3][e / 3] = get(e);
+    Lanes p[3], w[3], wr[3], psi[3], c[3];
+    for (int k = 0; k < 3; ++k) {
+      p[k] = get(9 + k), w[k] = get(12 + k), wr[k] = get(15 + k), psi[k] = get(18 + k);
+      c[k] = get(21 + k);
+    }
+    // Body-frame components R^T x.
+    Lanes wb[3], wrb[3], psib[3];
+    for (int k = 0; k < 3; ++k) {
+      wb[k] = R[0][k] * w[0] + R[1][k] * w[1] + R[2][k] * w[2];
+      wrb[k] = R[0][k] * wr[0] + R[1][k] * wr[1] + R[2][k] * wr[2];
+      psib[k] = R[0][k] * psi[0] + R[1][k] * psi[1] + R[2][k] * psi[2];
+    }
+    const Lanes w_wr = w[0] * wr[0] + w[1] * wr[1] + w[2] * wr[2];
+    // m: moment p x c, force c.
+    Lanes n0[3];
+    cross(p, c, n0);
+    for (int k = 0; k < 3; ++k) put(k, n0[k]), put(3 + k, c[k]);
+    // h_k: force f = psi x r + (wr_b[k] w + w_b[k] wr) / 2 - (w . wr) r, moment r x c + p x f.
+    for (int k = 0; k < 3; ++k) {
+      const Lanes r[3] = {R[0][k], R[1][k], R[2][k]};
+      Lanes f[3], rc[3], pf[3];
+      cross(psi, r, f);
+      for (int j = 0; j < 3; ++j) f[j] += 0.5 * (wrb[k] * w[j] + wb[k] * wr[j]) - w_wr * r[j];
+      cross(r, c, rc);
+      cross(p, f, pf);
+      for (int j = 0; j < 3; ++j) put(6 * (1 + k) + j, rc[j] + pf[j]), put(6 * (1 + k) + 3 + j, f[j]);
+    }
+    // Ibar: in body coordinates L(psi_b) + ([w_b]x L(wr_b) + [wr_b]x L(w_b)) / 2, L(x) pi_I =
+    // Ibar x; column (a, b) of L(x) is x_b e_a + x_a e_b (x_a e_a for a diagonal one), so
+    // [u]x L(x) has columns x_b (u x e_a) + x_a (u x e_b). u x e_a is row a of ux.
+    const Lanes zero = Lanes::Zero();
+    const Lanes ux[3][3] = {{zero, wb[2], -wb[1]}, {-wb[2], zero, wb[0]}, {wb[1], -wb[0], zero}};
+    const Lanes vx[3][3] = {{zero, wrb[2], -wrb[1]}, {-wrb[2], zero, wrb[0]}, {wrb[1], -wrb[0], zero}};
+    static constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {1, 1}, {0, 2}, {1, 2}, {2, 2}};
+    for (int col = 0; col < 6; ++col) {
+      const int a = kPairs[col][0], b = kPairs[col][1];
+      Lanes body[3];
+      for (int j = 0; j < 3; ++j) {
+        body[j] = 0.5 * (wrb[b] * ux[a][j] + wb[b] * vx[a][j]);
+        if (a != b) body[j] += 0.5 * (wrb[a] * ux[b][j] + wb[a] * vx[b][j]);
+      }
+      body[a] += psib[b];
+      if (a != b) body[b] += psib[a];
+      for (int j = 0; j < 3; ++j)
+        put(24 + 3 * col + j, R[j][0] * body[0] + R[j][1] * body[1] + R[j][2] * body[2]);
+    }
   }
 }
 
 }  // namespace
 
-void base_frame_force_blocks(const Model& model, Scratch& s, const double* q, const double* qd,
-                             const double* qd_r, const double* qdd_r) {
-  if (qd_r)
-    force_blocks<true>(model, s, q, qd, qd_r, qdd_r);
-  else
-    force_blocks<false>(model, s, q, qd, nullptr, qdd_r);
+void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
+                             const double* qd, const double* qd_r, const double* qdd_r) {
+  switch (kind) {
+    case BlockKind::kStandard: forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r); break;
+    case BlockKind::kSlotineLi: forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r); break;
+    case BlockKind::kMomentum: forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr); break;
+  }
+  blocks_from_kinematics(s.blocks);
 }
 
 }  // namespace ardl::detail

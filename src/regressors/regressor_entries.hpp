@@ -10,27 +10,37 @@
 #include <Eigen/Core>
 
 #include "../detail/axis_products.hpp"
+#include "../detail/scratch.hpp"
 
 namespace ardl::detail {
 
-/// Rows [r0, r0 + M) of one body's ten columns (y: their first column, ld: column stride). The
-/// six rotational-inertia columns use the moment half of K only: their force half is zero.
+/// Body i's block in s.blocks: the four columns m, h (6 x 4) and the moment rows of the six
+/// rotational-inertia columns (3 x 6; their force rows are zero).
+struct BodyBlock {
+  using Stride = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
+  BodyBlock(const BodyForceBlocks& b, Eigen::Index i)
+      : mass_and_first_moment(b.K.data() + i, Stride(6 * b.stride, b.stride)),
+        rotational(b.K.data() + 24 * b.stride + i, Stride(3 * b.stride, b.stride)) {}
+  Eigen::Map<const Eigen::Matrix<double, 6, 4>, 0, Stride> mass_and_first_moment;
+  Eigen::Map<const Eigen::Matrix<double, 3, 6>, 0, Stride> rotational;
+};
+
+/// Rows [r0, r0 + M) of one body's ten columns (y: their first column, ld: column stride).
 template <int M>
-inline void block_rows(const AxisMatrix& axes, Eigen::Index r0, const double* K, double* y,
+inline void block_rows(const AxisMatrix& axes, Eigen::Index r0, const BodyBlock& K, double* y,
                        Eigen::Index ld) {
   const Eigen::Matrix<double, M, 6> a = axes.template block<M, 6>(r0, 0);
-  const Eigen::Map<const Eigen::Matrix<double, 6, 10>> k(K);
   // One row is a row vector, which Eigen stores row-major: its column stride is the inner one.
   using Stride = std::conditional_t<M == 1, Eigen::InnerStride<>, Eigen::OuterStride<>>;
   Eigen::Map<Eigen::Matrix<double, M, 10>, 0, Stride> out(y + r0, Stride(ld));
-  out.template leftCols<4>().noalias() = a.lazyProduct(k.template leftCols<4>());
-  out.template rightCols<6>().noalias() =
-      a.template leftCols<3>().lazyProduct(k.template block<3, 6>(0, 4));
+  out.template leftCols<4>().noalias() = a.lazyProduct(K.mass_and_first_moment);
+  out.template rightCols<6>().noalias() = a.template leftCols<3>().lazyProduct(K.rotational);
 }
 
-/// Rows [0, rows) of one body's ten columns from the first `rows` axes, zeros in [rows, nv).
+/// Rows [0, rows) of one body's ten columns from the first `rows` axes, and zeros in [rows, nv)
+/// unless they are known to be there.
 inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index nv,
-                        const double* K, double* y, Eigen::Index ld) {
+                        const BodyBlock& K, double* y, Eigen::Index ld, bool write_zeros) {
   Eigen::Index r0 = 0;
   for (; r0 + 8 <= rows; r0 += 8) block_rows<8>(axes, r0, K, y, ld);
   switch (rows - r0) {  // fixed-size tails: short chains are all tail
@@ -43,8 +53,14 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
     case 7: block_rows<7>(axes, r0, K, y, ld); break;
     default: break;
   }
-  if (rows < nv)
+  if (write_zeros && rows < nv)
     for (int c = 0; c < 10; ++c) std::fill(y + c * ld + rows, y + c * ld + nv, 0.0);
+}
+
+/// One entry: axes.row(r) times column c of K.
+inline double block_entry(const AxisMatrix& axes, Eigen::Index r, const BodyBlock& K, int c) {
+  if (c < 4) return axes.row(r).dot(K.mass_and_first_moment.col(c).transpose());
+  return axes.row(r).head<3>().dot(K.rotational.col(c - 4).transpose());
 }
 
 }  // namespace ardl::detail

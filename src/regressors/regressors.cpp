@@ -2,7 +2,7 @@
 //
 // Assembly: with K_i the 6 x 10 block giving body i's spatial force f_i = K_i pi_i, the block of
 // body i in the row of joint j is S_j^T jX_i^* K_i. Expressing both S_j and K_i in base
-// coordinates turns every block into one product Sw_j^T Kw_i, and for a run of ancestors with
+// coordinates turns every block into one product Sw_j^T K_i (src/regressors/base_frame_blocks.cpp), and for a run of ancestors with
 // consecutive indices (a whole chain) into one (run x 6) (6 x 10) matrix product.
 #include "ardl/regressors/regressors.hpp"
 
@@ -28,51 +28,43 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
 
 namespace {
 
-/// s.Kw block i = X^T K (body block K in base coordinates): bottom' = E^T bottom,
-/// top' = E^T top + r x bottom'.
-void store_in_base(Scratch& s, int i, const ForceBlock& K) {
-  const Eigen::Matrix3d Et = s.Xw[i].rotation.transpose();
-  auto top = s.Kw.block<3, 10>(0, 10 * i);
-  auto bottom = s.Kw.block<3, 10>(3, 10 * i);
-  bottom.noalias() = Et * K.bottom;
-  top.noalias() = Et * K.top;
-  top.noalias() += skew(s.Xw[i].translation) * bottom;
-}
-
-/// Inertial columns of Y: block (j, i) = axes.row(j) * Kw_i for j an ancestor of i (or i), else 0.
-void assemble_blocks(const Model& model, const AxisMatrix& axes, const Eigen::MatrixXd& Kw,
-                     Eigen::Ref<Eigen::MatrixXd> Y) {
+/// Inertial columns of Y: block (j, i) = axes.row(j) K_i for j an ancestor of i (or i), else 0.
+/// write_zeros = false leaves the structural zeros as they are (ws.Y: zero since construction).
+void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForceBlocks& blocks,
+                     Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros = true) {
   const auto& bodies = model.bodies();
   const int nv = model.nv();
   bool prefix_chain = true;  // ancestors of i are exactly 0..i
   for (int i = 0; i < model.num_bodies(); ++i) {
+    const BodyBlock K(blocks, i);
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
     if (prefix_chain) {
-      chain_block(axes, i + 1, nv, Kw.col(10 * i).data(), Y.col(10 * i).data(), Y.outerStride());
+      chain_block(axes, i + 1, nv, K, Y.col(10 * i).data(), Y.outerStride(), write_zeros);
       continue;
     }
     for (int c = 0; c < 10; ++c) {
-      const double* k = Kw.col(10 * i + c).data();
-      double* y = Y.col(10 * i + c).data();
-      std::fill(y, y + nv, 0.0);
-      for (int j = i; j >= 0; j = bodies[j].parent) y[bodies[j].v_index] = axis_dot(axes, bodies[j].v_index, k);
+      auto y = Y.col(10 * i + c);
+      if (write_zeros) y.setZero();
+      for (int j = i; j >= 0; j = bodies[j].parent)
+        y[bodies[j].v_index] = block_entry(axes, bodies[j].v_index, K, c);
     }
   }
 }
 
 /// Inertial columns of the standard (qd_r == nullptr) or Slotine-Li regressor.
 void assemble(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-              const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y) {
-  base_frame_force_blocks(model, s, q.data(), qd.data(), qd_r, qdd_r);
-  assemble_blocks(model, s.Sw, s.Kw, Y);
+              const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y,
+              bool write_zeros) {
+  base_frame_force_blocks(qd_r ? BlockKind::kSlotineLi : BlockKind::kStandard, model, s, q.data(),
+                          qd.data(), qd_r, qdd_r);
+  assemble_blocks(model, s.Sw, s.blocks, Y, write_zeros);
 }
 
 /// The per-joint columns: Fv x, Fc tanh(x / width), Fo, Ia xdd.
 void joint_columns(const Model& model, const ParameterLayout& layout, const double* x,
-                   const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y) {
+                   const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
   if (layout.per_joint() == 0) return;
-  auto J = Y.rightCols(layout.size() - layout.num_inertial());
-  J.setZero();
+  if (write_zeros) Y.rightCols(layout.size() - layout.num_inertial()).setZero();
   const double width = layout.options().coulomb_width;
   const int base = layout.num_inertial();
   for (int j = 0; j < model.nv(); ++j) {
@@ -154,65 +146,73 @@ void check_layout(const char* fn, const Model& model, const Workspace& ws,
 /// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (algorithms.md §4.1).
 void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                          Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3) {
-  const auto& bodies = model.bodies();
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const Body& b = bodies[i];
-    s.X[i] = joint_transform(b, q[b.q_index]);
-    s.S[i] = motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
-    s.v[i] = b.parent >= 0 ? s.X[i].apply(s.v[b.parent]) + vJ : vJ;
-  }
-  base_frame_axes(model, s, true);
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    ForceBlock A;  // A(v_i): I(pi) v_i = A(v_i) pi
-    A.add_A(s.v[i]);
-    store_in_base(s, i, A);
-  }
-  assemble_blocks(model, s.Sw, s.Kw, Y1);
-  assemble_blocks(model, s.Sdw, s.Kw, Y3);
+  base_frame_force_blocks(BlockKind::kMomentum, model, s, q.data(), qd.data(), nullptr, nullptr);
+  assemble_blocks(model, s.Sw, s.blocks, Y1);
+  assemble_blocks(model, s.Sdw, s.blocks, Y3);
 }
 
+}  // namespace detail
+
+namespace detail {
+namespace {
+
+// ws.Y keeps the structural zeros written at construction: the regressors write only the
+// subtree blocks (and the diagonal of the joint columns) there, which halves the memory traffic
+// on a chain. A caller's matrix gets every entry.
+void standard_regressor(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                        const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                        Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
+  const char* fn = write_zeros ? "inverse_dynamics_regressor_into" : "inverse_dynamics_regressor";
+  check_layout(fn, model, ws, layout);
+  check_q(fn, q, model, ws);
+  check_v(fn, "qd", qd, model, ws);
+  check_v(fn, "qdd", qdd, model, ws);
+  check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
+  assemble(model, ws.scratch(), q, qd, nullptr, qdd.data(), Y, write_zeros);
+  joint_columns(model, layout, qd.data(), qdd.data(), Y, write_zeros);
+}
+
+void slotine_li(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                const VectorRef& qdd_r, Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
+  const char* fn = write_zeros ? "slotine_li_regressor_into" : "slotine_li_regressor";
+  check_layout(fn, model, ws, layout);
+  check_q(fn, q, model, ws);
+  check_v(fn, "qd", qd, model, ws);
+  check_v(fn, "qd_r", qd_r, model, ws);
+  check_v(fn, "qdd_r", qdd_r, model, ws);
+  check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
+  assemble(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data(), Y, write_zeros);
+  joint_columns(model, layout, qd_r.data(), qdd_r.data(), Y, write_zeros);
+}
+
+}  // namespace
 }  // namespace detail
 
 void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                      const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
                                      Eigen::Ref<Eigen::MatrixXd> Y) {
-  const char* fn = "inverse_dynamics_regressor";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qdd", qdd, model, ws);
-  detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::assemble(model, ws.scratch(), q, qd, nullptr, qdd.data(), Y);
-  detail::joint_columns(model, layout, qd.data(), qdd.data(), Y);
+  detail::standard_regressor(model, ws, layout, q, qd, qdd, Y, true);
 }
 
 const Eigen::MatrixXd& inverse_dynamics_regressor(const Model& model, Workspace& ws,
                                                   const ParameterLayout& layout, const VectorRef& q,
                                                   const VectorRef& qd, const VectorRef& qdd) {
-  inverse_dynamics_regressor_into(model, ws, layout, q, qd, qdd, ws.Y);
+  detail::standard_regressor(model, ws, layout, q, qd, qdd, ws.Y, false);
   return ws.Y;
 }
 
 void slotine_li_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
                                const VectorRef& qdd_r, Eigen::Ref<Eigen::MatrixXd> Y) {
-  const char* fn = "slotine_li_regressor";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qd_r", qd_r, model, ws);
-  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
-  detail::check_output(fn, "Y", Y.rows(), Y.cols(), model.nv(), layout.size(), model);
-  detail::assemble(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data(), Y);
-  detail::joint_columns(model, layout, qd_r.data(), qdd_r.data(), Y);
+  detail::slotine_li(model, ws, layout, q, qd, qd_r, qdd_r, Y, true);
 }
 
 const Eigen::MatrixXd& slotine_li_regressor(const Model& model, Workspace& ws,
                                             const ParameterLayout& layout, const VectorRef& q,
                                             const VectorRef& qd, const VectorRef& qd_r,
                                             const VectorRef& qdd_r) {
-  slotine_li_regressor_into(model, ws, layout, q, qd, qd_r, qdd_r, ws.Y);
+  detail::slotine_li(model, ws, layout, q, qd, qd_r, qdd_r, ws.Y, false);
   return ws.Y;
 }
 

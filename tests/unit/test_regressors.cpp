@@ -1,5 +1,7 @@
 // Regressor identities (algorithms.md §10.2, 10.3, 10.10) on the bundled robots, chains and
 // random trees, with random (also non-physical) parameters.
+#include <limits>
+
 #include "support/test_helpers.hpp"
 
 namespace ardl::test {
@@ -108,6 +110,28 @@ TEST_P(Regressors, ProductsWithoutFormingYEqualProductsWithY) {
   EXPECT_LT(relative_error(slotine_li_regressor_times(m, ws, layout, q, qd, qd_r, qdd_r, theta), Ysl * theta), 1e-12);
   EXPECT_LT(relative_error(slotine_li_regressor_transpose_times(m, ws, layout, q, qd, qd_r, qdd_r, s),
                            Ysl.transpose() * s), 1e-12);
+}
+
+// ws.Y keeps its structural zeros from construction (only the subtree blocks are rewritten);
+// a caller's matrix gets every entry. Both must agree whatever was in the caller's matrix, and
+// whichever regressor wrote ws.Y before.
+TEST_P(Regressors, WorkspaceResultEqualsCallersMatrixWithEveryEntryWritten) {
+  const Model& m = model();
+  const ParameterLayout layout = full_layout(m);
+  Workspace ws(m, layout);
+  std::mt19937 rng(65);
+  Eigen::MatrixXd into(m.nv(), layout.size());
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), qd = random_vector(rng, m.nv()),
+                          qdd = random_vector(rng, m.nv()), qd_r = random_vector(rng, m.nv()),
+                          qdd_r = random_vector(rng, m.nv());
+    into.setConstant(std::numeric_limits<double>::quiet_NaN());
+    inverse_dynamics_regressor_into(m, ws, layout, q, qd, qdd, into);
+    EXPECT_EQ(inverse_dynamics_regressor(m, ws, layout, q, qd, qdd), into);
+    into.setConstant(std::numeric_limits<double>::quiet_NaN());
+    slotine_li_regressor_into(m, ws, layout, q, qd, qd_r, qdd_r, into);
+    EXPECT_EQ(slotine_li_regressor(m, ws, layout, q, qd, qd_r, qdd_r), into);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, Regressors, ::testing::Range(0, 8));

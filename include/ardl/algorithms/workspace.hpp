@@ -52,7 +52,11 @@ class Workspace {
   Eigen::MatrixXd jacobian_dot;  ///< frame_jacobian_time_derivative: 6 x nv
   std::vector<Pose> body_poses;          ///< forward_kinematics: pose of each body in the base
   std::vector<Motion> body_velocities;   ///< body_velocities: in body coordinates
-  Eigen::MatrixXd Y;             ///< regressors: nv x layout.size()
+  /// regressors: nv x layout.size(). Its entries outside the regressors' structure (the blocks
+  /// of bodies outside a joint's subtree, the off-diagonal joint columns) are zeroed here once
+  /// and never rewritten, so treat Y as read-only; the *_into variants write every entry of a
+  /// caller's matrix.
+  Eigen::MatrixXd Y;
   Eigen::VectorXd regressor_product;  ///< Y^T s products: layout.size()
 
   /// Internal scratch (not part of the API).

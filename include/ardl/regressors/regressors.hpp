@@ -7,7 +7,9 @@
 //
 // All functions check sizes (and finiteness, unless ws.set_check_finite(false)), write into the
 // workspace (which must be made with the same layout: Workspace(model, layout)) and allocate
-// nothing. The *_into variants write into a caller's nv x layout.size() matrix.
+// nothing. The *_into variants write every entry of a caller's nv x layout.size() matrix; into
+// ws.Y only the structurally non-zero entries are written (the rest stay zero from construction:
+// about half the memory traffic on a chain).
 #pragma once
 
 #include <Eigen/Core>
