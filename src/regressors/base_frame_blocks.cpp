@@ -33,7 +33,7 @@ using Eigen::Vector3d;
 /// common case of URDF arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are
 /// products with an exact rotation, so rounding does not grow along a long chain (the shortcut
 /// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
-inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
+__attribute__((always_inline)) inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
   const double c = std::cos(q), s = std::sin(q);
   for (int k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
@@ -122,7 +122,7 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
 /// Eight bodies at a time: one SIMD lane each (AVX-512: one register; narrower ISAs: several).
 using Lanes = Eigen::Array<double, 8, 1>;
 
-void cross(const Lanes* a, const Lanes* b, Lanes* r) {
+__attribute__((always_inline)) inline void cross(const Lanes* a, const Lanes* b, Lanes* r) {
   r[0] = a[1] * b[2] - a[2] * b[1];
   r[1] = a[2] * b[0] - a[0] * b[2];
   r[2] = a[0] * b[1] - a[1] * b[0];

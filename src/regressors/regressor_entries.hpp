@@ -14,15 +14,19 @@
 
 namespace ardl::detail {
 
-/// Body i's block in s.blocks: the four columns m, h (6 x 4) and the moment rows of the six
-/// rotational-inertia columns (3 x 6; their force rows are zero).
+/// Body i's block, copied out of s.blocks (a structure of arrays) into fixed-size matrices: the
+/// four columns m, h (6 x 4) and the moment rows of the six rotational-inertia columns (3 x 6;
+/// their force rows are zero).
 struct BodyBlock {
-  using Stride = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
-  BodyBlock(const BodyForceBlocks& b, Eigen::Index i)
-      : mass_and_first_moment(b.K.data() + i, Stride(6 * b.stride, b.stride)),
-        rotational(b.K.data() + 24 * b.stride + i, Stride(3 * b.stride, b.stride)) {}
-  Eigen::Map<const Eigen::Matrix<double, 6, 4>, 0, Stride> mass_and_first_moment;
-  Eigen::Map<const Eigen::Matrix<double, 3, 6>, 0, Stride> rotational;
+  BodyBlock(const BodyForceBlocks& b, Eigen::Index i) {
+    using Stride = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
+    mass_and_first_moment = Eigen::Map<const Eigen::Matrix<double, 6, 4>, 0, Stride>(
+        b.K.data() + i, Stride(6 * b.stride, b.stride));
+    rotational = Eigen::Map<const Eigen::Matrix<double, 3, 6>, 0, Stride>(
+        b.K.data() + 24 * b.stride + i, Stride(3 * b.stride, b.stride));
+  }
+  Eigen::Matrix<double, 6, 4> mass_and_first_moment;
+  Eigen::Matrix<double, 3, 6> rotational;
 };
 
 /// Rows [r0, r0 + M) of one body's ten columns (y: their first column, ld: column stride).
