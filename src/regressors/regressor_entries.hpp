@@ -5,7 +5,6 @@
 #pragma once
 
 #include <algorithm>
-#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -14,31 +13,52 @@
 
 namespace ardl::detail {
 
-/// Body i's block, copied out of s.blocks (a structure of arrays) into fixed-size matrices: the
-/// four columns m, h (6 x 4) and the moment rows of the six rotational-inertia columns (3 x 6;
-/// their force rows are zero).
+/// Body i's block in s.blocks (a structure of arrays: entry e at K[e * stride]): the four
+/// columns m, h (6 entries each) and the moment rows of the six rotational-inertia columns (3
+/// entries each; their force rows are zero).
 struct BodyBlock {
-  BodyBlock(const BodyForceBlocks& b, Eigen::Index i) {
-    using Stride = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
-    mass_and_first_moment = Eigen::Map<const Eigen::Matrix<double, 6, 4>, 0, Stride>(
-        b.K.data() + i, Stride(6 * b.stride, b.stride));
-    rotational = Eigen::Map<const Eigen::Matrix<double, 3, 6>, 0, Stride>(
-        b.K.data() + 24 * b.stride + i, Stride(3 * b.stride, b.stride));
+  BodyBlock(const BodyForceBlocks& b, Eigen::Index i) : K(b.K.data() + i), stride(b.stride) {}
+  double operator()(int row, int col) const {
+    return col < 4 ? K[(6 * col + row) * stride] : K[(24 + 3 * (col - 4) + row) * stride];
+  }
+  const double* K;
+  Eigen::Index stride;
+};
+
+/// Rows [r0, r0 + M) of one body's ten columns (y: their first column, ld: column stride), with
+/// the entries of K broadcast straight from the structure of arrays: for the short row runs.
+template <int M>
+inline void block_rows(const AxisMatrix& axes, Eigen::Index r0, const BodyBlock& K, double* y,
+                       Eigen::Index ld) {
+  using Column = Eigen::Matrix<double, M, 1>;
+  Column a[6];
+  for (int k = 0; k < 6; ++k) a[k] = axes.col(k).template segment<M>(r0);
+  for (int c = 0; c < 4; ++c)
+    Eigen::Map<Column>(y + r0 + c * ld) = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c) +
+                                          a[3] * K(3, c) + a[4] * K(4, c) + a[5] * K(5, c);
+  for (int c = 4; c < 10; ++c)
+    Eigen::Map<Column>(y + r0 + c * ld) = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c);
+}
+
+/// The same block as fixed-size matrices (copied once per body): for runs of 8 rows, where the
+/// fixed-size products schedule better than the broadcasts from strided memory.
+struct FixedBodyBlock {
+  explicit FixedBodyBlock(const BodyBlock& K) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 6; ++r) mass_and_first_moment(r, c) = K(r, c);
+    for (int c = 0; c < 6; ++c)
+      for (int r = 0; r < 3; ++r) rotational(r, c) = K(r, 4 + c);
   }
   Eigen::Matrix<double, 6, 4> mass_and_first_moment;
   Eigen::Matrix<double, 3, 6> rotational;
 };
 
-/// Rows [r0, r0 + M) of one body's ten columns (y: their first column, ld: column stride).
-template <int M>
-inline void block_rows(const AxisMatrix& axes, Eigen::Index r0, const BodyBlock& K, double* y,
-                       Eigen::Index ld) {
-  const Eigen::Matrix<double, M, 6> a = axes.template block<M, 6>(r0, 0);
-  // One row is a row vector, which Eigen stores row-major: its column stride is the inner one.
-  using Stride = std::conditional_t<M == 1, Eigen::InnerStride<>, Eigen::OuterStride<>>;
-  Eigen::Map<Eigen::Matrix<double, M, 10>, 0, Stride> out(y + r0, Stride(ld));
-  out.template leftCols<4>().noalias() = a.lazyProduct(K.mass_and_first_moment);
-  out.template rightCols<6>().noalias() = a.template leftCols<3>().lazyProduct(K.rotational);
+inline void block_rows8(const AxisMatrix& axes, Eigen::Index r0, const FixedBodyBlock& K,
+                        double* y, Eigen::Index ld) {
+  const Eigen::Matrix<double, 8, 6> a = axes.block<8, 6>(r0, 0);
+  Eigen::Map<Eigen::Matrix<double, 8, 10>, 0, Eigen::OuterStride<>> out(y + r0, Eigen::OuterStride<>(ld));
+  out.leftCols<4>().noalias() = a.lazyProduct(K.mass_and_first_moment);
+  out.rightCols<6>().noalias() = a.leftCols<3>().lazyProduct(K.rotational);
 }
 
 /// Rows [0, rows) of one body's ten columns from the first `rows` axes, and zeros in [rows, nv)
@@ -46,7 +66,10 @@ inline void block_rows(const AxisMatrix& axes, Eigen::Index r0, const BodyBlock&
 inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index nv,
                         const BodyBlock& K, double* y, Eigen::Index ld, bool write_zeros) {
   Eigen::Index r0 = 0;
-  for (; r0 + 8 <= rows; r0 += 8) block_rows<8>(axes, r0, K, y, ld);
+  if (rows >= 8) {
+    const FixedBodyBlock fixed(K);
+    for (; r0 + 8 <= rows; r0 += 8) block_rows8(axes, r0, fixed, y, ld);
+  }
   switch (rows - r0) {  // fixed-size tails: short chains are all tail
     case 1: block_rows<1>(axes, r0, K, y, ld); break;
     case 2: block_rows<2>(axes, r0, K, y, ld); break;
@@ -63,8 +86,9 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
 
 /// One entry: axes.row(r) times column c of K.
 inline double block_entry(const AxisMatrix& axes, Eigen::Index r, const BodyBlock& K, int c) {
-  if (c < 4) return axes.row(r).dot(K.mass_and_first_moment.col(c).transpose());
-  return axes.row(r).head<3>().dot(K.rotational.col(c - 4).transpose());
+  double sum = 0.0;
+  for (int k = 0; k < (c < 4 ? 6 : 3); ++k) sum += axes(r, k) * K(k, c);
+  return sum;
 }
 
 }  // namespace ardl::detail
