@@ -25,7 +25,8 @@ struct BodyForceBlocks {
   explicit BodyForceBlocks(int nb)
       : stride((nb + 7) / 8 * 8),
         kinematics(Eigen::VectorXd::Zero(kKinematicsRows * stride)),
-        K(Eigen::VectorXd::Zero(kBlockRows * stride)) {}
+        K(Eigen::VectorXd::Zero(kBlockRows * stride)),
+        angle(Eigen::VectorXd::Zero(stride)), sin_angle(stride), cos_angle(stride) {}
   /// R (9, column-major), p, w, w_r, psi, c (3 each): see src/regressors/base_frame_blocks.cpp.
   static constexpr int kKinematicsRows = 24;
   /// Columns m, hx, hy, hz (moment and force, 6 each), then Ixx, Ixy, Iyy, Ixz, Iyz, Izz (moment
@@ -34,6 +35,7 @@ struct BodyForceBlocks {
   Eigen::Index stride;
   Eigen::VectorXd kinematics;
   Eigen::VectorXd K;
+  Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles of the bodies, sin and cos
 };
 
 struct Scratch {

@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "../algorithms/common.hpp"
+#include "../detail/lane_sincos.hpp"
 
 namespace ardl::detail {
 
@@ -33,8 +34,8 @@ using Eigen::Vector3d;
 /// common case of URDF arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are
 /// products with an exact rotation, so rounding does not grow along a long chain (the shortcut
 /// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
-__attribute__((always_inline)) inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a, double q) {
-  const double c = std::cos(q), s = std::sin(q);
+__attribute__((always_inline)) inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a,
+                                                                 double c, double s) {
   for (int k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
     if (a[k1] != 0.0 || a[k2] != 0.0 || std::abs(a[k]) != 1.0) continue;
@@ -64,6 +65,16 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
   const Motion zero{Vector3d::Zero(), Vector3d::Zero()};
   const Eigen::Index n = s.blocks.stride;
   double* kin = s.blocks.kinematics.data();
+  // sin and cos of every joint angle at once, eight lanes at a time.
+  BodyForceBlocks& blocks = s.blocks;
+  for (int i = 0; i < model.num_bodies(); ++i)
+    blocks.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
+  for (Eigen::Index i = 0; i < n; i += 8) {
+    Lanes sin_q, cos_q;
+    lane_sincos(Eigen::Map<const Lanes>(blocks.angle.data() + i), sin_q, cos_q);
+    Eigen::Map<Lanes>(blocks.sin_angle.data() + i) = sin_q;
+    Eigen::Map<Lanes>(blocks.cos_angle.data() + i) = cos_q;
+  }
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
     BaseFrameBody& x = s.base_bodies[i];
@@ -82,7 +93,7 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
       x.p += qi * z;
       S = {Vector3d::Zero(), z};
     } else {
-      x.R = rotate_about_axis(G, b.axis, qi);
+      x.R = rotate_about_axis(G, b.axis, blocks.cos_angle[i], blocks.sin_angle[i]);
       S = {z, x.p.cross(z)};
     }
     const int v = b.v_index;
@@ -119,8 +130,8 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
   }
 }
 
-/// Eight bodies at a time: one SIMD lane each (AVX-512: one register; narrower ISAs: several).
-using Lanes = Eigen::Array<double, 8, 1>;
+// Lanes (lane_sincos.hpp): eight bodies at a time, one SIMD lane each (AVX-512: one register;
+// narrower instruction sets: several).
 
 __attribute__((always_inline)) inline void cross(const Lanes* a, const Lanes* b, Lanes* r) {
   r[0] = a[1] * b[2] - a[2] * b[1];
