@@ -56,14 +56,18 @@ inline void lane_sincos(const Lanes& q, Lanes& s, Lanes& c) {
   const Lanes hz = 0.5 * z;
   const Lanes w = 1.0 - hz;
   const Lanes cos_r = w + (((1.0 - w) - hz) + (z * z) * pc);
-  // Quadrant k mod 4 in floating point (no float-to-int conversion: NaN stays NaN).
+  // Quadrant k mod 4 and the swap and signs it implies, in arithmetic on the lanes (Eigen's
+  // comparisons and select() run lane by lane); products with 0 and 1 and signs are exact.
   const Lanes k_mod = k - 4.0 * round_to_nearest(0.25 * k);  // in {-2, ..., 2}
-  const Lanes quadrant = (k_mod < 0.0).select(k_mod + 4.0, k_mod);
-  const auto odd = (quadrant == 1.0) || (quadrant == 3.0);
-  const Lanes s0 = odd.select(cos_r, sin_r), c0 = odd.select(sin_r, cos_r);
-  s = (quadrant >= 2.0).select(-s0, s0);
-  c = ((quadrant == 1.0) || (quadrant == 2.0)).select(-c0, c0);
-  if (!(q.abs() < kLargest).all())  // large, infinite or NaN angles: libm
+  const Lanes quadrant = k_mod + 4.0 * round_to_nearest(0.375 - 0.25 * k_mod);  // in {0, ..., 3}
+  const Lanes odd = (quadrant - 2.0 * round_to_nearest(0.5 * quadrant)).abs();  // 1, 3 -> 1
+  const Lanes upper = round_to_nearest(0.5 * quadrant - 0.25);                   // 2, 3 -> 1
+  const Lanes g = round_to_nearest(0.5 * quadrant + 0.25);                       // 0, 1, 1, 2
+  const Lanes middle = g * (2.0 - g);                                           // 1, 2 -> 1
+  s = (1.0 - 2.0 * upper) * ((1.0 - odd) * sin_r + odd * cos_r);
+  c = (1.0 - 2.0 * middle) * ((1.0 - odd) * cos_r + odd * sin_r);
+  // NaN and inf give NaN above; large angles (and, to be safe, any NaN) go to libm.
+  if (!(q.abs().maxCoeff() < kLargest))
     for (int l = 0; l < 8; ++l)
       if (!(std::abs(q[l]) < kLargest)) s[l] = std::sin(q[l]), c[l] = std::cos(q[l]);
 }

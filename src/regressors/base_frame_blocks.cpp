@@ -83,7 +83,16 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
 
     // Pose and joint axis.
     const Transform& XT = b.joint_placement;
-    const Matrix3d G = root ? XT.rotation.transpose() : Matrix3d(parent->R * XT.rotation.transpose());
+    // URDF joints usually have rpy = 0: then G is the parent's rotation.
+    const bool turned = !(XT.rotation.array() == Matrix3d::Identity().array()).all();
+    Matrix3d turned_rotation;
+    if (root)
+      turned_rotation = XT.rotation.transpose();
+    else if (turned)
+      turned_rotation.noalias() = parent->R * XT.rotation.transpose();
+    // A reference, not a copy, of the parent's rotation: copying it through the stack stalled
+    // store-to-load forwarding.
+    const Matrix3d& G = root || turned ? turned_rotation : parent->R;
     const Vector3d z = G * b.axis;
     x.p = root ? XT.translation : Vector3d(parent->p + parent->R * XT.translation);
     const double qi = q[b.q_index];
@@ -139,8 +148,12 @@ __attribute__((always_inline)) inline void cross(const Lanes* a, const Lanes* b,
   r[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/// The blocks from the kinematics, every body independently.
+/// The blocks from the kinematics, every body independently. kStandard: w_r = w (the symmetrised
+/// terms collapse); kMomentum: no quadratic terms (w = w_r = 0).
+template <BlockKind kKind>
 void blocks_from_kinematics(BodyForceBlocks& blocks) {
+  constexpr bool kSame = kKind == BlockKind::kStandard;
+  constexpr bool kLinear = kKind == BlockKind::kMomentum;
   const Eigen::Index n = blocks.stride;
   const double* in = blocks.kinematics.data();
   double* out = blocks.K.data();
@@ -157,11 +170,12 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
     // Body-frame components R^T x.
     Lanes wb[3], wrb[3], psib[3];
     for (int k = 0; k < 3; ++k) {
-      wb[k] = R[0][k] * w[0] + R[1][k] * w[1] + R[2][k] * w[2];
-      wrb[k] = R[0][k] * wr[0] + R[1][k] * wr[1] + R[2][k] * wr[2];
       psib[k] = R[0][k] * psi[0] + R[1][k] * psi[1] + R[2][k] * psi[2];
+      if (kLinear) continue;
+      wb[k] = R[0][k] * w[0] + R[1][k] * w[1] + R[2][k] * w[2];
+      wrb[k] = kSame ? wb[k] : Lanes(R[0][k] * wr[0] + R[1][k] * wr[1] + R[2][k] * wr[2]);
     }
-    const Lanes w_wr = w[0] * wr[0] + w[1] * wr[1] + w[2] * wr[2];
+    const Lanes w_wr = kLinear ? Lanes::Zero() : Lanes(w[0] * wr[0] + w[1] * wr[1] + w[2] * wr[2]);
     // m: moment p x c, force c.
     Lanes n0[3];
     cross(p, c, n0);
@@ -171,7 +185,10 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
       const Lanes r[3] = {R[0][k], R[1][k], R[2][k]};
       Lanes f[3], rc[3], pf[3];
       cross(psi, r, f);
-      for (int j = 0; j < 3; ++j) f[j] += 0.5 * (wrb[k] * w[j] + wb[k] * wr[j]) - w_wr * r[j];
+      if (kSame)
+        for (int j = 0; j < 3; ++j) f[j] += wb[k] * w[j] - w_wr * r[j];
+      else if (!kLinear)
+        for (int j = 0; j < 3; ++j) f[j] += 0.5 * (wrb[k] * w[j] + wb[k] * wr[j]) - w_wr * r[j];
       cross(r, c, rc);
       cross(p, f, pf);
       for (int j = 0; j < 3; ++j) put(6 * (1 + k) + j, rc[j] + pf[j]), put(6 * (1 + k) + 3 + j, f[j]);
@@ -180,15 +197,28 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
     // Ibar x; column (a, b) of L(x) is x_b e_a + x_a e_b (x_a e_a for a diagonal one), so
     // [u]x L(x) has columns x_b (u x e_a) + x_a (u x e_b). u x e_a is row a of ux.
     const Lanes zero = Lanes::Zero();
-    const Lanes ux[3][3] = {{zero, wb[2], -wb[1]}, {-wb[2], zero, wb[0]}, {wb[1], -wb[0], zero}};
-    const Lanes vx[3][3] = {{zero, wrb[2], -wrb[1]}, {-wrb[2], zero, wrb[0]}, {wrb[1], -wrb[0], zero}};
+    Lanes ux[3][3], vx[3][3];  // row a: u x e_a
+    auto cross_rows = [&zero](const Lanes* u, Lanes (*rows)[3]) {
+      rows[0][0] = zero, rows[0][1] = u[2], rows[0][2] = -u[1];
+      rows[1][0] = -u[2], rows[1][1] = zero, rows[1][2] = u[0];
+      rows[2][0] = u[1], rows[2][1] = -u[0], rows[2][2] = zero;
+    };
+    if (!kLinear) cross_rows(wb, ux);
+    if (!kLinear && !kSame) cross_rows(wrb, vx);
     static constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {1, 1}, {0, 2}, {1, 2}, {2, 2}};
     for (int col = 0; col < 6; ++col) {
       const int a = kPairs[col][0], b = kPairs[col][1];
       Lanes body[3];
       for (int j = 0; j < 3; ++j) {
-        body[j] = 0.5 * (wrb[b] * ux[a][j] + wb[b] * vx[a][j]);
-        if (a != b) body[j] += 0.5 * (wrb[a] * ux[b][j] + wb[a] * vx[b][j]);
+        if (kLinear) {
+          body[j] = zero;
+        } else if (kSame) {
+          body[j] = wb[b] * ux[a][j];
+          if (a != b) body[j] += wb[a] * ux[b][j];
+        } else {
+          body[j] = 0.5 * (wrb[b] * ux[a][j] + wb[b] * vx[a][j]);
+          if (a != b) body[j] += 0.5 * (wrb[a] * ux[b][j] + wb[a] * vx[b][j]);
+        }
       }
       body[a] += psib[b];
       if (a != b) body[b] += psib[a];
@@ -203,11 +233,16 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
 void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
                              const double* qd, const double* qd_r, const double* qdd_r) {
   switch (kind) {
-    case BlockKind::kStandard: forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r); break;
-    case BlockKind::kSlotineLi: forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r); break;
-    case BlockKind::kMomentum: forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr); break;
+    case BlockKind::kStandard:
+      forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r);
+      return blocks_from_kinematics<BlockKind::kStandard>(s.blocks);
+    case BlockKind::kSlotineLi:
+      forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r);
+      return blocks_from_kinematics<BlockKind::kSlotineLi>(s.blocks);
+    case BlockKind::kMomentum:
+      forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr);
+      return blocks_from_kinematics<BlockKind::kMomentum>(s.blocks);
   }
-  blocks_from_kinematics(s.blocks);
 }
 
 }  // namespace ardl::detail
