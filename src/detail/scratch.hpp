@@ -27,8 +27,9 @@ struct BodyForceBlocks {
         kinematics(Eigen::VectorXd::Zero(kKinematicsRows * stride)),
         K(Eigen::VectorXd::Zero(kBlockRows * stride)),
         angle(Eigen::VectorXd::Zero(stride)), sin_angle(stride), cos_angle(stride) {}
-  /// R (9, column-major), p, w, w_r, psi, c (3 each): see src/regressors/base_frame_blocks.cpp.
-  static constexpr int kKinematicsRows = 24;
+  /// R (9, column-major), p, V (angular, linear), W (angular), A (angular, linear) (3 each):
+  /// see src/regressors/base_frame_blocks.cpp.
+  static constexpr int kKinematicsRows = 27;
   /// Columns m, hx, hy, hz (moment and force, 6 each), then Ixx, Ixy, Iyy, Ixz, Iyz, Izz (moment
   /// only, 3 each: rotational inertia produces no force).
   static constexpr int kBlockRows = 42;

@@ -12,9 +12,10 @@
 // same with w = w_r = 0 in the quadratic terms, psi = w and c = v_O. Moments are moved to the
 // base origin with n_0 = n + p x f.
 //
-// Two passes: the recursion over the tree (scalar, in s.base_bodies) leaves R, p, w, w_r, psi, c
-// of every body in s.blocks.kinematics; the blocks then follow body by body with no dependence
-// between bodies, eight at a time in SIMD lanes over the structure of arrays.
+// Two passes: the recursion over the tree (scalar, in s.base_bodies) leaves R, p and the
+// velocities and acceleration about the base origin of every body in s.blocks.kinematics; the
+// blocks then follow body by body with no dependence between bodies, eight at a time in SIMD
+// lanes over the structure of arrays.
 #include "base_frame_blocks.hpp"
 
 #include <cmath>
@@ -110,31 +111,22 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
 
     // Velocities and reference acceleration about the base origin: no frame changes needed.
     x.V = (root ? zero : parent->V) + S * qd[v];
-    const Vector3d& w = x.V.angular;
-    const Vector3d vO = x.V.linear + w.cross(x.p);
-    Vector3d wr, psi, c;
     if constexpr (kMomentum) {
       const Motion Sd = cross(x.V, S);
       s.Sdw.row(v) << Sd.angular.transpose(), Sd.linear.transpose();
-      wr.setZero();
-      psi = w;
-      c = vO;
     } else {
       const Motion SqdR = S * (kSlotineLi ? qd_r[v] : qd[v]);
       if constexpr (kSlotineLi) x.W = (root ? zero : parent->W) + SqdR;
       x.A = (root ? a0 : parent->A) + S * qdd_r[v] + cross(x.V, SqdR);
-      wr = kSlotineLi ? x.W.angular : w;
-      c = x.A.linear + x.A.angular.cross(x.p) + wr.cross(vO);
-      psi = kSlotineLi ? Vector3d(x.A.angular - 0.5 * w.cross(wr)) : x.A.angular;
     }
-    const Vector3d& wq = kMomentum ? wr : w;  // no quadratic terms in the momentum
+    // What the blocks need; the rest of the per-body arithmetic runs in SIMD lanes.
     for (int e = 0; e < 9; ++e) kin[e * n + i] = x.R(e % 3, e / 3);
     for (int k = 0; k < 3; ++k) {
       kin[(9 + k) * n + i] = x.p[k];
-      kin[(12 + k) * n + i] = wq[k];
-      kin[(15 + k) * n + i] = wr[k];
-      kin[(18 + k) * n + i] = psi[k];
-      kin[(21 + k) * n + i] = c[k];
+      kin[(12 + k) * n + i] = x.V.angular[k];
+      kin[(15 + k) * n + i] = x.V.linear[k];
+      if (kSlotineLi) kin[(18 + k) * n + i] = x.W.angular[k];
+      if (!kMomentum) kin[(21 + k) * n + i] = x.A.angular[k], kin[(24 + k) * n + i] = x.A.linear[k];
     }
   }
 }
@@ -162,10 +154,32 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
     auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
     Lanes R[3][3];  // R[row][col]
     for (int e = 0; e < 9; ++e) R[e % 3][e / 3] = get(e);
-    Lanes p[3], w[3], wr[3], psi[3], c[3];
+    Lanes p[3], w[3], v0[3], wr[3], alpha_a[3], alpha_l[3];
     for (int k = 0; k < 3; ++k) {
-      p[k] = get(9 + k), w[k] = get(12 + k), wr[k] = get(15 + k), psi[k] = get(18 + k);
-      c[k] = get(21 + k);
+      p[k] = get(9 + k), w[k] = get(12 + k), v0[k] = get(15 + k);
+      if (kKind == BlockKind::kSlotineLi) wr[k] = get(18 + k);
+      if (!kLinear) alpha_a[k] = get(21 + k), alpha_l[k] = get(24 + k);
+    }
+    // vO = v_0 + w x p (velocity of the body origin); the derivation's c and psi.
+    Lanes vO[3], c[3], psi[3];
+    cross(w, p, vO);
+    for (int k = 0; k < 3; ++k) vO[k] += v0[k];
+    if (kLinear) {
+      for (int k = 0; k < 3; ++k) psi[k] = w[k], c[k] = vO[k], w[k] = wr[k] = Lanes::Zero();
+    } else {
+      if (kSame)
+        for (int k = 0; k < 3; ++k) wr[k] = w[k];
+      Lanes ap[3], wv[3];
+      cross(alpha_a, p, ap);
+      cross(wr, vO, wv);
+      for (int k = 0; k < 3; ++k) c[k] = alpha_l[k] + ap[k] + wv[k];
+      if (kSame) {
+        for (int k = 0; k < 3; ++k) psi[k] = alpha_a[k];
+      } else {
+        Lanes wwr[3];
+        cross(w, wr, wwr);
+        for (int k = 0; k < 3; ++k) psi[k] = alpha_a[k] - 0.5 * wwr[k];
+      }
     }
     // Body-frame components R^T x.
     Lanes wb[3], wrb[3], psib[3];
