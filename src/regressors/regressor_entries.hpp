@@ -84,6 +84,54 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
     for (int c = 0; c < 10; ++c) std::fill(y + c * ld + rows, y + c * ld + nv, 0.0);
 }
 
+/// A whole chain of N <= 8 joints: the axes padded to eight rows and, for body i, rows 0..i of
+/// them unmasked, so each body's ten columns are one 8-row product in full SIMD lanes (the rows
+/// below i come out as exact zeros, the structural ones). All bodies share the axis vectors, so
+/// this needs a quarter of the multiply-adds of per-body row tails.
+template <int N>
+inline void short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, double* y,
+                        Eigen::Index ld) {
+  using Column = Eigen::Matrix<double, 8, 1>;
+  Eigen::Matrix<double, 8, 6> padded = Eigen::Matrix<double, 8, 6>::Zero();
+  padded.template topRows<N>() = axes.template topRows<N>();
+  alignas(64) static constexpr double kRowsUpTo[8][8] = {
+      {1, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 0, 0, 0, 0, 0},
+      {1, 1, 1, 1, 0, 0, 0, 0}, {1, 1, 1, 1, 1, 0, 0, 0}, {1, 1, 1, 1, 1, 1, 0, 0},
+      {1, 1, 1, 1, 1, 1, 1, 0}, {1, 1, 1, 1, 1, 1, 1, 1}};
+  for (int i = 0; i < N; ++i) {
+    const Eigen::Map<const Column> mask(kRowsUpTo[i]);
+    Column a[6];
+    for (int k = 0; k < 6; ++k) a[k] = padded.col(k).cwiseProduct(mask);
+    const BodyBlock K(blocks, i);
+    double* yi = y + 10 * i * ld;
+    for (int c = 0; c < 4; ++c) {
+      const Column v = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c) + a[3] * K(3, c) +
+                       a[4] * K(4, c) + a[5] * K(5, c);
+      Eigen::Map<Eigen::Matrix<double, N, 1>>(yi + c * ld) = v.template head<N>();
+    }
+    for (int c = 4; c < 10; ++c) {
+      const Column v = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c);
+      Eigen::Map<Eigen::Matrix<double, N, 1>>(yi + c * ld) = v.template head<N>();
+    }
+  }
+}
+
+/// short_chain for nv in [1, 8]; false (nothing written) otherwise.
+inline bool short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, Eigen::Index nv,
+                        double* y, Eigen::Index ld) {
+  switch (nv) {
+    case 1: short_chain<1>(axes, blocks, y, ld); return true;
+    case 2: short_chain<2>(axes, blocks, y, ld); return true;
+    case 3: short_chain<3>(axes, blocks, y, ld); return true;
+    case 4: short_chain<4>(axes, blocks, y, ld); return true;
+    case 5: short_chain<5>(axes, blocks, y, ld); return true;
+    case 6: short_chain<6>(axes, blocks, y, ld); return true;
+    case 7: short_chain<7>(axes, blocks, y, ld); return true;
+    case 8: short_chain<8>(axes, blocks, y, ld); return true;
+    default: return false;
+  }
+}
+
 /// One entry: axes.row(r) times column c of K.
 inline double block_entry(const AxisMatrix& axes, Eigen::Index r, const BodyBlock& K, int c) {
   double sum = 0.0;

@@ -28,12 +28,22 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
 
 namespace {
 
+/// Body i's parent is body i - 1 for every i: the ancestors of i are exactly 0..i.
+bool model_is_prefix_chain(const Model& model) {
+  for (int i = 0; i < model.num_bodies(); ++i)
+    if (model.bodies()[i].parent != i - 1) return false;
+  return true;
+}
+
 /// Inertial columns of Y: block (j, i) = axes.row(j) K_i for j an ancestor of i (or i), else 0.
 /// write_zeros = false leaves the structural zeros as they are (ws.Y: zero since construction).
 void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForceBlocks& blocks,
                      Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros = true) {
   const auto& bodies = model.bodies();
   const int nv = model.nv();
+  if (nv <= 8 && model.num_bodies() == nv && model_is_prefix_chain(model) &&
+      short_chain(axes, blocks, nv, Y.data(), Y.outerStride()))
+    return;
   bool prefix_chain = true;  // ancestors of i are exactly 0..i
   for (int i = 0; i < model.num_bodies(); ++i) {
     const BodyBlock K(blocks, i);

@@ -2,8 +2,10 @@
 //
 // Structure: the inertial block of body i in the row of joint j is non-zero only when i is in the
 // subtree of j (for a chain: block upper triangular; row j depends on bodies i >= j). The
-// per-joint columns (friction, armature) are diagonal. Only these blocks are computed: the cost is
-// O(n) spatial operations plus a 6 x 10 product per (ancestor, body) pair, O(n d).
+// per-joint columns (friction, armature) are diagonal. Only these blocks are computed: with the
+// joint axes S_j and the body force blocks K_i (f_i = K_i pi_i) both in base coordinates, block
+// (j, i) is S_j^T K_i, 42 multiply-adds (the six rotational-inertia columns produce no force),
+// so the cost is O(n) for the blocks plus O(n d) for the entries (d: depth).
 //
 // All functions check sizes (and finiteness, unless ws.set_check_finite(false)), write into the
 // workspace (which must be made with the same layout: Workspace(model, layout)) and allocate
