@@ -41,15 +41,17 @@ set(ARDL_TEST_SOURCES
   unit/test_bad_input.cpp
   unit/test_regressors.cpp
   unit/test_lane_sincos.cpp
+  unit/test_regressor_entries.cpp
   unit/test_base_parameters.cpp
   unit/test_filtered_regressor.cpp
   oracle/test_vs_mujoco.cpp
   oracle/test_identification_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})
-# The lane sin/cos is inlined into the library: test it with the library's instruction set.
+# Internal kernels inlined into the library: test them with the library's instruction set.
 if(ARDL_NATIVE)
-  set_source_files_properties(unit/test_lane_sincos.cpp PROPERTIES COMPILE_OPTIONS -march=native)
+  set_source_files_properties(unit/test_lane_sincos.cpp unit/test_regressor_entries.cpp
+                              PROPERTIES COMPILE_OPTIONS -march=native)
 endif()
 target_link_libraries(ardl_tests PRIVATE ardl_test_support GTest::gtest_main)
 include(GoogleTest)

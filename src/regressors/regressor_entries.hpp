@@ -7,6 +7,9 @@
 #include <algorithm>
 
 #include <Eigen/Core>
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
 
 #include "../detail/axis_products.hpp"
 #include "../detail/scratch.hpp"
@@ -116,9 +119,52 @@ inline void short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, d
   }
 }
 
+#ifdef __AVX512F__
+/// short_chain with AVX-512 masked stores: each column's N rows in one store (the portable
+/// version above splits a 7-row column into four pieces).
+template <int N>
+inline void short_chain_avx512(const AxisMatrix& axes, const BodyForceBlocks& blocks, double* y,
+                               Eigen::Index ld) {
+  constexpr __mmask8 kRows = static_cast<__mmask8>((1u << N) - 1u);
+  __m512d padded[6];
+  for (int k = 0; k < 6; ++k) padded[k] = _mm512_maskz_loadu_pd(kRows, axes.col(k).data());
+  for (int i = 0; i < N; ++i) {
+    const __mmask8 upto = static_cast<__mmask8>((2u << i) - 1u);  // rows 0..i
+    __m512d a[6];
+    for (int k = 0; k < 6; ++k) a[k] = _mm512_maskz_mov_pd(upto, padded[k]);
+    const BodyBlock K(blocks, i);
+    double* yi = y + 10 * i * ld;
+    for (int c = 0; c < 10; ++c) {
+      __m512d v = _mm512_mul_pd(a[0], _mm512_set1_pd(K(0, c)));
+      v = _mm512_fmadd_pd(a[1], _mm512_set1_pd(K(1, c)), v);
+      v = _mm512_fmadd_pd(a[2], _mm512_set1_pd(K(2, c)), v);
+      if (c < 4) {
+        v = _mm512_fmadd_pd(a[3], _mm512_set1_pd(K(3, c)), v);
+        v = _mm512_fmadd_pd(a[4], _mm512_set1_pd(K(4, c)), v);
+        v = _mm512_fmadd_pd(a[5], _mm512_set1_pd(K(5, c)), v);
+      }
+      _mm512_mask_storeu_pd(yi + c * ld, kRows, v);
+    }
+  }
+}
+#endif
+
 /// short_chain for nv in [1, 8]; false (nothing written) otherwise.
 inline bool short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, Eigen::Index nv,
                         double* y, Eigen::Index ld) {
+#ifdef __AVX512F__
+  switch (nv) {
+    case 1: short_chain_avx512<1>(axes, blocks, y, ld); return true;
+    case 2: short_chain_avx512<2>(axes, blocks, y, ld); return true;
+    case 3: short_chain_avx512<3>(axes, blocks, y, ld); return true;
+    case 4: short_chain_avx512<4>(axes, blocks, y, ld); return true;
+    case 5: short_chain_avx512<5>(axes, blocks, y, ld); return true;
+    case 6: short_chain_avx512<6>(axes, blocks, y, ld); return true;
+    case 7: short_chain_avx512<7>(axes, blocks, y, ld); return true;
+    case 8: short_chain_avx512<8>(axes, blocks, y, ld); return true;
+    default: return false;
+  }
+#endif
   switch (nv) {
     case 1: short_chain<1>(axes, blocks, y, ld); return true;
     case 2: short_chain<2>(axes, blocks, y, ld); return true;
