@@ -189,6 +189,9 @@ Model ModelBuilder::build() const {
       b.parent = host;
       b.joint_placement = Transform::from_pose(joint_pose.rotation, joint_pose.translation);
       b.axis = j.axis.normalized();
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(b.axis[k]) == 1.0) b.axis_index = k, b.axis_sign = b.axis[k];
+      b.placement_rotates = !b.joint_placement.rotation.isIdentity(0.0);
       b.limits = j.limits;
       if (j.type == JointType::Continuous) {
         b.limits.lower = -std::numeric_limits<double>::infinity();

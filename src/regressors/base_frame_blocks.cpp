@@ -30,29 +30,28 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-/// Body -> base rotation after the joint, G R_J(q) with G = R_parent E_T^T and R_J the rotation by
-/// q about the unit axis a (body coordinates). For a = +-e_k only two columns of G turn (the
+/// Turns the rotation G = R_parent E_T^T (in R) by the joint: R = G R_J(q), R_J the rotation by q
+/// about the unit axis a (body coordinates). For a = +-e_k only two columns of G turn (the
 /// common case of URDF arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are
 /// products with an exact rotation, so rounding does not grow along a long chain (the shortcut
 /// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
-__attribute__((always_inline)) inline Matrix3d rotate_about_axis(const Matrix3d& G, const Vector3d& a,
-                                                                 double c, double s) {
-  for (int k = 0; k < 3; ++k) {
-    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-    if (a[k1] != 0.0 || a[k2] != 0.0 || std::abs(a[k]) != 1.0) continue;
-    const double sk = a[k] * s;  // rotation by q about -e_k is rotation by -q about e_k
-    Matrix3d R;
-    R.col(k) = G.col(k);
-    R.col(k1) = c * G.col(k1) + sk * G.col(k2);
-    R.col(k2) = c * G.col(k2) - sk * G.col(k1);
-    return R;
+__attribute__((always_inline)) inline void turn_by_joint(const Body& b, double c, double s,
+                                                         Matrix3d& R) {
+  if (b.axis_index >= 0) {
+    const int k1 = (b.axis_index + 1) % 3, k2 = (b.axis_index + 2) % 3;
+    const double sk = b.axis_sign * s;  // rotation by q about -e_k is rotation by -q about e_k
+    const Vector3d g1 = R.col(k1);
+    R.col(k1) = c * g1 + sk * R.col(k2);
+    R.col(k2) = c * R.col(k2) - sk * g1;
+    return;
   }
+  const Vector3d& a = b.axis;
   const double t = 1.0 - c;
   Matrix3d RJ;
   RJ << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
       t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),
       t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z();
-  return G * RJ;
+  R = (R * RJ).eval();
 }
 
 /// The recursion: poses, axes, velocities and the reference acceleration about the base origin.
@@ -63,7 +62,6 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
   constexpr bool kMomentum = kKind == BlockKind::kMomentum;
   const auto& bodies = model.bodies();
   const Motion a0 = base_acceleration(model);
-  const Motion zero{Vector3d::Zero(), Vector3d::Zero()};
   const Eigen::Index n = s.blocks.stride;
   double* kin = s.blocks.kinematics.data();
   // sin and cos of every joint angle at once, eight lanes at a time.
@@ -80,44 +78,63 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
     const Body& b = bodies[i];
     BaseFrameBody& x = s.base_bodies[i];
     const bool root = b.parent < 0;
-    const BaseFrameBody* parent = root ? nullptr : &s.base_bodies[b.parent];
+    const BaseFrameBody& parent = s.base_bodies[root ? 0 : b.parent];
 
-    // Pose and joint axis.
+    // Pose: R = R_parent E_T^T R_J(q), p = p_parent + R_parent r_T (+ q z for a prismatic joint).
     const Transform& XT = b.joint_placement;
-    // URDF joints usually have rpy = 0: then G is the parent's rotation.
-    const bool turned = !(XT.rotation.array() == Matrix3d::Identity().array()).all();
-    Matrix3d turned_rotation;
-    if (root)
-      turned_rotation = XT.rotation.transpose();
-    else if (turned)
-      turned_rotation.noalias() = parent->R * XT.rotation.transpose();
-    // A reference, not a copy, of the parent's rotation: copying it through the stack stalled
-    // store-to-load forwarding.
-    const Matrix3d& G = root || turned ? turned_rotation : parent->R;
-    const Vector3d z = G * b.axis;
-    x.p = root ? XT.translation : Vector3d(parent->p + parent->R * XT.translation);
-    const double qi = q[b.q_index];
-    Motion S;
-    if (b.joint_type == JointType::Prismatic) {
-      x.R = G;
-      x.p += qi * z;
-      S = {Vector3d::Zero(), z};
+    if (root) {
+      x.R = XT.rotation.transpose();
+      x.p = XT.translation;
     } else {
-      x.R = rotate_about_axis(G, b.axis, blocks.cos_angle[i], blocks.sin_angle[i]);
-      S = {z, x.p.cross(z)};
+      if (b.placement_rotates)
+        x.R.noalias() = parent.R * XT.rotation.transpose();
+      else
+        x.R = parent.R;  // URDF joints usually have rpy = 0
+      x.p.noalias() = parent.R * XT.translation;
+      x.p += parent.p;
     }
+    // Joint axis in base coordinates (the rotation about it leaves it alone).
+    const Vector3d z = b.axis_index >= 0 ? Vector3d(b.axis_sign * x.R.col(b.axis_index))
+                                         : Vector3d(x.R * b.axis);
     const int v = b.v_index;
-    s.Sw.row(v) << S.angular.transpose(), S.linear.transpose();
+    // S = (z, p x z) for a revolute joint, (0, z) for a prismatic one.
+    Vector3d S_angular, S_linear;
+    if (b.joint_type == JointType::Prismatic) {
+      x.p += q[b.q_index] * z;
+      S_angular.setZero();
+      S_linear = z;
+    } else {
+      turn_by_joint(b, blocks.cos_angle[i], blocks.sin_angle[i], x.R);
+      S_angular = z;
+      S_linear = x.p.cross(z);
+    }
+    s.Sw.row(v) << S_angular.transpose(), S_linear.transpose();
 
     // Velocities and reference acceleration about the base origin: no frame changes needed.
-    x.V = (root ? zero : parent->V) + S * qd[v];
+    const double qdv = qd[v];
+    if (root) {
+      x.V.angular = S_angular * qdv;
+      x.V.linear = S_linear * qdv;
+    } else {
+      x.V.angular = parent.V.angular + S_angular * qdv;
+      x.V.linear = parent.V.linear + S_linear * qdv;
+    }
     if constexpr (kMomentum) {
-      const Motion Sd = cross(x.V, S);
+      const Motion Sd = cross(x.V, Motion{S_angular, S_linear});
       s.Sdw.row(v) << Sd.angular.transpose(), Sd.linear.transpose();
     } else {
-      const Motion SqdR = S * (kSlotineLi ? qd_r[v] : qd[v]);
-      if constexpr (kSlotineLi) x.W = (root ? zero : parent->W) + SqdR;
-      x.A = (root ? a0 : parent->A) + S * qdd_r[v] + cross(x.V, SqdR);
+      const double qr = kSlotineLi ? qd_r[v] : qdv;
+      if constexpr (kSlotineLi) {
+        x.W.angular = (root ? Vector3d::Zero() : parent.W.angular) + S_angular * qr;
+        x.W.linear = (root ? Vector3d::Zero() : parent.W.linear) + S_linear * qr;
+      }
+      // A = A_parent + S qdd_r + V x S qd_r
+      const Vector3d& w = x.V.angular;
+      const Vector3d& A0_angular = root ? a0.angular : parent.A.angular;
+      const Vector3d& A0_linear = root ? a0.linear : parent.A.linear;
+      x.A.angular = A0_angular + S_angular * qdd_r[v] + w.cross(S_angular) * qr;
+      x.A.linear = A0_linear + S_linear * qdd_r[v] +
+                   (w.cross(S_linear) + x.V.linear.cross(S_angular)) * qr;
     }
     // What the blocks need; the rest of the per-body arithmetic runs in SIMD lanes.
     for (int e = 0; e < 9; ++e) kin[e * n + i] = x.R(e % 3, e / 3);

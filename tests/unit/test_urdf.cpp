@@ -22,6 +22,10 @@ TEST(Urdf, LoadsKukaLwr4) {
   EXPECT_EQ(m.body(1).dynamics.damping, 0.2);
   EXPECT_EQ(m.body(1).dynamics.friction, 0.3);
   EXPECT_EQ(m.body(1).axis, Eigen::Vector3d(0, -1, 0));
+  // Derived for the fast paths: axis = -e_y, rpy = 0.
+  EXPECT_EQ(m.body(1).axis_index, 1);
+  EXPECT_EQ(m.body(1).axis_sign, -1.0);
+  EXPECT_FALSE(m.body(1).placement_rotates);
   EXPECT_EQ(m.frames().size(), 8u);
   EXPECT_EQ(m.parameter_names()[17], "lwr_link_2.Ixz");
   // Link 7: mass and first moment from the file (COM (0, 0, -0.0158...)).
@@ -38,6 +42,23 @@ TEST(Urdf, LoadsFrankaPanda) {
   EXPECT_FALSE(m.find_body("panda_link8"));
   ASSERT_TRUE(m.find_frame("panda_link8"));
   EXPECT_EQ(m.frames()[m.frame_index("panda_link8")].body, m.body_index("panda_link7"));
+}
+
+TEST(Urdf, GeneralAxesAndRotatedPlacementsAreMarked) {
+  const Model m = io::load_urdf_string(R"(<robot name="r">
+    <link name="base"/>
+    <link name="a"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+      <origin xyz="0 0 0.1" rpy="0.1 0 0"/><axis xyz="0.6 0.8 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/>
+      <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  </robot>)");
+  EXPECT_EQ(m.body(0).axis_index, -1);  // (0.6, 0.8, 0)
+  EXPECT_TRUE(m.body(0).placement_rotates);
+  EXPECT_EQ(m.body(1).axis_index, 0);
+  EXPECT_EQ(m.body(1).axis_sign, 1.0);
+  EXPECT_FALSE(m.body(1).placement_rotates);
 }
 
 TEST(Urdf, ChainOfArmsMergesFixedJunctions) {

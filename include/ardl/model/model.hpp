@@ -32,6 +32,11 @@ struct Body {
   std::vector<int> children;
   /// One past the last body of this body's subtree: the subtree is [index, subtree_end).
   int subtree_end = 0;
+  /// Derived from axis and joint_placement (set by ModelBuilder) for the algorithms' fast
+  /// paths: k when axis = axis_sign e_k, else -1; whether joint_placement rotates (URDF rpy != 0).
+  int axis_index = -1;
+  double axis_sign = 1.0;
+  bool placement_rotates = true;
 };
 
 /// A named frame fixed to a body (body -1: the base). Every link has one: moving links with an
