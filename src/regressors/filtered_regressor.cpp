@@ -4,13 +4,9 @@
 
 #include "../algorithms/common.hpp"
 #include "ardl/regressors/regressors.hpp"
+#include "regressor_internal.hpp"
 
 namespace ardl {
-
-namespace detail {
-void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3);
-}
 
 FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
                                      double cutoff_hz, double dt, FilterStart start)
@@ -54,13 +50,14 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   const char* fn = "FilteredRegressor::update";
   detail::check_q(fn, q, model_, ws_);
   detail::check_v(fn, "qd", qd, model_, ws_);
-  // Y2 = Y(q, 0, 0) - Y3 + friction columns on qd; Y1 carries the armature column qd.
-  inverse_dynamics_regressor_into(model_, ws_, layout_, q, zero_, zero_, Y2_);
-  detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_);
+  // Y2 = Y(q, 0, 0) - Y3 + friction columns on qd; Y1 carries the armature column qd. Y1, Y2
+  // and Y3 are ours and zero since construction outside the regressor structure, which every
+  // step below keeps: only the structural entries are written.
+  detail::standard_regressor(model_, ws_, layout_, q, zero_, zero_, Y2_, false);
+  detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_, false);
   const int ni = layout_.num_inertial();
   Y2_.leftCols(ni) -= Y3_.leftCols(ni);
   if (layout_.per_joint() > 0) {
-    Y1_.rightCols(layout_.size() - ni).setZero();
     const double width = layout_.options().coulomb_width;
     for (int j = 0; j < model_.nv(); ++j) {
       if (int c = layout_.joint_column(j, "Fv"); c >= 0) Y2_(j, c) = qd[j];

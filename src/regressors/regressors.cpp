@@ -13,6 +13,7 @@
 #include "base_frame_blocks.hpp"
 #include "regressor_blocks.hpp"
 #include "regressor_entries.hpp"
+#include "regressor_internal.hpp"
 
 #include <algorithm>
 
@@ -155,16 +156,16 @@ void check_layout(const char* fn, const Model& model, const Workspace& ws,
 /// Inertial columns of Y1 (Y1 theta = M qd) and Y3 (Y3 theta = C^T qd) at (q, qd):
 /// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (algorithms.md §4.1).
 void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3) {
+                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
+                         bool write_zeros) {
   base_frame_force_blocks(BlockKind::kMomentum, model, s, q.data(), qd.data(), nullptr, nullptr);
-  assemble_blocks(model, s.Sw, s.blocks, Y1);
-  assemble_blocks(model, s.Sdw, s.blocks, Y3);
+  assemble_blocks(model, s.Sw, s.blocks, Y1, write_zeros);
+  assemble_blocks(model, s.Sdw, s.blocks, Y3, write_zeros);
 }
 
 }  // namespace detail
 
 namespace detail {
-namespace {
 
 // ws.Y keeps the structural zeros written at construction: the regressors write only the
 // subtree blocks (and the diagonal of the joint columns) there, which halves the memory traffic
@@ -181,6 +182,8 @@ void standard_regressor(const Model& model, Workspace& ws, const ParameterLayout
   assemble(model, ws.scratch(), q, qd, nullptr, qdd.data(), Y, write_zeros);
   joint_columns(model, layout, qd.data(), qdd.data(), Y, write_zeros);
 }
+
+namespace {
 
 void slotine_li(const Model& model, Workspace& ws, const ParameterLayout& layout,
                 const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,

@@ -1,0 +1,23 @@
+// Regressor entry points for the library's own buffers (src/regressors/regressors.cpp), whose
+// structural zeros were written once and need not be rewritten (write_zeros = false).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "../detail/scratch.hpp"
+#include "ardl/algorithms/workspace.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl::detail {
+
+/// Y(q, qd, qdd) with the argument checks of inverse_dynamics_regressor.
+void standard_regressor(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                        const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                        Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros);
+
+/// Inertial columns of Y1 (Y1 theta = M qd) and Y3 (Y3 theta = C^T qd) at (q, qd), no checks.
+void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                         Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
+                         bool write_zeros);
+
+}  // namespace ardl::detail
