@@ -23,6 +23,39 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
   const int n = model.nv(), p = layout.size();
   Y1_ = Y2_ = Y3_ = state_ = W_ = Eigen::MatrixXd::Zero(n, p);
   tau_f_ = zero_ = Eigen::VectorXd::Zero(n);
+  std::vector<int> all(p);
+  for (int c = 0; c < p; ++c) all[c] = c;
+  set_columns(all);
+}
+
+/// Output column j comes from column source_[j] of Y1, Y2, Y3, whose only non-zero rows are
+/// [row_begin_[j], row_end_[j]): on a chain whose bodies' parents are i - 1, rows 0..i for the
+/// ten columns of body i and row j alone for the columns of joint j; every row on other trees
+/// and on short chains (nv <= 16), where whole short columns run faster than ranges.
+void FilteredRegressor::set_columns(const std::vector<int>& source) {
+  const int n = model_.nv(), ni = layout_.num_inertial();
+  bool chain = true;
+  for (int i = 0; i < model_.num_bodies(); ++i) chain = chain && model_.body(i).parent == i - 1;
+  chain = chain && n > 16;
+  std::vector<int> joint_of(layout_.size(), -1);
+  for (int j = 0; j < n; ++j)
+    for (const char* kind : {"Fv", "Fc", "Fo", "Ia"})
+      if (int c = layout_.joint_column(j, kind); c >= 0) joint_of[c] = j;
+  source_ = source;
+  row_begin_.assign(source.size(), 0);
+  row_end_.assign(source.size(), n);
+  for (std::size_t j = 0; j < source.size() && chain; ++j) {
+    const int c = source[j];
+    if (c < ni) {
+      row_end_[j] = c / 10 + 1;
+    } else {
+      row_begin_[j] = joint_of[c];
+      row_end_[j] = joint_of[c] + 1;
+    }
+  }
+  // Every column whole and in order: the matrices are one contiguous run.
+  flat_ = !chain;
+  for (std::size_t j = 0; j < source.size(); ++j) flat_ = flat_ && source[j] == static_cast<int>(j);
 }
 
 FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
@@ -36,7 +69,8 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
   reduced_ = true;
   base_ = base;
   const int n = model.nv(), b = base.size();
-  Y1b_ = Y2b_ = state_ = W_ = Eigen::MatrixXd::Zero(n, b);
+  state_ = W_ = Eigen::MatrixXd::Zero(n, b);
+  set_columns(base.independent_columns());  // Y E_b: the kept columns
 }
 
 void FilteredRegressor::reset() {
@@ -55,8 +89,6 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   // step below keeps: only the structural entries are written.
   detail::standard_regressor(model_, ws_, layout_, q, zero_, zero_, Y2_, false);
   detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_, false);
-  const int ni = layout_.num_inertial();
-  Y2_.leftCols(ni) -= Y3_.leftCols(ni);
   if (layout_.per_joint() > 0) {
     const double width = layout_.options().coulomb_width;
     for (int j = 0; j < model_.nv(); ++j) {
@@ -65,20 +97,36 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
       if (int c = layout_.joint_column(j, "Ia"); c >= 0) Y1_(j, c) = qd[j];
     }
   }
-  if (reduced_) {
-    base_.reduce_into(Y1_, Y1b_);
-    base_.reduce_into(Y2_, Y2b_);
+  // One pass over the structural entries of the (kept) columns: state = a state + (1 - a)
+  // (beta Y1 - Y2 + Y3) (the start: beta Y1, or beta Y1 - Y2 + Y3 at rest) and W = beta Y1 -
+  // state. Y3's joint columns are zero; the other entries of state and W stay zero.
+  const double start_y2 = start_ == FilterStart::AtRest ? 1.0 : 0.0;
+  const bool flat = flat_;
+  const std::size_t columns = flat ? 1 : source_.size();
+  for (std::size_t j = 0; j < columns; ++j) {
+    const int c = source_[j];
+    const double* y1 = Y1_.col(c).data();
+    const double* y2 = Y2_.col(c).data();
+    const double* y3 = Y3_.col(c).data();
+    double* st = state_.col(static_cast<Eigen::Index>(j)).data();
+    double* w = W_.col(static_cast<Eigen::Index>(j)).data();
+    const int begin = flat ? 0 : row_begin_[j];
+    const int end = flat ? static_cast<int>(W_.size()) : row_end_[j];
+    if (started_) {
+      for (int r = begin; r < end; ++r) {
+        const double by1 = beta_ * y1[r];
+        st[r] = a_ * st[r] + (1.0 - a_) * (by1 - (y2[r] - y3[r]));
+        w[r] = by1 - st[r];
+      }
+    } else {
+      for (int r = begin; r < end; ++r) {
+        const double by1 = beta_ * y1[r];
+        st[r] = by1 - start_y2 * (y2[r] - y3[r]);
+        w[r] = by1 - st[r];
+      }
+    }
   }
-  const Eigen::MatrixXd& Y1 = reduced_ ? Y1b_ : Y1_;
-  const Eigen::MatrixXd& Y2 = reduced_ ? Y2b_ : Y2_;
-  if (!started_) {
-    state_ = beta_ * Y1;
-    if (start_ == FilterStart::AtRest) state_ -= Y2;
-    started_ = true;
-  } else {
-    state_ = a_ * state_ + (1.0 - a_) * (beta_ * Y1 - Y2);
-  }
-  W_ = beta_ * Y1 - state_;
+  started_ = true;
   return W_;
 }
 

@@ -128,6 +128,35 @@ TEST(FilteredRegressor, BaseCoordinatesGiveTheSameFilteredTorque) {
   EXPECT_LT(worst, 1e-9);
 }
 
+TEST(FilteredRegressor, LongChainsUseOnlyTheStructuralEntriesAndLoseNothing) {
+  // Above 16 joints the update runs over the structural rows of each column only: the exact
+  // identity must hold as on the arm, and base coordinates (kept columns, with friction
+  // columns and the at-rest start) must give the full filter's torques.
+  const Model m = io::load_urdf(chain_path(3));
+  JointParameterOptions o;
+  o.viscous = true;
+  const ParameterLayout viscous = ParameterLayout::with_joint_parameters(m, o);
+  double identity = 0;
+  filtered_error(m, viscous, 1e-3, 0.3, &identity);
+  EXPECT_LT(identity, 1e-10);
+  o.coulomb = o.armature = true;
+  const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
+  const BaseParameters base = compute_base_parameters(m, layout);
+  FilteredRegressor full(m, layout, 5.0, 1e-3, FilterStart::AtRest),
+      reduced(m, layout, base, 5.0, 1e-3, FilterStart::AtRest);
+  const Trajectory tr = make_trajectory(m.nv());
+  std::mt19937 rng(84);
+  const Eigen::VectorXd theta = random_vector(rng, layout.size()), theta_b = base.project(theta);
+  Eigen::VectorXd q, qd, qdd;
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    tr.at(k * 1e-3, q, qd, qdd);
+    const Eigen::VectorXd tf = full.update(q, qd) * theta;
+    worst = std::max(worst, relative_error(reduced.update(q, qd) * theta_b, tf));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(FilteredRegressor, CutoffIsTheMinus3dBFrequency) {
   // A sinusoidal torque at the cut-off frequency comes out with gain 1/sqrt(2).
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));

@@ -2,6 +2,8 @@
 // (Slotine & Li 1989; algorithms.md §4).
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "ardl/algorithms/workspace.hpp"
@@ -67,8 +69,11 @@ class FilteredRegressor {
   bool reduced_ = false;
   BaseParameters base_;
   bool started_ = false, torque_started_ = false;
-  Eigen::MatrixXd Y1_, Y2_, Y3_, Y1b_, Y2b_, state_, W_;
+  Eigen::MatrixXd Y1_, Y2_, Y3_, state_, W_;
   Eigen::VectorXd tau_f_, zero_;
+  std::vector<int> source_, row_begin_, row_end_;  // per output column (see set_columns)
+  bool flat_ = false;
+  void set_columns(const std::vector<int>& source);
 };
 
 }  // namespace ardl
