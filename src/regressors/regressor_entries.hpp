@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 
 #include <Eigen/Core>
 #ifdef __AVX512F__
@@ -15,6 +16,23 @@
 #include "../detail/scratch.hpp"
 
 namespace ardl::detail {
+
+/// Calls f(std::integral_constant<int, m>) for m in [1, 8] (fixed-size kernels for a run-time
+/// row count); false for any other m.
+template <class F>
+inline bool with_row_count(Eigen::Index m, F&& f) {
+  switch (m) {
+    case 1: f(std::integral_constant<int, 1>{}); return true;
+    case 2: f(std::integral_constant<int, 2>{}); return true;
+    case 3: f(std::integral_constant<int, 3>{}); return true;
+    case 4: f(std::integral_constant<int, 4>{}); return true;
+    case 5: f(std::integral_constant<int, 5>{}); return true;
+    case 6: f(std::integral_constant<int, 6>{}); return true;
+    case 7: f(std::integral_constant<int, 7>{}); return true;
+    case 8: f(std::integral_constant<int, 8>{}); return true;
+    default: return false;
+  }
+}
 
 /// Body i's block in s.blocks (a structure of arrays: entry e at K[e * stride]): the four
 /// columns m, h (6 entries each) and the moment rows of the six rotational-inertia columns (3
@@ -73,16 +91,8 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
     const FixedBodyBlock fixed(K);
     for (; r0 + 8 <= rows; r0 += 8) block_rows8(axes, r0, fixed, y, ld);
   }
-  switch (rows - r0) {  // fixed-size tails: short chains are all tail
-    case 1: block_rows<1>(axes, r0, K, y, ld); break;
-    case 2: block_rows<2>(axes, r0, K, y, ld); break;
-    case 3: block_rows<3>(axes, r0, K, y, ld); break;
-    case 4: block_rows<4>(axes, r0, K, y, ld); break;
-    case 5: block_rows<5>(axes, r0, K, y, ld); break;
-    case 6: block_rows<6>(axes, r0, K, y, ld); break;
-    case 7: block_rows<7>(axes, r0, K, y, ld); break;
-    default: break;
-  }
+  // The last rows - r0 < 8 rows with fixed-size kernels.
+  with_row_count(rows - r0, [&](auto m) { block_rows<decltype(m)::value>(axes, r0, K, y, ld); });
   if (write_zeros && rows < nv)
     for (int c = 0; c < 10; ++c) std::fill(y + c * ld + rows, y + c * ld + nv, 0.0);
 }
@@ -152,30 +162,13 @@ inline void short_chain_avx512(const AxisMatrix& axes, const BodyForceBlocks& bl
 /// short_chain for nv in [1, 8]; false (nothing written) otherwise.
 inline bool short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, Eigen::Index nv,
                         double* y, Eigen::Index ld) {
+  return with_row_count(nv, [&](auto n) {
 #ifdef __AVX512F__
-  switch (nv) {
-    case 1: short_chain_avx512<1>(axes, blocks, y, ld); return true;
-    case 2: short_chain_avx512<2>(axes, blocks, y, ld); return true;
-    case 3: short_chain_avx512<3>(axes, blocks, y, ld); return true;
-    case 4: short_chain_avx512<4>(axes, blocks, y, ld); return true;
-    case 5: short_chain_avx512<5>(axes, blocks, y, ld); return true;
-    case 6: short_chain_avx512<6>(axes, blocks, y, ld); return true;
-    case 7: short_chain_avx512<7>(axes, blocks, y, ld); return true;
-    case 8: short_chain_avx512<8>(axes, blocks, y, ld); return true;
-    default: return false;
-  }
+    short_chain_avx512<decltype(n)::value>(axes, blocks, y, ld);
+#else
+    short_chain<decltype(n)::value>(axes, blocks, y, ld);
 #endif
-  switch (nv) {
-    case 1: short_chain<1>(axes, blocks, y, ld); return true;
-    case 2: short_chain<2>(axes, blocks, y, ld); return true;
-    case 3: short_chain<3>(axes, blocks, y, ld); return true;
-    case 4: short_chain<4>(axes, blocks, y, ld); return true;
-    case 5: short_chain<5>(axes, blocks, y, ld); return true;
-    case 6: short_chain<6>(axes, blocks, y, ld); return true;
-    case 7: short_chain<7>(axes, blocks, y, ld); return true;
-    case 8: short_chain<8>(axes, blocks, y, ld); return true;
-    default: return false;
-  }
+  });
 }
 
 /// One entry: axes.row(r) times column c of K.

@@ -62,6 +62,25 @@ double filtered_error(const Model& m, const ParameterLayout& layout, double dt, 
   return worst / scale;
 }
 
+/// max over steps of the relative gap between W_b theta_b (base coordinates) and W theta (full).
+double base_against_full(const Model& m, const ParameterLayout& layout, const BaseParameters& base,
+                         FilterStart start, int steps, unsigned seed) {
+  FilteredRegressor full(m, layout, 5.0, 1e-3, start), reduced(m, layout, base, 5.0, 1e-3, start);
+  const Trajectory tr = make_trajectory(m.nv());
+  std::mt19937 rng(seed);
+  const Eigen::VectorXd theta = random_vector(rng, layout.size()), theta_b = base.project(theta);
+  Eigen::VectorXd q, qd, qdd;
+  double worst = 0;
+  for (int k = 0; k < steps; ++k) {
+    tr.at(k * 1e-3, q, qd, qdd);
+    const Eigen::VectorXd tf = full.update(q, qd) * theta;
+    const Eigen::MatrixXd& Wb = reduced.update(q, qd);
+    EXPECT_EQ(Wb.cols(), base.size());
+    worst = std::max(worst, relative_error(Wb * theta_b, tf));
+  }
+  return worst;
+}
+
 TEST(FilteredRegressor, ExactDiscreteIdentityAndFirstOrderAccuracy) {
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
   JointParameterOptions o;
@@ -112,20 +131,7 @@ TEST(FilteredRegressor, BaseCoordinatesGiveTheSameFilteredTorque) {
   o.viscous = o.coulomb = true;
   const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
   const BaseParameters base = compute_base_parameters(m, layout);
-  FilteredRegressor full(m, layout, 5.0, 1e-3), reduced(m, layout, base, 5.0, 1e-3);
-  const Trajectory tr = make_trajectory(m.nv());
-  std::mt19937 rng(83);
-  const Eigen::VectorXd theta = random_vector(rng, layout.size()), theta_b = base.project(theta);
-  Eigen::VectorXd q, qd, qdd;
-  double worst = 0;
-  for (int k = 0; k < 500; ++k) {
-    tr.at(k * 1e-3, q, qd, qdd);
-    const Eigen::VectorXd tf = full.update(q, qd) * theta;
-    const Eigen::MatrixXd& Wb = reduced.update(q, qd);
-    ASSERT_EQ(Wb.cols(), base.size());
-    worst = std::max(worst, relative_error(Wb * theta_b, tf));
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(base_against_full(m, layout, base, FilterStart::Exact, 500, 83), 1e-9);
 }
 
 TEST(FilteredRegressor, LongChainsUseOnlyTheStructuralEntriesAndLoseNothing) {
@@ -142,19 +148,7 @@ TEST(FilteredRegressor, LongChainsUseOnlyTheStructuralEntriesAndLoseNothing) {
   o.coulomb = o.armature = true;
   const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
   const BaseParameters base = compute_base_parameters(m, layout);
-  FilteredRegressor full(m, layout, 5.0, 1e-3, FilterStart::AtRest),
-      reduced(m, layout, base, 5.0, 1e-3, FilterStart::AtRest);
-  const Trajectory tr = make_trajectory(m.nv());
-  std::mt19937 rng(84);
-  const Eigen::VectorXd theta = random_vector(rng, layout.size()), theta_b = base.project(theta);
-  Eigen::VectorXd q, qd, qdd;
-  double worst = 0;
-  for (int k = 0; k < 200; ++k) {
-    tr.at(k * 1e-3, q, qd, qdd);
-    const Eigen::VectorXd tf = full.update(q, qd) * theta;
-    worst = std::max(worst, relative_error(reduced.update(q, qd) * theta_b, tf));
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(base_against_full(m, layout, base, FilterStart::AtRest, 200, 84), 1e-9);
 }
 
 TEST(FilteredRegressor, CutoffIsTheMinus3dBFrequency) {
