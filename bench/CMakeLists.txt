@@ -51,22 +51,17 @@ endif()
 string(REPLACE ";" "," ardl_bench_arms_csv "${ARDL_BENCH_ARMS}")
 
 # ---- the benchmark ------------------------------------------------------------------------------
-add_executable(bench_dynamics bench_dynamics.cpp)
-target_link_libraries(bench_dynamics PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
-target_compile_options(bench_dynamics PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
-target_compile_definitions(bench_dynamics PRIVATE
-  ARDL_BENCH_CHAIN_DIR="${ARDL_BENCH_CHAIN_DIR}"
-  ARDL_BENCH_ARMS=${ardl_bench_arms_csv}
-  ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
-add_dependencies(bench_dynamics ardl_bench_chains)
-
-add_executable(bench_regressors bench_regressors.cpp)
-target_link_libraries(bench_regressors PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
-target_compile_options(bench_regressors PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
-target_compile_definitions(bench_regressors PRIVATE
-  ARDL_BENCH_CHAIN_DIR="${ARDL_BENCH_CHAIN_DIR}"
-  ARDL_BENCH_ARMS=${ardl_bench_arms_csv}
-  ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
-add_dependencies(bench_regressors ardl_bench_chains)
+function(ardl_add_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
+  target_compile_options(${name} PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
+  target_compile_definitions(${name} PRIVATE
+    ARDL_BENCH_CHAIN_DIR="${ARDL_BENCH_CHAIN_DIR}"
+    ARDL_BENCH_ARMS=${ardl_bench_arms_csv}
+    ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
+  add_dependencies(${name} ardl_bench_chains)
+endfunction()
+ardl_add_benchmark(bench_dynamics)
+ardl_add_benchmark(bench_regressors)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

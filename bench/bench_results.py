@@ -1,5 +1,6 @@
 """Shared by make_table.py and make_regressor_table.py: reading Google Benchmark JSON whose
 benchmarks are named LIB/FUNCTION/DOF, and formatting times (standard library only)."""
+import argparse
 import json
 import statistics
 from collections import defaultdict
@@ -43,3 +44,15 @@ def load(path, stat, which):
         lib, fn, dof = name.split("/")
         res[(lib, fn, int(dof))] = t
     return data.get("context", {}), res
+
+
+def parse_args_and_load():
+    """The command line both table scripts take (json [--stat] [--time]) and its results:
+    (args, context, {(lib, function, dof): ns}, sorted DOFs)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("json")
+    ap.add_argument("--stat", default="median", choices=["median", "mean", "min"])
+    ap.add_argument("--time", default="cpu", choices=["cpu", "real"])
+    a = ap.parse_args()
+    ctx, r = load(a.json, a.stat, a.time)
+    return a, ctx, r, sorted({d for (_, _, d) in r})

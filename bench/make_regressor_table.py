@@ -9,11 +9,10 @@ over them for --stat min, the mean otherwise). Prints (1) ns per call for every 
 references); (4) the targets, met or not, and the Pinocchio 3.7 context figures (measured
 elsewhere on this machine class, not by this benchmark).
 """
-import argparse
 import math
 import statistics
 import sys
-from bench_results import fmt, load
+from bench_results import fmt, parse_args_and_load
 
 FUNCS = [
     ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd), into ws.Y"),
@@ -76,13 +75,7 @@ def ok(cond):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("json")
-    ap.add_argument("--stat", default="median", choices=["median", "mean", "min"])
-    ap.add_argument("--time", default="cpu", choices=["cpu", "real"])
-    a = ap.parse_args()
-    ctx, r = load(a.json, a.stat, a.time)
-    dofs = sorted({d for (_, _, d) in r})
+    a, ctx, r, dofs = parse_args_and_load()
     get = lambda key, d: r.get((key[0], key[1], d))
     out = sys.stdout
 

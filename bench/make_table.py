@@ -8,9 +8,8 @@ present, else the plain rows (the minimum over them for --stat min, the mean oth
 Prints (1) ns per call for every function and size, ARDL vs KDL; (2) the targets at 7 and 203
 DOF against the Pinocchio 3.7 context figures (measured elsewhere, not by this benchmark).
 """
-import argparse
 import sys
-from bench_results import fmt, load
+from bench_results import fmt, parse_args_and_load
 
 FUNCS = [
     ("inverse_dynamics", "inverse dynamics (RNEA)", "inverse_dynamics"),
@@ -41,13 +40,7 @@ PIN_FACTOR = {"inverse_dynamics": 1.0, "mass_matrix": 1.0, "coriolis_matrix": 0.
 KDL_SPEEDUP = {"inverse_dynamics": 2.0, "mass_matrix": 4.0, "coriolis_times_velocity": 2.0,
                "gravity_torques": 2.0}
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("json")
-    ap.add_argument("--stat", default="median", choices=["median", "mean", "min"])
-    ap.add_argument("--time", default="cpu", choices=["cpu", "real"])
-    a = ap.parse_args()
-    ctx, r = load(a.json, a.stat, a.time)
-    dofs = sorted({d for (_, _, d) in r})
+    a, ctx, r, dofs = parse_args_and_load()
     out = sys.stdout
     out.write(f"Times: {a.stat} of the repetitions, {a.time} time, ns per call unless marked us. "
               f"Speed-up = KDL time / ARDL time.\n\n")
