@@ -11,13 +11,6 @@ namespace ardl::detail {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-/// Regressors: a body's state in base coordinates (src/regressors/base_frame_blocks.cpp).
-struct BaseFrameBody {
-  Eigen::Matrix3d R;  // body -> base rotation
-  Eigen::Vector3d p;  // body origin
-  Motion V, W, A;     // velocity, reference velocity, reference acceleration (about the base origin)
-};
-
 /// Regressors: every body's force block in base coordinates, as a structure of arrays over the
 /// bodies (padded to a multiple of 8 so that the loop building them runs in full SIMD lanes).
 /// Row e of an array holds entry e of every body: element (e, i) is at e * stride + i.
@@ -44,7 +37,7 @@ struct Scratch {
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)), base_bodies(nb) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -62,7 +55,6 @@ struct Scratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
   BodyForceBlocks blocks;        // regressors: body force blocks in base coordinates
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
-  std::vector<BaseFrameBody> base_bodies;  // regressors
 };
 
 }  // namespace ardl::detail

@@ -12,12 +12,13 @@
 // same with w = w_r = 0 in the quadratic terms, psi = w and c = v_O. Moments are moved to the
 // base origin with n_0 = n + p x f.
 //
-// Two passes: the recursion over the tree (scalar, in s.base_bodies) leaves R, p and the
+// Two passes: the recursion over the tree (scalar) leaves R, p and the
 // velocities and acceleration about the base origin of every body in s.blocks.kinematics; the
 // blocks then follow body by body with no dependence between bodies, eight at a time in SIMD
 // lanes over the structure of arrays.
 #include "base_frame_blocks.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "../algorithms/common.hpp"
@@ -27,34 +28,61 @@ namespace ardl::detail {
 
 namespace {
 
-using Eigen::Matrix3d;
-using Eigen::Vector3d;
 
-/// Turns the rotation G = R_parent E_T^T (in R) by the joint: R = G R_J(q), R_J the rotation by q
-/// about the unit axis a (body coordinates). For a = +-e_k only two columns of G turn (the
-/// common case of URDF arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are
-/// products with an exact rotation, so rounding does not grow along a long chain (the shortcut
-/// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
+/// Rows of BodyForceBlocks::kinematics (element (e, i) at e * stride + i).
+enum KinematicsRow : int { kR = 0, kP = 9, kW = 12, kV = 15, kWr = 18, kAa = 21, kAl = 24 };
+
+/// A body's column of the structure of arrays: entry e at at(e).
+struct Column {
+  double* base;
+  Eigen::Index stride;
+  double& at(int e) const { return base[e * stride]; }
+  double R(int row, int col) const { return base[(kR + 3 * col + row) * stride]; }
+};
+
+using Vec = std::array<double, 3>;
+
+__attribute__((always_inline)) inline Vec cross3(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+/// R = G R_J(q), R_J the rotation by q about the unit axis a (body coordinates), G = R_parent
+/// E_T^T, both in columns of the structure of arrays (G may be R's own column: each entry is read
+/// before it is written). For a = +-e_k only two columns of G turn (the common case of URDF
+/// arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are products with an
+/// exact rotation, so rounding does not grow along a long chain (the shortcut G [a]x = [G a]x G
+/// holds only for an exactly orthogonal G, and its error grew geometrically).
 __attribute__((always_inline)) inline void turn_by_joint(const Body& b, double c, double s,
-                                                         Matrix3d& R) {
+                                                         const Column& G, const Column& R) {
   if (b.axis_index >= 0) {
-    const int k1 = (b.axis_index + 1) % 3, k2 = (b.axis_index + 2) % 3;
+    const int k = b.axis_index, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
     const double sk = b.axis_sign * s;  // rotation by q about -e_k is rotation by -q about e_k
-    const Vector3d g1 = R.col(k1);
-    R.col(k1) = c * g1 + sk * R.col(k2);
-    R.col(k2) = c * R.col(k2) - sk * g1;
+    for (int r = 0; r < 3; ++r) {
+      const double g1 = G.R(r, k1), g2 = G.R(r, k2);
+      R.at(kR + 3 * k + r) = G.R(r, k);
+      R.at(kR + 3 * k1 + r) = c * g1 + sk * g2;
+      R.at(kR + 3 * k2 + r) = c * g2 - sk * g1;
+    }
     return;
   }
-  const Vector3d& a = b.axis;
+  const Eigen::Vector3d& a = b.axis;
   const double t = 1.0 - c;
-  Matrix3d RJ;
-  RJ << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
-      t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),
-      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z();
-  R = (R * RJ).eval();
+  const double RJ[3][3] = {
+      {c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y()},
+      {t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x()},
+      {t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z()}};
+  double g[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) g[r][col] = G.R(r, col);
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col)
+      R.at(kR + 3 * col + r) = g[r][0] * RJ[0][col] + g[r][1] * RJ[1][col] + g[r][2] * RJ[2][col];
 }
 
 /// The recursion: poses, axes, velocities and the reference acceleration about the base origin.
+/// Its state lives only in the structure of arrays, as scalars (each body reads its parent's
+/// entries there): a scalar store reread as the same scalar is forwarded without a stall, where
+/// Eigen structs copied and reread at other widths and offsets stalled on every body.
 template <BlockKind kKind>
 void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
                   const double* qd_r, const double* qdd_r) {
@@ -62,10 +90,10 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
   constexpr bool kMomentum = kKind == BlockKind::kMomentum;
   const auto& bodies = model.bodies();
   const Motion a0 = base_acceleration(model);
-  const Eigen::Index n = s.blocks.stride;
-  double* kin = s.blocks.kinematics.data();
-  // sin and cos of every joint angle at once, eight lanes at a time.
   BodyForceBlocks& blocks = s.blocks;
+  const Eigen::Index n = blocks.stride;
+  double* kin = blocks.kinematics.data();
+  // sin and cos of every joint angle at once, eight lanes at a time.
   for (int i = 0; i < model.num_bodies(); ++i)
     blocks.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
   for (Eigen::Index i = 0; i < n; i += 8) {
@@ -76,74 +104,83 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
   }
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
-    BaseFrameBody& x = s.base_bodies[i];
     const bool root = b.parent < 0;
-    const BaseFrameBody& parent = s.base_bodies[root ? 0 : b.parent];
-
-    // Pose: R = R_parent E_T^T R_J(q), p = p_parent + R_parent r_T (+ q z for a prismatic joint).
+    const Column x{kin + i, n}, parent{kin + (root ? 0 : b.parent), n};
+    auto get = [root, &parent](int e, double base_value) {
+      return root ? base_value : parent.at(e);
+    };
+    auto get3 = [&get](int row, const Eigen::Vector3d& base_value) {
+      return Vec{get(row, base_value[0]), get(row + 1, base_value[1]), get(row + 2, base_value[2])};
+    };
+    auto put3 = [&x](int row, const Vec& value) {
+      for (int k = 0; k < 3; ++k) x.at(row + k) = value[k];
+    };
+    // Pose: R = G R_J(q), G = R_parent E_T^T; p = p_parent + R_parent r_T (+ q z, prismatic).
     const Transform& XT = b.joint_placement;
-    if (root) {
-      x.R = XT.rotation.transpose();
-      x.p = XT.translation;
-    } else {
-      if (b.placement_rotates)
-        x.R.noalias() = parent.R * XT.rotation.transpose();
-      else
-        x.R = parent.R;  // URDF joints usually have rpy = 0
-      x.p.noalias() = parent.R * XT.translation;
-      x.p += parent.p;
+    Vec p = get3(kP, Eigen::Vector3d::Zero());
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) p[r] += (root ? double(r == k) : parent.R(r, k)) * XT.translation[k];
+    Column G = parent;  // URDF joints usually have rpy = 0: G = R_parent
+    if (root || b.placement_rotates) {
+      double g[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col) {
+          g[r][col] = 0.0;
+          for (int k = 0; k < 3; ++k)
+            g[r][col] += (root ? double(r == k) : parent.R(r, k)) * XT.rotation(col, k);
+        }
+      for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col) x.at(kR + 3 * col + r) = g[r][col];
+      G = x;
     }
     // Joint axis in base coordinates (the rotation about it leaves it alone).
-    const Vector3d z = b.axis_index >= 0 ? Vector3d(b.axis_sign * x.R.col(b.axis_index))
-                                         : Vector3d(x.R * b.axis);
-    const int v = b.v_index;
+    Vec z;
+    for (int r = 0; r < 3; ++r)
+      z[r] = b.axis_index >= 0
+                 ? b.axis_sign * G.R(r, b.axis_index)
+                 : G.R(r, 0) * b.axis[0] + G.R(r, 1) * b.axis[1] + G.R(r, 2) * b.axis[2];
     // S = (z, p x z) for a revolute joint, (0, z) for a prismatic one.
-    Vector3d S_angular, S_linear;
+    Vec S_angular, S_linear;
     if (b.joint_type == JointType::Prismatic) {
-      x.p += q[b.q_index] * z;
-      S_angular.setZero();
+      if (G.base != x.base)
+        for (int e = 0; e < 9; ++e) x.at(kR + e) = G.at(kR + e);
+      for (int k = 0; k < 3; ++k) p[k] += q[b.q_index] * z[k];
+      S_angular = {0.0, 0.0, 0.0};
       S_linear = z;
     } else {
-      turn_by_joint(b, blocks.cos_angle[i], blocks.sin_angle[i], x.R);
+      turn_by_joint(b, blocks.cos_angle[i], blocks.sin_angle[i], G, x);
       S_angular = z;
-      S_linear = x.p.cross(z);
+      S_linear = cross3(p, z);
     }
-    s.Sw.row(v) << S_angular.transpose(), S_linear.transpose();
+    put3(kP, p);
+    const int v = b.v_index;
+    for (int k = 0; k < 3; ++k) s.Sw(v, k) = S_angular[k], s.Sw(v, 3 + k) = S_linear[k];
 
     // Velocities and reference acceleration about the base origin: no frame changes needed.
     const double qdv = qd[v];
-    if (root) {
-      x.V.angular = S_angular * qdv;
-      x.V.linear = S_linear * qdv;
-    } else {
-      x.V.angular = parent.V.angular + S_angular * qdv;
-      x.V.linear = parent.V.linear + S_linear * qdv;
-    }
+    Vec w = get3(kW, Eigen::Vector3d::Zero()), v0 = get3(kV, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) w[k] += S_angular[k] * qdv, v0[k] += S_linear[k] * qdv;
+    put3(kW, w), put3(kV, v0);
     if constexpr (kMomentum) {
-      const Motion Sd = cross(x.V, Motion{S_angular, S_linear});
-      s.Sdw.row(v) << Sd.angular.transpose(), Sd.linear.transpose();
+      // v x S for Y3 of the filtered regressor.
+      const Vec wS = cross3(w, S_angular), wSl = cross3(w, S_linear), vS = cross3(v0, S_angular);
+      for (int k = 0; k < 3; ++k) s.Sdw(v, k) = wS[k], s.Sdw(v, 3 + k) = wSl[k] + vS[k];
     } else {
       const double qr = kSlotineLi ? qd_r[v] : qdv;
       if constexpr (kSlotineLi) {
-        x.W.angular = (root ? Vector3d::Zero() : parent.W.angular) + S_angular * qr;
-        x.W.linear = (root ? Vector3d::Zero() : parent.W.linear) + S_linear * qr;
+        Vec wr = get3(kWr, Eigen::Vector3d::Zero());
+        for (int k = 0; k < 3; ++k) wr[k] += S_angular[k] * qr;
+        put3(kWr, wr);
       }
       // A = A_parent + S qdd_r + V x S qd_r
-      const Vector3d& w = x.V.angular;
-      const Vector3d& A0_angular = root ? a0.angular : parent.A.angular;
-      const Vector3d& A0_linear = root ? a0.linear : parent.A.linear;
-      x.A.angular = A0_angular + S_angular * qdd_r[v] + w.cross(S_angular) * qr;
-      x.A.linear = A0_linear + S_linear * qdd_r[v] +
-                   (w.cross(S_linear) + x.V.linear.cross(S_angular)) * qr;
-    }
-    // What the blocks need; the rest of the per-body arithmetic runs in SIMD lanes.
-    for (int e = 0; e < 9; ++e) kin[e * n + i] = x.R(e % 3, e / 3);
-    for (int k = 0; k < 3; ++k) {
-      kin[(9 + k) * n + i] = x.p[k];
-      kin[(12 + k) * n + i] = x.V.angular[k];
-      kin[(15 + k) * n + i] = x.V.linear[k];
-      if (kSlotineLi) kin[(18 + k) * n + i] = x.W.angular[k];
-      if (!kMomentum) kin[(21 + k) * n + i] = x.A.angular[k], kin[(24 + k) * n + i] = x.A.linear[k];
+      Vec A_angular = get3(kAa, a0.angular), A_linear = get3(kAl, a0.linear);
+      const Vec wS = cross3(w, S_angular), wSl = cross3(w, S_linear), vS = cross3(v0, S_angular);
+      const double qa = qdd_r[v];
+      for (int k = 0; k < 3; ++k) {
+        A_angular[k] += S_angular[k] * qa + wS[k] * qr;
+        A_linear[k] += S_linear[k] * qa + (wSl[k] + vS[k]) * qr;
+      }
+      put3(kAa, A_angular), put3(kAl, A_linear);
     }
   }
 }
@@ -170,12 +207,12 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
     auto get = [&](int e) -> Lanes { return Eigen::Map<const Lanes>(in + e * n + i); };
     auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
     Lanes R[3][3];  // R[row][col]
-    for (int e = 0; e < 9; ++e) R[e % 3][e / 3] = get(e);
+    for (int e = 0; e < 9; ++e) R[e % 3][e / 3] = get(kR + e);
     Lanes p[3], w[3], v0[3], wr[3], alpha_a[3], alpha_l[3];
     for (int k = 0; k < 3; ++k) {
-      p[k] = get(9 + k), w[k] = get(12 + k), v0[k] = get(15 + k);
-      if (kKind == BlockKind::kSlotineLi) wr[k] = get(18 + k);
-      if (!kLinear) alpha_a[k] = get(21 + k), alpha_l[k] = get(24 + k);
+      p[k] = get(kP + k), w[k] = get(kW + k), v0[k] = get(kV + k);
+      if (kKind == BlockKind::kSlotineLi) wr[k] = get(kWr + k);
+      if (!kLinear) alpha_a[k] = get(kAa + k), alpha_l[k] = get(kAl + k);
     }
     // vO = v_0 + w x p (velocity of the body origin); the derivation's c and psi.
     Lanes vO[3], c[3], psi[3];
