@@ -32,157 +32,194 @@ namespace {
 /// Rows of BodyForceBlocks::kinematics (element (e, i) at e * stride + i).
 enum KinematicsRow : int { kR = 0, kP = 9, kW = 12, kV = 15, kWr = 18, kAa = 21, kAl = 24 };
 
-/// A body's column of the structure of arrays: entry e at at(e).
-struct Column {
-  double* base;
-  Eigen::Index stride;
-  double& at(int e) const { return base[e * stride]; }
-  double R(int row, int col) const { return base[(kR + 3 * col + row) * stride]; }
-};
-
 using Vec = std::array<double, 3>;
 
 __attribute__((always_inline)) inline Vec cross3(const Vec& a, const Vec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-/// R = G R_J(q), R_J the rotation by q about the unit axis a (body coordinates), G = R_parent
-/// E_T^T, both in columns of the structure of arrays (G may be R's own column: each entry is read
-/// before it is written). For a = +-e_k only two columns of G turn (the common case of URDF
-/// arms); otherwise R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues). Both are products with an
-/// exact rotation, so rounding does not grow along a long chain (the shortcut G [a]x = [G a]x G
-/// holds only for an exactly orthogonal G, and its error grew geometrically).
-__attribute__((always_inline)) inline void turn_by_joint(const Body& b, double c, double s,
-                                                         const Column& G, const Column& R) {
-  if (b.axis_index >= 0) {
-    const int k = b.axis_index, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-    const double sk = b.axis_sign * s;  // rotation by q about -e_k is rotation by -q about e_k
-    for (int r = 0; r < 3; ++r) {
-      const double g1 = G.R(r, k1), g2 = G.R(r, k2);
-      R.at(kR + 3 * k + r) = G.R(r, k);
-      R.at(kR + 3 * k1 + r) = c * g1 + sk * g2;
-      R.at(kR + 3 * k2 + r) = c * g2 - sk * g1;
-    }
-    return;
+/// A body's state in the recursion, in plain scalars (what the blocks need): R, p, velocity
+/// (w, v about the base origin), reference angular velocity, reference acceleration.
+struct BodyState {
+  double R[3][3];  // R[row][col], body -> base
+  Vec p, w, v, wr, A_angular, A_linear;
+};
+
+/// R = G R_J(q) for the axis a = +-e_k (kAxis = k): only two columns of G turn (sk = +-sin q).
+/// A product with an exact rotation, so rounding does not grow along a long chain (the shortcut
+/// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
+template <int kAxis>
+__attribute__((always_inline)) inline void turn_about_axis(const double (&G)[3][3], double c,
+                                                           double sk, double (&R)[3][3]) {
+  constexpr int k1 = (kAxis + 1) % 3, k2 = (kAxis + 2) % 3;
+  for (int r = 0; r < 3; ++r) {
+    R[r][kAxis] = G[r][kAxis];
+    R[r][k1] = c * G[r][k1] + sk * G[r][k2];
+    R[r][k2] = c * G[r][k2] - sk * G[r][k1];
   }
-  const Eigen::Vector3d& a = b.axis;
+}
+
+/// R = G R_J(q) for a general unit axis a: R_J = c 1 + s [a]x + (1 - c) a a^T (Rodrigues).
+__attribute__((always_inline)) inline void turn_about(const Eigen::Vector3d& a,
+                                                      const double (&G)[3][3], double c, double s,
+                                                      double (&R)[3][3]) {
   const double t = 1.0 - c;
   const double RJ[3][3] = {
       {c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y()},
       {t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x()},
       {t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z()}};
-  double g[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int col = 0; col < 3; ++col) g[r][col] = G.R(r, col);
   for (int r = 0; r < 3; ++r)
     for (int col = 0; col < 3; ++col)
-      R.at(kR + 3 * col + r) = g[r][0] * RJ[0][col] + g[r][1] * RJ[1][col] + g[r][2] * RJ[2][col];
+      R[r][col] = G[r][0] * RJ[0][col] + G[r][1] * RJ[1][col] + G[r][2] * RJ[2][col];
 }
 
-/// The recursion: poses, axes, velocities and the reference acceleration about the base origin.
-/// Its state lives only in the structure of arrays, as scalars (each body reads its parent's
-/// entries there): a scalar store reread as the same scalar is forwarded without a stall, where
-/// Eigen structs copied and reread at other widths and offsets stalled on every body.
+/// One step of the recursion: body b's state from its parent's (the base's for a root body).
+/// The joint axis S = (z, p x z) (revolute) or (0, z) (prismatic) goes to row v of Sw, and
+/// v_j x S_j to row v of Sdw for kMomentum. Every index is a compile-time constant (the axis by
+/// a switch), so that on a chain the state stays in registers from one body to the next.
 template <BlockKind kKind>
-void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
-                  const double* qd_r, const double* qdd_r) {
-  constexpr bool kSlotineLi = kKind == BlockKind::kSlotineLi;
+__attribute__((always_inline)) inline void step(const Body& b, const BodyState& parent, double q,
+                                                double c, double s, double qd, double qd_r,
+                                                double qdd_r, BodyState& x, Scratch& scratch) {
   constexpr bool kMomentum = kKind == BlockKind::kMomentum;
+  // Pose: R = G R_J(q), G = R_parent E_T^T; p = p_parent + R_parent r_T (+ q z, prismatic).
+  const Transform& XT = b.joint_placement;
+  double G[3][3];
+  for (int r = 0; r < 3; ++r) {
+    x.p[r] = parent.p[r];
+    for (int k = 0; k < 3; ++k) x.p[r] += parent.R[r][k] * XT.translation[k];
+    for (int col = 0; col < 3; ++col)
+      G[r][col] = b.placement_rotates ? parent.R[r][0] * XT.rotation(col, 0) +
+                                            parent.R[r][1] * XT.rotation(col, 1) +
+                                            parent.R[r][2] * XT.rotation(col, 2)
+                                      : parent.R[r][col];  // URDF joints usually have rpy = 0
+  }
+  // Joint axis in base coordinates (the rotation about it leaves it alone).
+  Vec z;
+  const bool revolute = b.joint_type != JointType::Prismatic;
+  const double sk = b.axis_sign * s;  // rotation by q about -e_k is rotation by -q about e_k
+  switch (revolute ? b.axis_index : -2) {
+    case 0: z = {b.axis_sign * G[0][0], b.axis_sign * G[1][0], b.axis_sign * G[2][0]};
+            turn_about_axis<0>(G, c, sk, x.R); break;
+    case 1: z = {b.axis_sign * G[0][1], b.axis_sign * G[1][1], b.axis_sign * G[2][1]};
+            turn_about_axis<1>(G, c, sk, x.R); break;
+    case 2: z = {b.axis_sign * G[0][2], b.axis_sign * G[1][2], b.axis_sign * G[2][2]};
+            turn_about_axis<2>(G, c, sk, x.R); break;
+    default:
+      for (int r = 0; r < 3; ++r) z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
+      if (revolute) {
+        turn_about(b.axis, G, c, s, x.R);
+      } else {
+        for (int r = 0; r < 3; ++r)
+          for (int col = 0; col < 3; ++col) x.R[r][col] = G[r][col];
+        for (int k = 0; k < 3; ++k) x.p[k] += q * z[k];
+      }
+  }
+  const Vec zero{0.0, 0.0, 0.0};
+  const Vec S_angular = revolute ? z : zero, S_linear = revolute ? cross3(x.p, z) : z;
+  const int v = b.v_index;
+  for (int k = 0; k < 3; ++k) scratch.Sw(v, k) = S_angular[k], scratch.Sw(v, 3 + k) = S_linear[k];
+
+  // Velocities and reference acceleration about the base origin: no frame changes needed.
+  for (int k = 0; k < 3; ++k)
+    x.w[k] = parent.w[k] + S_angular[k] * qd, x.v[k] = parent.v[k] + S_linear[k] * qd;
+  const Vec wS = cross3(x.w, S_angular), wSl = cross3(x.w, S_linear), vS = cross3(x.v, S_angular);
+  if constexpr (kMomentum) {
+    for (int k = 0; k < 3; ++k) scratch.Sdw(v, k) = wS[k], scratch.Sdw(v, 3 + k) = wSl[k] + vS[k];
+  } else {
+    if constexpr (kKind == BlockKind::kSlotineLi)
+      for (int k = 0; k < 3; ++k) x.wr[k] = parent.wr[k] + S_angular[k] * qd_r;
+    // A = A_parent + S qdd_r + V x S qd_r
+    for (int k = 0; k < 3; ++k) {
+      x.A_angular[k] = parent.A_angular[k] + S_angular[k] * qdd_r + wS[k] * qd_r;
+      x.A_linear[k] = parent.A_linear[k] + S_linear[k] * qdd_r + (wSl[k] + vS[k]) * qd_r;
+    }
+  }
+}
+
+/// Body i's column of the structure of arrays: the state that step() left, or that a child
+/// reads back (trees).
+template <BlockKind kKind>
+__attribute__((always_inline)) inline void store(const BodyState& x, double* kin,
+                                                 Eigen::Index n, int i) {
+  auto put3 = [&](int row, const Vec& value) {
+    for (int k = 0; k < 3; ++k) kin[(row + k) * n + i] = value[k];
+  };
+  for (int e = 0; e < 9; ++e) kin[(kR + e) * n + i] = x.R[e % 3][e / 3];
+  put3(kP, x.p), put3(kW, x.w), put3(kV, x.v);
+  if (kKind == BlockKind::kSlotineLi) put3(kWr, x.wr);
+  if (kKind != BlockKind::kMomentum) put3(kAa, x.A_angular), put3(kAl, x.A_linear);
+}
+
+template <BlockKind kKind>
+__attribute__((always_inline)) inline void load(BodyState& x, const double* kin, Eigen::Index n,
+                                                int i) {
+  auto get3 = [&](int row, Vec& value) {
+    for (int k = 0; k < 3; ++k) value[k] = kin[(row + k) * n + i];
+  };
+  for (int e = 0; e < 9; ++e) x.R[e % 3][e / 3] = kin[(kR + e) * n + i];
+  get3(kP, x.p), get3(kW, x.w), get3(kV, x.v);
+  if (kKind == BlockKind::kSlotineLi) get3(kWr, x.wr);
+  if (kKind != BlockKind::kMomentum) get3(kAa, x.A_angular), get3(kAl, x.A_linear);
+}
+
+/// The recursion: poses, axes, velocities and the reference acceleration about the base origin,
+/// into s.blocks.kinematics. On a chain (body i's parent is i - 1) each body's state passes to
+/// the next in registers; on a tree a body reads its parent's back from the structure of arrays
+/// (scalar stores reread as the same scalars: forwarded without a stall, where Eigen structs
+/// copied and reread at other widths and offsets had stalled on every body).
+template <BlockKind kKind, bool kChain>
+void recursion(const Model& model, Scratch& s, const double* q, const double* qd,
+               const double* qd_r, const double* qdd_r) {
   const auto& bodies = model.bodies();
-  const Motion a0 = base_acceleration(model);
   BodyForceBlocks& blocks = s.blocks;
   const Eigen::Index n = blocks.stride;
   double* kin = blocks.kinematics.data();
+  BodyState base{};
+  for (int k = 0; k < 3; ++k) base.R[k][k] = 1.0, base.A_linear[k] = -model.gravity()[k];
+  BodyState previous = base, parent;
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = bodies[i];
+    const int v = b.v_index;
+    const double qd_ref = kKind == BlockKind::kSlotineLi ? qd_r[v] : qd[v];
+    const double qdd_ref = kKind == BlockKind::kMomentum ? 0.0 : qdd_r[v];
+    if constexpr (kChain) {
+      BodyState x;
+      step<kKind>(b, previous, q[b.q_index], blocks.cos_angle[i], blocks.sin_angle[i], qd[v],
+                  qd_ref, qdd_ref, x, s);
+      store<kKind>(x, kin, n, i);
+      previous = x;
+    } else {
+      if (b.parent >= 0) load<kKind>(parent, kin, n, b.parent);
+      BodyState x;
+      step<kKind>(b, b.parent >= 0 ? parent : base, q[b.q_index], blocks.cos_angle[i],
+                  blocks.sin_angle[i], qd[v], qd_ref, qdd_ref, x, s);
+      store<kKind>(x, kin, n, i);
+    }
+  }
+}
+
+template <BlockKind kKind>
+void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
+                  const double* qd_r, const double* qdd_r) {
+  const auto& bodies = model.bodies();
+  BodyForceBlocks& blocks = s.blocks;
   // sin and cos of every joint angle at once, eight lanes at a time.
-  for (int i = 0; i < model.num_bodies(); ++i)
+  bool chain = true;
+  for (int i = 0; i < model.num_bodies(); ++i) {
     blocks.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
-  for (Eigen::Index i = 0; i < n; i += 8) {
+    chain = chain && bodies[i].parent == i - 1;
+  }
+  for (Eigen::Index i = 0; i < blocks.stride; i += 8) {
     Lanes sin_q, cos_q;
     lane_sincos(Eigen::Map<const Lanes>(blocks.angle.data() + i), sin_q, cos_q);
     Eigen::Map<Lanes>(blocks.sin_angle.data() + i) = sin_q;
     Eigen::Map<Lanes>(blocks.cos_angle.data() + i) = cos_q;
   }
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const Body& b = bodies[i];
-    const bool root = b.parent < 0;
-    const Column x{kin + i, n}, parent{kin + (root ? 0 : b.parent), n};
-    auto get = [root, &parent](int e, double base_value) {
-      return root ? base_value : parent.at(e);
-    };
-    auto get3 = [&get](int row, const Eigen::Vector3d& base_value) {
-      return Vec{get(row, base_value[0]), get(row + 1, base_value[1]), get(row + 2, base_value[2])};
-    };
-    auto put3 = [&x](int row, const Vec& value) {
-      for (int k = 0; k < 3; ++k) x.at(row + k) = value[k];
-    };
-    // Pose: R = G R_J(q), G = R_parent E_T^T; p = p_parent + R_parent r_T (+ q z, prismatic).
-    const Transform& XT = b.joint_placement;
-    Vec p = get3(kP, Eigen::Vector3d::Zero());
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) p[r] += (root ? double(r == k) : parent.R(r, k)) * XT.translation[k];
-    Column G = parent;  // URDF joints usually have rpy = 0: G = R_parent
-    if (root || b.placement_rotates) {
-      double g[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int col = 0; col < 3; ++col) {
-          g[r][col] = 0.0;
-          for (int k = 0; k < 3; ++k)
-            g[r][col] += (root ? double(r == k) : parent.R(r, k)) * XT.rotation(col, k);
-        }
-      for (int r = 0; r < 3; ++r)
-        for (int col = 0; col < 3; ++col) x.at(kR + 3 * col + r) = g[r][col];
-      G = x;
-    }
-    // Joint axis in base coordinates (the rotation about it leaves it alone).
-    Vec z;
-    for (int r = 0; r < 3; ++r)
-      z[r] = b.axis_index >= 0
-                 ? b.axis_sign * G.R(r, b.axis_index)
-                 : G.R(r, 0) * b.axis[0] + G.R(r, 1) * b.axis[1] + G.R(r, 2) * b.axis[2];
-    // S = (z, p x z) for a revolute joint, (0, z) for a prismatic one.
-    Vec S_angular, S_linear;
-    if (b.joint_type == JointType::Prismatic) {
-      if (G.base != x.base)
-        for (int e = 0; e < 9; ++e) x.at(kR + e) = G.at(kR + e);
-      for (int k = 0; k < 3; ++k) p[k] += q[b.q_index] * z[k];
-      S_angular = {0.0, 0.0, 0.0};
-      S_linear = z;
-    } else {
-      turn_by_joint(b, blocks.cos_angle[i], blocks.sin_angle[i], G, x);
-      S_angular = z;
-      S_linear = cross3(p, z);
-    }
-    put3(kP, p);
-    const int v = b.v_index;
-    for (int k = 0; k < 3; ++k) s.Sw(v, k) = S_angular[k], s.Sw(v, 3 + k) = S_linear[k];
-
-    // Velocities and reference acceleration about the base origin: no frame changes needed.
-    const double qdv = qd[v];
-    Vec w = get3(kW, Eigen::Vector3d::Zero()), v0 = get3(kV, Eigen::Vector3d::Zero());
-    for (int k = 0; k < 3; ++k) w[k] += S_angular[k] * qdv, v0[k] += S_linear[k] * qdv;
-    put3(kW, w), put3(kV, v0);
-    if constexpr (kMomentum) {
-      // v x S for Y3 of the filtered regressor.
-      const Vec wS = cross3(w, S_angular), wSl = cross3(w, S_linear), vS = cross3(v0, S_angular);
-      for (int k = 0; k < 3; ++k) s.Sdw(v, k) = wS[k], s.Sdw(v, 3 + k) = wSl[k] + vS[k];
-    } else {
-      const double qr = kSlotineLi ? qd_r[v] : qdv;
-      if constexpr (kSlotineLi) {
-        Vec wr = get3(kWr, Eigen::Vector3d::Zero());
-        for (int k = 0; k < 3; ++k) wr[k] += S_angular[k] * qr;
-        put3(kWr, wr);
-      }
-      // A = A_parent + S qdd_r + V x S qd_r
-      Vec A_angular = get3(kAa, a0.angular), A_linear = get3(kAl, a0.linear);
-      const Vec wS = cross3(w, S_angular), wSl = cross3(w, S_linear), vS = cross3(v0, S_angular);
-      const double qa = qdd_r[v];
-      for (int k = 0; k < 3; ++k) {
-        A_angular[k] += S_angular[k] * qa + wS[k] * qr;
-        A_linear[k] += S_linear[k] * qa + (wSl[k] + vS[k]) * qr;
-      }
-      put3(kAa, A_angular), put3(kAl, A_linear);
-    }
-  }
+  if (chain)
+    recursion<kKind, true>(model, s, q, qd, qd_r, qdd_r);
+  else
+    recursion<kKind, false>(model, s, q, qd, qd_r, qdd_r);
 }
 
 // Lanes (lane_sincos.hpp): eight bodies at a time, one SIMD lane each (AVX-512: one register;
