@@ -129,8 +129,9 @@ def main():
                   f"{ok(y203 / z203 <= Y_OVER_ZERO_203)}\n")
         yi = get(Y_INTO, 203)
         if yi:
-            out.write(f"  - into a caller's matrix (every entry written): {yi / z203:.2f}x "
-                      f"({fmt(yi)}): {ok(yi / z203 <= Y_OVER_ZERO_203)}\n")
+            out.write(f"  - for reference, into a caller's matrix: {yi / z203:.2f}x ({fmt(yi)}); "
+                      "every entry written, so the whole setZero() traffic plus the products "
+                      "(no target)\n")
     sl = [(d, get(SL, d) / get(Y, d)) for d in dofs if get(SL, d) and get(Y, d)]
     if sl:
         worst = max(sl, key=lambda x: x[1])

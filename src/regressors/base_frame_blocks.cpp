@@ -204,6 +204,11 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
                   const double* qd_r, const double* qdd_r) {
   const auto& bodies = model.bodies();
   BodyForceBlocks& blocks = s.blocks;
+  // The velocities are first read only after the sines: ask for them now, so that inputs not in
+  // cache arrive together (a controller's are hot; a benchmark cycling over many states' not).
+  const int nv = model.nv();
+  for (const double* x : {qd, qd_r, qdd_r})
+    if (x != nullptr && nv > 0) __builtin_prefetch(x), __builtin_prefetch(x + nv - 1);
   // sin and cos of every joint angle at once, eight lanes at a time.
   bool chain = true;
   for (int i = 0; i < model.num_bodies(); ++i) {
