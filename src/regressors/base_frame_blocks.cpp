@@ -304,36 +304,37 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
       for (int j = 0; j < 3; ++j) put(6 * (1 + k) + j, rc[j] + pf[j]), put(6 * (1 + k) + 3 + j, f[j]);
     }
     // Ibar: in body coordinates L(psi_b) + ([w_b]x L(wr_b) + [wr_b]x L(w_b)) / 2, L(x) pi_I =
-    // Ibar x; column (a, b) of L(x) is x_b e_a + x_a e_b (x_a e_a for a diagonal one), so
-    // [u]x L(x) has columns x_b (u x e_a) + x_a (u x e_b). u x e_a is row a of ux.
-    const Lanes zero = Lanes::Zero();
-    Lanes ux[3][3], vx[3][3];  // row a: u x e_a
-    auto cross_rows = [&zero](const Lanes* u, Lanes (*rows)[3]) {
-      rows[0][0] = zero, rows[0][1] = u[2], rows[0][2] = -u[1];
-      rows[1][0] = -u[2], rows[1][1] = zero, rows[1][2] = u[0];
-      rows[2][0] = u[1], rows[2][1] = -u[0], rows[2][2] = zero;
-    };
-    if (!kLinear) cross_rows(wb, ux);
-    if (!kLinear && !kSame) cross_rows(wrb, vx);
+    // Ibar x. Column (a, b) of L(x) is x_b e_a + x_a e_b (x_a e_a for a diagonal one), and
+    // R (u_b x e_a) = u x r_a with r_a = R e_a, so in base coordinates column (a, b) is
+    //   psi_b,b r_a + psi_b,a r_b + (wr_b,b t_a + wr_b,a t_b + w_b,b tr_a + w_b,a tr_b) / 2
+    // with t_a = w x r_a, tr_a = wr x r_a (kStandard: w_b,b t_a + w_b,a t_b).
+    Lanes t[3][3], tr[3][3];  // t[a]: w x r_a (kSlotineLi: halved, as tr)
+    for (int col = 0; col < 3 && !kLinear; ++col) {
+      const Lanes r[3] = {R[0][col], R[1][col], R[2][col]};
+      if (kSame) {
+        cross(w, r, t[col]);
+      } else {
+        Lanes half_w[3], half_wr[3];
+        for (int k = 0; k < 3; ++k) half_w[k] = 0.5 * w[k], half_wr[k] = 0.5 * wr[k];
+        cross(half_w, r, t[col]);
+        cross(half_wr, r, tr[col]);
+      }
+    }
     static constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {1, 1}, {0, 2}, {1, 2}, {2, 2}};
     for (int col = 0; col < 6; ++col) {
       const int a = kPairs[col][0], b = kPairs[col][1];
-      Lanes body[3];
       for (int j = 0; j < 3; ++j) {
-        if (kLinear) {
-          body[j] = zero;
-        } else if (kSame) {
-          body[j] = wb[b] * ux[a][j];
-          if (a != b) body[j] += wb[a] * ux[b][j];
-        } else {
-          body[j] = 0.5 * (wrb[b] * ux[a][j] + wb[b] * vx[a][j]);
-          if (a != b) body[j] += 0.5 * (wrb[a] * ux[b][j] + wb[a] * vx[b][j]);
+        Lanes n = psib[b] * R[j][a];
+        if (a != b) n += psib[a] * R[j][b];
+        if (kSame) {
+          n += wb[b] * t[a][j];
+          if (a != b) n += wb[a] * t[b][j];
+        } else if (!kLinear) {
+          n += wrb[b] * t[a][j] + wb[b] * tr[a][j];
+          if (a != b) n += wrb[a] * t[b][j] + wb[a] * tr[b][j];
         }
+        put(24 + 3 * col + j, n);
       }
-      body[a] += psib[b];
-      if (a != b) body[b] += psib[a];
-      for (int j = 0; j < 3; ++j)
-        put(24 + 3 * col + j, R[j][0] * body[0] + R[j][1] * body[1] + R[j][2] * body[2]);
     }
   }
 }
