@@ -82,6 +82,37 @@ inline void block_rows8(const AxisMatrix& axes, Eigen::Index r0, const FixedBody
   out.rightCols<6>().noalias() = a.leftCols<3>().lazyProduct(K.rotational);
 }
 
+#ifdef __AVX512F__
+/// Up to eight rows of one body's ten columns: a[k] holds rows r..r+7 of axis column k (zero
+/// where a row does not belong), and `rows` masks the rows stored.
+__attribute__((always_inline)) inline void block_columns_avx512(const __m512d (&a)[6],
+                                                                const BodyBlock& K, __mmask8 rows,
+                                                                double* y, Eigen::Index ld) {
+  for (int c = 0; c < 10; ++c) {
+    __m512d v = _mm512_mul_pd(a[0], _mm512_set1_pd(K(0, c)));
+    v = _mm512_fmadd_pd(a[1], _mm512_set1_pd(K(1, c)), v);
+    v = _mm512_fmadd_pd(a[2], _mm512_set1_pd(K(2, c)), v);
+    if (c < 4) {
+      v = _mm512_fmadd_pd(a[3], _mm512_set1_pd(K(3, c)), v);
+      v = _mm512_fmadd_pd(a[4], _mm512_set1_pd(K(4, c)), v);
+      v = _mm512_fmadd_pd(a[5], _mm512_set1_pd(K(5, c)), v);
+    }
+    _mm512_mask_storeu_pd(y + c * ld, rows, v);
+  }
+}
+
+/// Rows [r0, r0 + m), m in [1, 8), of one body's ten columns in one masked 8-row block (masked
+/// loads do not touch the rows beyond the axes' end).
+inline void block_rows_masked(const AxisMatrix& axes, Eigen::Index r0, Eigen::Index m,
+                              const BodyBlock& K, double* y, Eigen::Index ld) {
+  const __mmask8 rows = static_cast<__mmask8>((1u << m) - 1u);
+  __m512d a[6];
+  for (int k = 0; k < 6; ++k) a[k] = _mm512_maskz_loadu_pd(rows, axes.col(k).data() + r0);
+  block_columns_avx512(a, K, rows, y + r0, ld);
+}
+
+#endif
+
 /// Rows [0, rows) of one body's ten columns from the first `rows` axes, and zeros in [rows, nv)
 /// unless they are known to be there.
 inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index nv,
@@ -91,8 +122,12 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
     const FixedBodyBlock fixed(K);
     for (; r0 + 8 <= rows; r0 += 8) block_rows8(axes, r0, fixed, y, ld);
   }
-  // The last rows - r0 < 8 rows with fixed-size kernels.
+  // The last rows - r0 < 8 rows: one masked block (AVX-512), else fixed-size kernels.
+#ifdef __AVX512F__
+  if (r0 < rows) block_rows_masked(axes, r0, rows - r0, K, y, ld);
+#else
   with_row_count(rows - r0, [&](auto m) { block_rows<decltype(m)::value>(axes, r0, K, y, ld); });
+#endif
   if (write_zeros && rows < nv)
     for (int c = 0; c < 10; ++c) std::fill(y + c * ld + rows, y + c * ld + nv, 0.0);
 }
@@ -142,19 +177,7 @@ inline void short_chain_avx512(const AxisMatrix& axes, const BodyForceBlocks& bl
     const __mmask8 upto = static_cast<__mmask8>((2u << i) - 1u);  // rows 0..i
     __m512d a[6];
     for (int k = 0; k < 6; ++k) a[k] = _mm512_maskz_mov_pd(upto, padded[k]);
-    const BodyBlock K(blocks, i);
-    double* yi = y + 10 * i * ld;
-    for (int c = 0; c < 10; ++c) {
-      __m512d v = _mm512_mul_pd(a[0], _mm512_set1_pd(K(0, c)));
-      v = _mm512_fmadd_pd(a[1], _mm512_set1_pd(K(1, c)), v);
-      v = _mm512_fmadd_pd(a[2], _mm512_set1_pd(K(2, c)), v);
-      if (c < 4) {
-        v = _mm512_fmadd_pd(a[3], _mm512_set1_pd(K(3, c)), v);
-        v = _mm512_fmadd_pd(a[4], _mm512_set1_pd(K(4, c)), v);
-        v = _mm512_fmadd_pd(a[5], _mm512_set1_pd(K(5, c)), v);
-      }
-      _mm512_mask_storeu_pd(yi + c * ld, kRows, v);
-    }
+    block_columns_avx512(a, BodyBlock(blocks, i), kRows, y + 10 * i * ld, ld);
   }
 }
 #endif
