@@ -12,10 +12,10 @@
 // same with w = w_r = 0 in the quadratic terms, psi = w and c = v_O. Moments are moved to the
 // base origin with n_0 = n + p x f.
 //
-// Two passes: the recursion over the tree (scalar) leaves R, p and the
-// velocities and acceleration about the base origin of every body in s.blocks.kinematics; the
-// blocks then follow body by body with no dependence between bodies, eight at a time in SIMD
-// lanes over the structure of arrays.
+// Two passes: the recursion over the tree (scalar) leaves R, p and the velocities and
+// acceleration about the base origin of every body in s.blocks.kinematics; the blocks then follow
+// body by body with no dependence between bodies, eight at a time in SIMD lanes over the
+// structure of arrays.
 #include "base_frame_blocks.hpp"
 
 #include <array>
@@ -27,7 +27,6 @@
 namespace ardl::detail {
 
 namespace {
-
 
 /// Rows of BodyForceBlocks::kinematics (element (e, i) at e * stride + i).
 enum KinematicsRow : int { kR = 0, kP = 9, kW = 12, kV = 15, kWr = 18, kAa = 21, kAl = 24 };
@@ -140,7 +139,7 @@ __attribute__((always_inline)) inline void step(const Body& b, const BodyState& 
 /// Body i's column of the structure of arrays: the state that step() left, or that a child
 /// reads back (trees).
 template <BlockKind kKind>
-__attribute__((always_inline)) inline void store(const BodyState& x, double* kin,
+__attribute__((always_inline)) inline void store_state(const BodyState& x, double* kin,
                                                  Eigen::Index n, int i) {
   auto put3 = [&](int row, const Vec& value) {
     for (int k = 0; k < 3; ++k) kin[(row + k) * n + i] = value[k];
@@ -152,7 +151,7 @@ __attribute__((always_inline)) inline void store(const BodyState& x, double* kin
 }
 
 template <BlockKind kKind>
-__attribute__((always_inline)) inline void load(BodyState& x, const double* kin, Eigen::Index n,
+__attribute__((always_inline)) inline void load_state(BodyState& x, const double* kin, Eigen::Index n,
                                                 int i) {
   auto get3 = [&](int row, Vec& value) {
     for (int k = 0; k < 3; ++k) value[k] = kin[(row + k) * n + i];
@@ -183,18 +182,20 @@ void recursion(const Model& model, Scratch& s, const double* q, const double* qd
     const int v = b.v_index;
     const double qd_ref = kKind == BlockKind::kSlotineLi ? qd_r[v] : qd[v];
     const double qdd_ref = kKind == BlockKind::kMomentum ? 0.0 : qdd_r[v];
+    // The two branches stay apart: one step() through a reference to either state made GCC keep
+    // a chain's state in memory (7 DOF Y 277 -> 409 ns).
     if constexpr (kChain) {
       BodyState x;
       step<kKind>(b, previous, q[b.q_index], blocks.cos_angle[i], blocks.sin_angle[i], qd[v],
                   qd_ref, qdd_ref, x, s);
-      store<kKind>(x, kin, n, i);
+      store_state<kKind>(x, kin, n, i);
       previous = x;
     } else {
-      if (b.parent >= 0) load<kKind>(parent, kin, n, b.parent);
+      if (b.parent >= 0) load_state<kKind>(parent, kin, n, b.parent);
       BodyState x;
       step<kKind>(b, b.parent >= 0 ? parent : base, q[b.q_index], blocks.cos_angle[i],
                   blocks.sin_angle[i], qd[v], qd_ref, qdd_ref, x, s);
-      store<kKind>(x, kin, n, i);
+      store_state<kKind>(x, kin, n, i);
     }
   }
 }
