@@ -44,14 +44,18 @@ struct BodyState {
   Vec p, w, v, wr, A_angular, A_linear;
 };
 
-/// R = G R_J(q) for the axis a = +-e_k (kAxis = k): only two columns of G turn (sk = +-sin q).
-/// A product with an exact rotation, so rounding does not grow along a long chain (the shortcut
-/// G [a]x = [G a]x G holds only for an exactly orthogonal G, and its error grew geometrically).
+/// R = G R_J(q) and the joint axis z = G a in base coordinates for a = sign e_k (kAxis = k): only
+/// two columns of G turn. A product with an exact rotation, so rounding does not grow along a
+/// long chain (the shortcut G [a]x = [G a]x G holds only for an exactly orthogonal G, and its
+/// error grew geometrically).
 template <int kAxis>
 __attribute__((always_inline)) inline void turn_about_axis(const double (&G)[3][3], double c,
-                                                           double sk, double (&R)[3][3]) {
+                                                           double s, double sign,
+                                                           double (&R)[3][3], Vec& z) {
   constexpr int k1 = (kAxis + 1) % 3, k2 = (kAxis + 2) % 3;
+  const double sk = sign * s;  // rotation by q about -e_k is rotation by -q about e_k
   for (int r = 0; r < 3; ++r) {
+    z[r] = sign * G[r][kAxis];
     R[r][kAxis] = G[r][kAxis];
     R[r][k1] = c * G[r][k1] + sk * G[r][k2];
     R[r][k2] = c * G[r][k2] - sk * G[r][k1];
@@ -96,14 +100,10 @@ __attribute__((always_inline)) inline void step(const Body& b, const BodyState& 
   // Joint axis in base coordinates (the rotation about it leaves it alone).
   Vec z;
   const bool revolute = b.joint_type != JointType::Prismatic;
-  const double sk = b.axis_sign * s;  // rotation by q about -e_k is rotation by -q about e_k
   switch (revolute ? b.axis_index : -2) {
-    case 0: z = {b.axis_sign * G[0][0], b.axis_sign * G[1][0], b.axis_sign * G[2][0]};
-            turn_about_axis<0>(G, c, sk, x.R); break;
-    case 1: z = {b.axis_sign * G[0][1], b.axis_sign * G[1][1], b.axis_sign * G[2][1]};
-            turn_about_axis<1>(G, c, sk, x.R); break;
-    case 2: z = {b.axis_sign * G[0][2], b.axis_sign * G[1][2], b.axis_sign * G[2][2]};
-            turn_about_axis<2>(G, c, sk, x.R); break;
+    case 0: turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z); break;
+    case 1: turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z); break;
+    case 2: turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z); break;
     default:
       for (int r = 0; r < 3; ++r) z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
       if (revolute) {
@@ -140,7 +140,7 @@ __attribute__((always_inline)) inline void step(const Body& b, const BodyState& 
 /// reads back (trees).
 template <BlockKind kKind>
 __attribute__((always_inline)) inline void store_state(const BodyState& x, double* kin,
-                                                 Eigen::Index n, int i) {
+                                                       Eigen::Index n, int i) {
   auto put3 = [&](int row, const Vec& value) {
     for (int k = 0; k < 3; ++k) kin[(row + k) * n + i] = value[k];
   };
@@ -151,8 +151,8 @@ __attribute__((always_inline)) inline void store_state(const BodyState& x, doubl
 }
 
 template <BlockKind kKind>
-__attribute__((always_inline)) inline void load_state(BodyState& x, const double* kin, Eigen::Index n,
-                                                int i) {
+__attribute__((always_inline)) inline void load_state(BodyState& x, const double* kin,
+                                                      Eigen::Index n, int i) {
   auto get3 = [&](int row, Vec& value) {
     for (int k = 0; k < 3; ++k) value[k] = kin[(row + k) * n + i];
   };
