@@ -41,6 +41,7 @@ add_library(ardl SHARED
   src/model/inertial_parameters.cpp
   src/model/model.cpp
   src/model/model_builder.cpp
+  src/model/model_diagnostic.cpp
   src/regressors/base_frame_blocks.cpp
   src/regressors/base_parameters.cpp
   src/regressors/filtered_regressor.cpp

@@ -35,6 +35,7 @@ set(ARDL_TEST_SOURCES
   unit/test_inertial_parameters.cpp
   unit/test_model_builder.cpp
   unit/test_urdf.cpp
+  unit/test_urdf_corpus.cpp
   unit/test_kinematics.cpp
   unit/test_dynamics_identities.cpp
   unit/test_planar_2r.cpp
@@ -82,3 +83,26 @@ target_compile_definitions(ardl_kdl_oracle_tests PRIVATE
   ARDL_KDL_ORACLE_CHAIN_URDF="${ARDL_CHAIN_DIR}/kuka_lwr4_chain3.urdf")
 add_dependencies(ardl_kdl_oracle_tests ardl_test_chains)
 gtest_discover_tests(ardl_kdl_oracle_tests DISCOVERY_TIMEOUT 60)
+
+# Every C++ block of the README and docs/ is a whole program: built here and run from the source
+# folder (its paths are the ones a user has in a clone), as a user would copy it.
+file(GLOB ARDL_DOC_PAGES ${CMAKE_SOURCE_DIR}/docs/*.md)
+list(APPEND ARDL_DOC_PAGES ${CMAKE_SOURCE_DIR}/README.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ARDL_DOC_PAGES}
+             ${CMAKE_CURRENT_SOURCE_DIR}/docs/extract_snippets.py)
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/extract_snippets.py
+          ${CMAKE_BINARY_DIR}/doc_snippets ${ARDL_DOC_PAGES}
+  OUTPUT_VARIABLE ARDL_DOC_SNIPPETS RESULT_VARIABLE snippets_result ERROR_VARIABLE snippets_error)
+if(NOT snippets_result EQUAL 0)
+  message(FATAL_ERROR "docs: ${snippets_error}")
+endif()
+string(REPLACE "\n" ";" ARDL_DOC_SNIPPETS "${ARDL_DOC_SNIPPETS}")
+foreach(snippet ${ARDL_DOC_SNIPPETS})
+  if(snippet STREQUAL "")
+    continue()
+  endif()
+  add_executable(doc_${snippet} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.cpp)
+  target_link_libraries(doc_${snippet} PRIVATE ardl::ardl)
+  add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

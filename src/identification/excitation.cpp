@@ -6,6 +6,7 @@
 
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
+#include "../detail/sampling_range.hpp"
 
 namespace ardl {
 
@@ -50,7 +51,8 @@ void fit_into_limits(const Model& model, const ExcitationOptions& o, FourierTraj
   }
   for (int j = 0; j < n; ++j) {
     const auto& L = model.body(j).limits;
-    const double half = (std::isfinite(L.lower) && std::isfinite(L.upper)) ? 0.5 * (L.upper - L.lower) : M_PI;
+    const double half = 0.5 * (detail::sampling_range(model.body(j)).upper -
+                               detail::sampling_range(model.body(j)).lower);
     const double vlim = std::isfinite(L.velocity) ? L.velocity : o.default_velocity_limit;
     double s = 1.0;
     if (q_dev[j] > 0) s = std::min(s, (1.0 - o.margin) * half / q_dev[j]);
@@ -74,8 +76,8 @@ FourierTrajectory optimize_excitation(const Model& model, const ParameterLayout&
   best.base_frequency_hz = o.base_frequency_hz;
   best.q0.resize(n);
   for (int j = 0; j < n; ++j) {
-    const auto& L = model.body(j).limits;
-    best.q0[j] = (std::isfinite(L.lower) && std::isfinite(L.upper)) ? 0.5 * (L.lower + L.upper) : 0.0;
+    const detail::SamplingRange r = detail::sampling_range(model.body(j));
+    best.q0[j] = 0.5 * (r.lower + r.upper);
   }
   auto random_coefficients = [&](FourierTrajectory& tr, const FourierTrajectory* around, double step) {
     tr.a.resize(n, o.harmonics);

@@ -18,12 +18,18 @@ namespace ardl::io {
 namespace {
 
 /// Collects console_bridge messages (urdfdom's only error channel) while it is installed.
+/// urdfdom logs an error and still returns a model for some malformed values (a non-numeric or
+/// NaN mass or inertia entry, a malformed inertial origin: the inertial is zeroed), so errors are
+/// kept apart from warnings: any error refuses the file.
 class CapturedLog : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors += (errors.empty() ? "" : "; ") + text;
+    else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      warnings += (warnings.empty() ? "" : "; ") + text;
   }
-  std::string messages;
+  std::string errors, warnings;
 };
 
 std::mutex& parser_mutex() {
@@ -75,11 +81,14 @@ JointType joint_type_of(const urdf::Joint& j, const std::string& type_text, cons
 
 }  // namespace
 
-Model load_urdf_string(const std::string& xml, const std::string& file) {
+Model load_urdf_string(const std::string& xml, const std::string& file,
+                       const ModelCheckOptions& options) {
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ModelError("the file is empty: no <robot> element", file);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
     throw ModelError(std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : "parse error"),
-                     file, "", doc.ErrorLineNum());
+                     file, "", doc.ErrorLineNum() > 0 ? doc.ErrorLineNum() : -1);
   if (!doc.FirstChildElement("robot"))
     throw ModelError("no <robot> element: not a URDF file", file, "robot");
   const Elements elements = scan(doc);
@@ -92,14 +101,15 @@ Model load_urdf_string(const std::string& xml, const std::string& file) {
     try {
       urdf_model = urdf::parseURDF(xml);
     } catch (const std::exception& e) {
-      log.messages += (log.messages.empty() ? "" : "; ") + std::string(e.what());
+      log.errors += (log.errors.empty() ? "" : "; ") + std::string(e.what());
     }
     console_bridge::restorePreviousOutputHandler();
   }
-  if (!urdf_model)
-    throw ModelError("urdfdom could not parse the model: " +
-                         (log.messages.empty() ? std::string("no message") : log.messages),
-                     file, "robot");
+  if (!urdf_model || !log.errors.empty()) {
+    std::string messages = log.errors.empty() ? std::string("no message") : log.errors;
+    if (!log.warnings.empty()) messages += " (warnings: " + log.warnings + ")";
+    throw ModelError("urdfdom could not parse the model: " + messages, file, "robot");
+  }
 
   ModelBuilder builder(urdf_model->getName(), file);
   for (const auto& [name, line] : elements.links) {
@@ -140,15 +150,15 @@ Model load_urdf_string(const std::string& xml, const std::string& file) {
     if (joint->dynamics) spec.dynamics = {joint->dynamics->damping, joint->dynamics->friction};
     builder.add_joint(spec);
   }
-  return builder.build();
+  return builder.build(options);
 }
 
-Model load_urdf(const std::string& path) {
+Model load_urdf(const std::string& path, const ModelCheckOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError("cannot open the file", path);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return load_urdf_string(buffer.str(), path);
+  return load_urdf_string(buffer.str(), path, options);
 }
 
 }  // namespace ardl::io

@@ -10,6 +10,7 @@
 
 #include "ardl/core/errors.hpp"
 #include "../detail/body_inertia.hpp"
+#include "../detail/format_number.hpp"
 
 namespace ardl {
 
@@ -43,40 +44,54 @@ ModelBuilder& ModelBuilder::set_gravity(const Eigen::Vector3d& gravity) {
 
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+using detail::format_number;
 
-/// Checks the inertia of one link: finite, mass > 0, inertia about the COM symmetric positive
-/// definite with the triangle inequality. Massless links (no <inertial>) are allowed.
-void validate_link_inertia(const LinkSpec& l, const std::string& file) {
-  const std::string element = "link '" + l.name + "'";
-  auto fail = [&](const std::string& why) {
-    throw PhysicalConsistencyError(why, file, element, l.line);
-  };
+/// Errors in every mode: values that are not numbers, a negative mass, an asymmetric tensor.
+void check_link_values(const LinkSpec& l, const std::string& file) {
   if (!l.has_inertia) return;
+  auto fail = [&](const std::string& why) {
+    throw PhysicalConsistencyError(why, file, "link '" + l.name + "'", l.line);
+  };
   const auto& in = l.inertia;
   if (!std::isfinite(in.mass) || !in.com.allFinite() || !in.inertia_com.allFinite() ||
       !l.inertia_rotation.allFinite())
     fail("inertial values are not finite");
-  if (!(in.mass > 0.0)) fail("mass " + fmt(in.mass) + " is not positive");
+  if (in.mass < 0.0) fail("mass " + format_number(in.mass) + " is negative");
   const Eigen::Matrix3d& I = in.inertia_com;
   const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
   if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
     fail("inertia matrix is not symmetric");
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
-  const std::string moments = "(" + fmt(p[0]) + ", " + fmt(p[1]) + ", " + fmt(p[2]) + ")";
-  if (!(p[0] > 0.0)) fail("inertia about the COM is not positive definite: principal moments " + moments);
-  if (p[0] + p[1] < p[2] * (1.0 - 1e-9))
-    fail("principal moments " + moments + " violate the triangle inequality (" + fmt(p[0]) +
-         " + " + fmt(p[1]) + " < " + fmt(p[2]) + ")");
 }
 
-void validate_joint(const JointSpec& j, const std::string& file) {
+/// Why no real body can have this inertia, or "" if one can. Positive semi-definite inertias
+/// (point masses, thin rods: the triangle inequality holds with equality) are physical; mass 0
+/// with zero inertia is the same as no <inertial> at all.
+std::string impossible_inertia(const LinkSpec& l) {
+  if (!l.has_inertia) return {};
+  const auto& in = l.inertia;
+  const Eigen::Matrix3d& I = in.inertia_com;
+  const double scale = I.cwiseAbs().maxCoeff();
+  if (in.mass == 0.0)
+    return scale == 0.0 ? std::string()
+                        : "mass 0 with a non-zero rotational inertia (largest entry " +
+                              format_number(scale) + ")";
+  if (scale == 0.0) return {};  // a point mass
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+  const std::string moments = "(" + format_number(p[0]) + ", " + format_number(p[1]) + ", " +
+                              format_number(p[2]) + ")";
+  // Rounding of a semi-definite tensor leaves eigenvalues of order 1e-16 * scale either side of 0.
+  if (p[0] < -1e-12 * scale)
+    return "inertia about the COM is not positive semi-definite: principal moments " + moments;
+  if (p[0] + p[1] < p[2] * (1.0 - 1e-9))
+    return "principal moments " + moments + " violate the triangle inequality (" +
+           format_number(p[0]) + " + " + format_number(p[1]) + " < " + format_number(p[2]) + ")";
+  return {};
+}
+
+/// Joint errors (every mode); an axis that is not of unit length is normalised with a remark.
+void check_joint(const JointSpec& j, const std::string& file,
+                 const std::function<void(ModelDiagnostic::Kind, const std::string&)>& remark) {
   const std::string element = "joint '" + j.name + "'";
   auto fail = [&](const std::string& why) { throw ModelError(why, file, element, j.line); };
   if (!j.origin.rotation.allFinite() || !j.origin.translation.allFinite())
@@ -87,14 +102,24 @@ void validate_joint(const JointSpec& j, const std::string& file) {
     fail("origin rotation is not a rotation matrix");
   if (j.type == JointType::Fixed) return;
   const double n = j.axis.norm();
-  if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9)
-    fail("axis (" + fmt(j.axis.x()) + ", " + fmt(j.axis.y()) + ", " + fmt(j.axis.z()) +
-         ") is not a unit vector (norm " + fmt(n) + ")");
+  const std::string axis = "axis (" + format_number(j.axis.x()) + ", " + format_number(j.axis.y()) +
+                           ", " + format_number(j.axis.z()) + ")";
+  if (!std::isfinite(n)) fail(axis + " is not finite");
+  if (n < 1e-6) fail(axis + " has no direction (norm " + format_number(n) + ")");
+  // CAD exports write unit axes to 6-8 decimals: normalise those silently, remark on the rest.
+  if (std::abs(n - 1.0) > 1e-6)
+    remark(ModelDiagnostic::Kind::NormalizedAxis,
+           axis + " has norm " + format_number(n) + "; normalised to unit length");
   const auto& L = j.limits;
   if (std::isnan(L.lower) || std::isnan(L.upper) || std::isnan(L.velocity) || std::isnan(L.effort))
     fail("limits contain NaN");
   if (L.lower > L.upper)
-    fail("lower limit " + fmt(L.lower) + " is above upper limit " + fmt(L.upper));
+    fail("lower limit " + format_number(L.lower) + " is above upper limit " + format_number(L.upper));
+  if (L.lower == L.upper && j.type != JointType::Continuous)
+    remark(ModelDiagnostic::Kind::ZeroWidthLimits,
+           "lower = upper = " + format_number(L.lower) +
+               " (an exporter's placeholder?): read as no position limits where states are sampled "
+               "(base parameters, excitation)");
   if (L.velocity < 0 || L.effort < 0) fail("velocity and effort limits must be non-negative");
   if (!std::isfinite(j.dynamics.damping) || !std::isfinite(j.dynamics.friction) ||
       j.dynamics.damping < 0 || j.dynamics.friction < 0)
@@ -103,8 +128,15 @@ void validate_joint(const JointSpec& j, const std::string& file) {
 
 }  // namespace
 
-Model ModelBuilder::build() const {
+Model ModelBuilder::build(const ModelCheckOptions& options) const {
   const std::string& file = source_;
+  std::vector<ModelDiagnostic> diagnostics;
+  auto remark = [&](ModelDiagnostic::Kind kind, const std::string& element, int line,
+                    const std::string& message) {
+    ModelDiagnostic d{kind, file, element, line, message};
+    if (options.on_diagnostic) options.on_diagnostic(d);
+    diagnostics.push_back(std::move(d));
+  };
   if (!gravity_.allFinite()) throw ModelError("gravity is not finite", file);
   if (links_.empty()) throw ModelError("model has no links", file);
 
@@ -115,7 +147,7 @@ Model ModelBuilder::build() const {
     if (l.name.empty()) throw ModelError("a link has an empty name", file, "link", l.line);
     if (!link_index.emplace(l.name, static_cast<int>(i)).second)
       throw ModelError("duplicate link name", file, "link '" + l.name + "'", l.line);
-    validate_link_inertia(l, file);
+    check_link_values(l, file);
   }
   std::map<std::string, int> joint_names;
   std::vector<int> parent_joint(links_.size(), -1);
@@ -136,7 +168,9 @@ Model ModelBuilder::build() const {
       throw ModelError("link '" + j.child + "' is the child of two joints ('" +
                            joints_[parent_joint[c->second]].name + "' and '" + j.name + "')",
                        file, element, j.line);
-    validate_joint(j, file);
+    check_joint(j, file, [&](ModelDiagnostic::Kind kind, const std::string& message) {
+      remark(kind, element, j.line, message);
+    });
     parent_joint[c->second] = static_cast<int>(k);
     child_joints[p->second].push_back(static_cast<int>(k));
   }
@@ -167,6 +201,15 @@ Model ModelBuilder::build() const {
     ++visited;
     const LinkSpec& link = links_[li];
     model.frames_.push_back({link.name, host, in_host});
+    // Links welded to the fixed base never enter the dynamics: only their values were checked.
+    if (host >= 0) {
+      const std::string why = impossible_inertia(link);
+      if (!why.empty() && options.strict)
+        throw PhysicalConsistencyError(why, file, "link '" + link.name + "'", link.line);
+      if (!why.empty())
+        remark(ModelDiagnostic::Kind::ImpossibleInertia, "link '" + link.name + "'", link.line,
+               why + "; loaded as the nominal prior (strict loading refuses it)");
+    }
     if (host >= 0 && link.has_inertia) {
       const Vector10d local = parameters_from_inertia(link.inertia, link.inertia_rotation);
       Vector10d in_body;
@@ -212,22 +255,25 @@ Model ModelBuilder::build() const {
     throw ModelError("the joints form a cycle: " + std::to_string(links_.size() - visited) +
                          " link(s) are not reachable from the root link '" + links_[root].name + "'",
                      file);
-  if (model.bodies_.empty())
-    throw ModelError("model has no moving joint", file);
-
-  // A body that carries no mass at all (itself and its subtree) would make M singular.
+  // A moving body that carries no mass at all (itself and its subtree) makes M singular. Such
+  // models (kinematics-only files, massless fingers) are where identification starts: Y is
+  // defined; forward dynamics raises at call time.
   std::vector<double> subtree_mass(params.size());
   for (int i = static_cast<int>(params.size()) - 1; i >= 0; --i) {
     subtree_mass[i] += params[i][0];
     const int p = model.bodies_[i].parent;
     if (p >= 0) subtree_mass[p] += subtree_mass[i];
-    if (!(subtree_mass[i] > 0.0)) {
-      const std::string& n = model.bodies_[i].name;
-      throw PhysicalConsistencyError(
-          "link and everything it carries is massless, which makes the mass matrix singular", file,
-          "link '" + n + "'", links_[link_index.at(n)].line);
-    }
   }
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const int p = model.bodies_[i].parent;
+    // Report the top of each massless subtree only.
+    if (subtree_mass[i] > 0.0 || (p >= 0 && !(subtree_mass[p] > 0.0))) continue;
+    const std::string& n = model.bodies_[i].name;
+    remark(ModelDiagnostic::Kind::MasslessSubtree, "link '" + n + "'", links_[link_index.at(n)].line,
+           "the link and everything it carries is massless: the mass matrix is singular (forward "
+           "dynamics raises; regressors and identification work)");
+  }
+  model.diagnostics_ = std::move(diagnostics);
 
   model.parameters_.resize(10 * static_cast<Eigen::Index>(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i)

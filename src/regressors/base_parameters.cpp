@@ -6,26 +6,49 @@
 #include <sstream>
 
 #include "../algorithms/common.hpp"
+#include "../detail/format_number.hpp"
+#include "../detail/sampling_range.hpp"
 #include "ardl/regressors/regressors.hpp"
 
 namespace ardl {
 
 namespace {
 
-/// Random state for the reduction: q within the limits (or [-pi, pi]), qd and qdd in [-2, 2]
-/// (scaled to the velocity limit where one is given).
+/// Random state for the reduction: q in the joint's sampling range (detail::sampling_range), qd
+/// within its velocity bound, qdd in [-2, 2].
 void random_state(const Model& model, std::mt19937& rng, Eigen::VectorXd& q, Eigen::VectorXd& qd,
                   Eigen::VectorXd& qdd) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < model.nv(); ++i) {
-    const auto& L = model.body(i).limits;
-    const double lo = std::isfinite(L.lower) ? L.lower : -M_PI;
-    const double hi = std::isfinite(L.upper) ? L.upper : M_PI;
-    q[i] = 0.5 * (lo + hi) + 0.5 * (hi - lo) * u(rng);
-    const double vmax = std::isfinite(L.velocity) ? L.velocity : 2.0;
-    qd[i] = vmax * u(rng);
+    const detail::SamplingRange r = detail::sampling_range(model.body(i));
+    q[i] = 0.5 * (r.lower + r.upper) + 0.5 * (r.upper - r.lower) * u(rng);
+    qd[i] = r.velocity * u(rng);
     qdd[i] = 2.0 * u(rng);
   }
+}
+
+/// Largest relative mismatch of Y theta and reduce(Y) project(theta) over fresh random states and
+/// random parameter vectors: the reduction's own identity, checked before it is returned.
+double identity_error(const Model& model, const ParameterLayout& layout, const BaseParameters& base,
+                      unsigned seed) {
+  const int n = model.nv(), p = layout.size();
+  Workspace ws(model, layout);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd q(n), qd(n), qdd(n), theta(p);
+  Eigen::MatrixXd Y(n, p);
+  double worst = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    random_state(model, rng, q, qd, qdd);
+    for (int c = 0; c < p; ++c) theta[c] = normal(rng);
+    inverse_dynamics_regressor_into(model, ws, layout, q, qd, qdd, Y);
+    const Eigen::VectorXd full = Y * theta;
+    const Eigen::VectorXd reduced = base.reduce(Y) * base.project(theta);
+    // Relative to the size of the terms that are summed (cancellation makes |Y theta| small).
+    const double size = (Y.cwiseAbs() * theta.cwiseAbs()).maxCoeff();
+    if (size > 0) worst = std::max(worst, (full - reduced).cwiseAbs().maxCoeff() / size);
+  }
+  return worst;
 }
 
 }  // namespace
@@ -36,6 +59,13 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
     throw DimensionError("compute_base_parameters(): the parameter layout was made for another "
                          "model than \"" + model.name() + "\"");
   const int n = model.nv(), p = layout.size();
+  BaseParameters base;
+  if (p == 0) {  // a model without moving joints: nothing to reduce
+    base.K_.resize(0, 0);
+    base.beta_.resize(0, 0);
+    base.pivots_.resize(0);
+    return base;
+  }
   const int samples = options.samples > 0 ? options.samples : std::max(50, (10 * p + n - 1) / n);
   Eigen::MatrixXd W(static_cast<Eigen::Index>(samples) * n, p);
   Workspace ws(model, layout);
@@ -69,7 +99,6 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
                                ? options.tolerance
                                : 1e3 * static_cast<double>(W.rows()) *
                                      std::numeric_limits<double>::epsilon();
-  BaseParameters base;
   base.threshold_ = threshold;
   base.pivots_.resize(R.rows());
   int b = 0;
@@ -104,6 +133,13 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
              << layout.names()[base.dependent_[j]];
     base.names_.push_back(name.str());
   }
+  const double error = identity_error(model, layout, base, options.seed + 7919);
+  if (!(error < 1e-8))
+    throw InvalidArgumentError(
+        "compute_base_parameters(): the reduction of model \"" + model.name() + "\" (rank " +
+        std::to_string(b) + " of " + std::to_string(p) + ") breaks its identity Y theta = "
+        "reduce(Y) project(theta) on fresh states by " + detail::format_number(error) +
+        " (relative); raise `samples` or set `tolerance`");
   return base;
 }
 

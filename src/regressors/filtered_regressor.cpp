@@ -102,7 +102,7 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   // state. Y3's joint columns are zero; the other entries of state and W stay zero.
   const double start_y2 = start_ == FilterStart::AtRest ? 1.0 : 0.0;
   const bool flat = flat_;
-  const std::size_t columns = flat ? 1 : source_.size();
+  const std::size_t columns = source_.empty() ? 0 : flat ? 1 : source_.size();
   for (std::size_t j = 0; j < columns; ++j) {
     const int c = source_[j];
     const double* y1 = Y1_.col(c).data();

@@ -105,9 +105,12 @@ TEST(ModelBuilder, TopologyErrors) {
     EXPECT_THAT([&] { b.build(); }, ::testing::ThrowsMessage<ModelError>(HasSubstr("is the child of two joints")));
   }
   {
+    // No moving joint: a 0-DOF model (sensors, joint-less grippers), not an error.
     auto b = base();
     b.add_joint(joint("j", "base", "l1", JointType::Fixed));
-    EXPECT_THAT([&] { b.build(); }, ::testing::ThrowsMessage<ModelError>(HasSubstr("no moving joint")));
+    const Model m = b.build();
+    EXPECT_EQ(m.nv(), 0);
+    EXPECT_EQ(m.frames().size(), 2u);
   }
   {
     auto b = base();
@@ -118,12 +121,50 @@ TEST(ModelBuilder, TopologyErrors) {
   }
 }
 
-TEST(ModelBuilder, PhysicalErrorsAreTyped) {
+TEST(ModelBuilder, ImpossibleInertiaIsADiagnosticOrAStrictError) {
   ModelBuilder b("p");
   b.add_link("base", 1, Eigen::Vector3d::Zero(), kI);
   b.add_link("l1", 1, Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 3).asDiagonal());
   b.add_joint(joint("j", "base", "l1"));
-  EXPECT_THROW(b.build(), PhysicalConsistencyError);
+  std::vector<std::string> logged;
+  ModelCheckOptions options;
+  options.on_diagnostic = [&](const ModelDiagnostic& d) { logged.push_back(d.to_string()); };
+  const Model m = b.build(options);
+  ASSERT_EQ(m.diagnostics().size(), 1u);
+  EXPECT_EQ(m.diagnostics()[0].kind, ModelDiagnostic::Kind::ImpossibleInertia);
+  EXPECT_EQ(m.diagnostics()[0].element, "link 'l1'");
+  EXPECT_THAT(m.diagnostics()[0].message, HasSubstr("(1, 1, 3) violate the triangle inequality"));
+  EXPECT_EQ(logged, std::vector<std::string>{m.diagnostics()[0].to_string()});
+  // The nominal parameters are the file's, unchanged: the prior identification corrects.
+  EXPECT_EQ(m.body_parameters(0)[9], 3.0);
+  options.strict = true;
+  EXPECT_THAT([&] { b.build(options); },
+              ::testing::ThrowsMessage<PhysicalConsistencyError>(HasSubstr("triangle inequality")));
+}
+
+TEST(ModelBuilder, NegativeAndNonFiniteMassesAreErrorsInEveryMode) {
+  for (double mass : {-1e-3, std::nan(""), double(INFINITY)}) {
+    ModelBuilder b("p");
+    b.add_link("base", 1, Eigen::Vector3d::Zero(), kI);
+    b.add_link("l1", mass, Eigen::Vector3d::Zero(), kI);
+    b.add_joint(joint("j", "base", "l1"));
+    EXPECT_THROW(b.build(), PhysicalConsistencyError) << mass;
+    ModelCheckOptions strict;
+    strict.strict = true;
+    EXPECT_THROW(b.build(strict), PhysicalConsistencyError) << mass;
+  }
+}
+
+TEST(ModelBuilder, MessagesPrintTheDecidingDigits) {
+  // An axis that is nearly, but not exactly, zero-length is refused with its real norm.
+  ModelBuilder b("p");
+  b.add_link("base", 1, Eigen::Vector3d::Zero(), kI);
+  b.add_link("l1", 1, Eigen::Vector3d::Zero(), kI);
+  auto j = joint("j", "base", "l1");
+  j.axis = Eigen::Vector3d(0, 0, 1.2345678e-7);
+  b.add_joint(j);
+  EXPECT_THAT([&] { b.build(); },
+              ::testing::ThrowsMessage<ModelError>(HasSubstr("axis (0, 0, 1.2345678e-07) has no direction (norm 1.2345678e-07)")));
 }
 
 }  // namespace

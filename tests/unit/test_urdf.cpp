@@ -118,15 +118,18 @@ INSTANTIATE_TEST_SUITE_P(
     Fixtures, BadUrdf,
     ::testing::Values(
         BadCase{"missing_link.urdf", "link_missing", false},
-        BadCase{"negative_mass.urdf", "link 'link2': mass -0.5 is not positive", true},
-        BadCase{"triangle_inequality.urdf", "link 'link2': principal moments (0.001, 0.001, 0.005) violate the triangle inequality", true},
-        BadCase{"inertia_not_positive_definite.urdf", "not positive definite", true},
+        BadCase{"negative_mass.urdf", "link 'link2': mass -0.5 is negative", true},
         BadCase{"unknown_joint_type.urdf", "screw", false},
         BadCase{"floating_joint.urdf", "joint 'joint2': joint type 'floating' is not supported", false},
-        BadCase{"non_unit_axis.urdf", "joint 'joint2': axis (0, 0, 2) is not a unit vector", false},
+        BadCase{"zero_axis.urdf", "joint 'joint2': axis (0, 0, 0) has no direction (norm 0)", false},
         BadCase{"bad_xml.urdf", "malformed XML", false},
+        BadCase{"empty.urdf", "empty.urdf: the file is empty", false},
         BadCase{"duplicate_link.urdf", "link1", false},
-        BadCase{"massless_leaf.urdf", "link 'link2': link and everything it carries is massless", true},
+        // urdfdom logs these and still returns a model with the inertial zeroed: its own
+        // messages are the error.
+        BadCase{"nan_mass.urdf", "mass [nan] is not a float", false},
+        BadCase{"non_numeric_inertia.urdf", "inertia element ixx is not a valid double", false},
+        BadCase{"malformed_inertial_origin.urdf", "Could not parse inertial element for Link [link2]", false},
         BadCase{"inverted_limits.urdf", "lower limit 2 is above upper limit -2", false}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
@@ -147,6 +150,15 @@ TEST(Urdf, ErrorsCarryTheLineOfTheElement) {
     FAIL();
   } catch (const ModelError& e) {
     EXPECT_GT(e.line(), 0);
+  }
+  // No line is known for an empty file: none is printed.
+  try {
+    io::load_urdf(bad("empty.urdf"));
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.line(), -1);
+    EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("empty.urdf:0")));
+    EXPECT_THAT(e.what(), HasSubstr("empty.urdf: the file is empty"));
   }
 }
 

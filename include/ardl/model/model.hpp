@@ -47,6 +47,30 @@ struct Frame {
   Pose placement;  ///< the frame's pose in the body frame
 };
 
+/// Something a loader or the builder accepted but a user should know: a physically impossible
+/// nominal inertia (kept as the prior that identification corrects), a moving subtree without
+/// mass (M is singular there; forward dynamics raises at call time), a joint axis that was
+/// normalised. Never silent: kept on the model, passed to ModelCheckOptions::on_diagnostic and
+/// printed by `ardl info`.
+struct ModelDiagnostic {
+  enum class Kind {
+    ImpossibleInertia,  ///< triangle inequality violated, negative principal moment, or inertia without mass
+    MasslessSubtree,    ///< a moving body that carries no mass at all: M is singular
+    NormalizedAxis,     ///< a joint axis that was not of unit length (normalised)
+    ZeroWidthLimits,    ///< lower = upper: read as "no position limits" where a range is sampled
+  };
+  Kind kind = Kind::ImpossibleInertia;
+  std::string file;
+  std::string element;  ///< "link 'name'" or "joint 'name'"
+  int line = -1;        ///< -1 when unknown
+  std::string message;
+  /// "file:line: element: message" (the parts that are known).
+  std::string to_string() const;
+};
+
+/// "impossible inertia", "massless subtree", "normalized axis", "zero-width limits".
+const char* to_string(ModelDiagnostic::Kind kind);
+
 class ModelBuilder;
 
 class Model {
@@ -99,6 +123,9 @@ class Model {
   /// Total mass of the moving bodies.
   double total_mass() const;
 
+  /// What the builder accepted with a remark (see ModelDiagnostic), in the order found.
+  const std::vector<ModelDiagnostic>& diagnostics() const { return diagnostics_; }
+
  private:
   friend class ModelBuilder;
   std::string name_;
@@ -106,6 +133,7 @@ class Model {
   std::vector<Body> bodies_;
   std::vector<Frame> frames_;
   Eigen::VectorXd parameters_;
+  std::vector<ModelDiagnostic> diagnostics_;
   Eigen::Vector3d gravity_ = Eigen::Vector3d(0, 0, -9.81);
 };
 

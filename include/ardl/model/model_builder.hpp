@@ -1,6 +1,7 @@
 // Building a Model in code (the URDF loader uses the same builder, so both are validated alike).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,28 @@ struct JointSpec {
   std::string parent;
   std::string child;
   Pose origin;                    ///< joint frame in the parent link frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the joint frame, must be unit
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the joint frame; normalised by build()
   JointLimits limits;
   JointDynamics dynamics;
   int line = -1;
 };
 
+/// How strictly build() (and the loaders) treat inertial data no real body can have.
+struct ModelCheckOptions {
+  /// false (default): load physically impossible nominal inertias (triangle inequality violated,
+  /// negative principal moments, inertia without mass) and record each as a ModelDiagnostic;
+  /// true: refuse them with PhysicalConsistencyError. Non-finite values and negative masses are
+  /// errors in both modes.
+  bool strict = false;
+  /// Called once for every diagnostic as it is found (e.g. a logging hook); may be empty.
+  std::function<void(const ModelDiagnostic&)> on_diagnostic;
+};
+
 /// Collects links and joints, then build() validates and returns an immutable Model.
-/// build() throws ModelError (names, topology, axes, limits) or PhysicalConsistencyError
-/// (mass, inertia) naming the offending link or joint.
+/// build() throws ModelError (names, topology, zero or non-finite axes, limits) or
+/// PhysicalConsistencyError (non-finite or negative mass, asymmetric inertia; in strict mode also
+/// impossible inertias) naming the offending link or joint. The loading policy is documented in
+/// docs/loading_models.md.
 class ModelBuilder {
  public:
   explicit ModelBuilder(std::string model_name = "model", std::string source_file = {});
@@ -42,7 +56,7 @@ class ModelBuilder {
   ModelBuilder& add_joint(const JointSpec& joint);
   ModelBuilder& set_gravity(const Eigen::Vector3d& gravity);
 
-  Model build() const;
+  Model build(const ModelCheckOptions& options = {}) const;
 
  private:
   std::string name_;
