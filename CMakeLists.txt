@@ -36,6 +36,14 @@ add_library(ardl SHARED
   src/algorithms/kinematics.cpp
   src/algorithms/mass_matrix.cpp
   src/algorithms/workspace.cpp
+  src/control/adaptation_options.cpp
+  src/control/base_regressor_products.cpp
+  src/control/composite_adaptive_controller.cpp
+  src/control/computed_torque_controller.cpp
+  src/control/controller.cpp
+  src/control/direct_adaptive_controller.cpp
+  src/control/feedback_controller.cpp
+  src/control/gain_design.cpp
   src/io/urdf.cpp
   src/model/check_inputs.cpp
   src/model/inertial_parameters.cpp
@@ -102,6 +110,12 @@ configure_file(cmake/ardl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ardl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 set(ARDL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
+
+# MuJoCo simulation and tracking experiments (ardl::sim, needs libmujoco).
+option(ARDL_BUILD_SIM "Build the MuJoCo simulation library ardl::sim" ON)
+if(ARDL_BUILD_SIM)
+  add_subdirectory(src/sim)
+endif()
 
 if(ARDL_BUILD_APPS)
   add_subdirectory(apps)

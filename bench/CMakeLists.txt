@@ -5,6 +5,8 @@
 #                    settings) with dlopen, isolated from libardl.so's symbols (see kdl_peer.hpp).
 #   bench_dynamics   Google Benchmark binary (-O3, and -march=native when ARDL_NATIVE is ON).
 #   bench_regressors Google Benchmark binary for the regressors (same flags; see its header).
+#   bench_controllers Google Benchmark binary for one control tick of the controllers (chains of
+#                    1, 4 and 29 arms: keep them in ARDL_BENCH_ARMS).
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -63,5 +65,6 @@ function(ardl_add_benchmark name)
 endfunction()
 ardl_add_benchmark(bench_dynamics)
 ardl_add_benchmark(bench_regressors)
+ardl_add_benchmark(bench_controllers)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

@@ -45,6 +45,8 @@ set(ARDL_TEST_SOURCES
   unit/test_regressor_entries.cpp
   unit/test_base_parameters.cpp
   unit/test_filtered_regressor.cpp
+  unit/test_controllers.cpp
+  unit/test_controller_api.cpp
   oracle/test_vs_mujoco.cpp
   oracle/test_identification_mujoco.cpp
 )
@@ -83,6 +85,19 @@ target_compile_definitions(ardl_kdl_oracle_tests PRIVATE
   ARDL_KDL_ORACLE_CHAIN_URDF="${ARDL_CHAIN_DIR}/kuka_lwr4_chain3.urdf")
 add_dependencies(ardl_kdl_oracle_tests ardl_test_chains)
 gtest_discover_tests(ardl_kdl_oracle_tests DISCOVERY_TIMEOUT 60)
+
+# ardl::sim (MuJoCo simulation and the tracking experiment), with the library's option.
+if(ARDL_BUILD_SIM)
+  add_executable(ardl_sim_tests
+    sim/test_simulation.cpp
+    sim/test_trajectory.cpp
+    sim/test_experiment.cpp
+    sim/test_sim_no_allocation.cpp
+    sim/test_adaptive_control_mujoco.cpp)
+  target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
+  target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")
+  gtest_discover_tests(ardl_sim_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Every C++ block of the README and docs/ is a whole program: built here and run from the source
 # folder (its paths are the ones a user has in a clone), as a user would copy it.

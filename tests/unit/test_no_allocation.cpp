@@ -75,6 +75,45 @@ TEST(NoAllocation, RegressorsDoNotAllocate) {
   }
 }
 
+TEST(NoAllocation, ControllerStepsDoNotAllocate) {
+  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(3))}) {
+    JointParameterOptions o;
+    o.viscous = o.offset = true;
+    const ParameterLayout layout = ParameterLayout::with_joint_parameters(r, o);
+    const BaseParameters base = compute_base_parameters(r, layout);
+    const control::TrackingGains gains = control::TrackingGains::uniform(r.nv(), 5.0, 10.0);
+    control::DirectAdaptiveOptions direct;
+    direct.lower_bound = Eigen::VectorXd::Constant(base.size(), -10.0);  // with the box
+    control::CompositeAdaptiveOptions composite;
+    composite.lambda0 = 1.0;
+    composite.k0 = 10.0;
+    control::CompositeAdaptiveOptions listing = composite;
+    listing.law = control::CompositeLaw::ArdlListing1;
+    control::FeedbackController c0(r, gains);
+    control::ComputedTorqueController c1(r, layout, base, base.project(layout.parameters(r)), gains);
+    control::DirectAdaptiveController c2(r, layout, base, gains, direct);
+    control::CompositeAdaptiveController c3(r, layout, base, gains, composite);
+    control::CompositeAdaptiveController c4(r, layout, base, gains, listing);
+    std::mt19937 rng(53);
+    const Eigen::VectorXd q = random_configuration(r, rng), qd = random_vector(rng, r.nv()),
+                          q_d = random_configuration(r, rng), qd_d = random_vector(rng, r.nv()),
+                          qdd_d = random_vector(rng, r.nv()), tau = random_vector(rng, r.nv());
+    for (control::Controller* c : std::initializer_list<control::Controller*>{&c0, &c1, &c2, &c3, &c4}) {
+      const long n = allocations_during([&] {
+        for (int k = 0; k < 3; ++k) {  // the first step starts the filters
+          c->compute(0.001 * k, q, qd, q_d, qd_d, qdd_d);
+          c->learn(tau);
+        }
+        c->set_learning(false);
+        c->compute(0.003, q, qd, q_d, qd_d, qdd_d);
+        c->learn(tau);
+        c->set_learning(true);
+      });
+      EXPECT_EQ(n, 0) << r.name() << " " << c->name();
+    }
+  }
+}
+
 TEST(NoAllocation, InterpositionWorks) {
   EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);
 }

@@ -1,0 +1,123 @@
+// Composite adaptive control of Slotine & Li (1989) with bounded-gain forgetting,
+// algorithms.md §5.2.
+#pragma once
+
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+#include "ardl/control/base_regressor_products.hpp"
+#include "ardl/control/controller.hpp"
+#include "ardl/regressors/filtered_regressor.hpp"
+
+namespace ardl::control {
+
+/// Which adaptation and gain law CompositeAdaptiveController runs.
+enum class CompositeLaw {
+  /// The textbook law of Slotine & Li (1989), algorithms.md §5.2 (the default).
+  SlotineLi,
+  /// Compatibility with the paper's Listing 1 (algorithms.md §5.2, "Deviations"): on/off forgetting
+  /// (none while the induced 1-norm of P exceeds k0, lambda0 otherwise), W_b^T W_b without R in
+  /// the gain update, and the parameter step taken with the updated gain. No stability proof.
+  ArdlListing1,
+};
+
+struct CompositeAdaptiveOptions {
+  /// Control period in s: the Euler step of both laws and the sample time of the filters.
+  double dt = 1e-3;
+  /// Cut-off of the first-order filters of the regressor and the torque, in Hz (FilteredRegressor).
+  double cutoff_hz = 5.0;
+  FilterStart filter_start = FilterStart::Exact;
+  /// Initial gain P0 = p0 1 when p0_diagonal is empty, else diag(p0_diagonal) (size base.size()).
+  double p0 = 1.0;
+  Eigen::VectorXd p0_diagonal;
+  /// Prediction-error weight R = r 1 when r_diagonal is empty, else diag(r_diagonal) (size nv).
+  double r = 1.0;
+  Eigen::VectorXd r_diagonal;
+  /// Bounded-gain forgetting lambda = lambda0 max(0, 1 - ||P|| / k0), in 1/s. The defaults
+  /// (lambda0 = 0) forget nothing: P only shrinks. Needs ||P0|| < k0 and lambda0 dt < 1.
+  double lambda0 = 0.0;
+  double k0 = std::numeric_limits<double>::infinity();
+  /// As DirectAdaptiveOptions: empty initial estimate = zero; box bounds empty or size base.size().
+  Eigen::VectorXd initial_estimate;
+  Eigen::VectorXd lower_bound, upper_bound;
+  CompositeLaw law = CompositeLaw::SlotineLi;
+};
+
+/// tau = Y_b(q, qd, qd_r, qdd_r) theta_hat - K_D s, and per learn(tau_measured):
+///   W_b, tau_f   <- FilteredRegressor::update(q, qd), filter_torque(tau_measured)
+///   e            =  W_b theta_hat - tau_f                       (prediction error)
+///   lambda       =  lambda0 max(0, 1 - ||P|| / k0)
+///   theta_hat    <- clip(theta_hat - dt P (Y_b^T s + W_b^T R e))
+///   P^{-1}       <- alpha P^{-1} + dt W_b^T R W_b,  alpha = 1 - lambda dt
+/// (estimate and gain only with learning on; the filters and e always). The gain is updated
+/// through Woodbury, P <- [P - P W_b^T ((c R)^{-1} + W_b P W_b^T)^{-1} W_b P] / alpha with
+/// c = dt / alpha: one nv x nv Cholesky factorisation, no b x b inverse, and P is exactly
+/// symmetric after every step (the lower triangle is computed and mirrored). Cost per step
+/// O(nv b^2) (b = base.size()), no allocation.
+///
+/// ||P|| is the spectral norm, estimated by one warm-started power-iteration step per tick on the
+/// slowly changing P (max(||P v||, max_i P_ii) with ||v|| = 1): a lower bound that tracks the
+/// norm closely. With ||P0|| < k0 the forgetting keeps ||P|| <= k0 (Slotine & Li 1991, §8.7);
+/// an underestimate could let ||P|| pass k0 by about the estimate's error (not seen in the tests:
+/// at most 0.998 k0 with lambda0 = 20 / s).
+///
+/// Stability: with V = s^T M s / 2 + theta_err^T P^{-1} theta_err / 2 the continuous law gives
+/// dV/dt = -s^T K_D s - e_w^T R e_w / 2 - lambda theta_err^T P^{-1} theta_err / 2 <= 0
+/// (e_w = W_b theta_err), and under persistent excitation exponential convergence. Box
+/// projection here clips coordinates: that is the projection in the Euclidean metric, not in
+/// the P^{-1} metric that keeps V non-increasing, so with a non-diagonal P it can raise V; use
+/// it as a safeguard (it keeps the estimate bounded), not as part of the proof. Physical
+/// consistency of the estimate is not enforced (see DirectAdaptiveController).
+class CompositeAdaptiveController : public Controller {
+ public:
+  /// @throws DimensionError if layout or base does not fit the model or an option vector has the
+  ///         wrong size; InvalidArgumentError for a non-positive dt, cut-off, p0 or r, a negative
+  ///         lambda0, lambda0 dt >= 1, ||P0|| >= k0 (SlotineLi law), a bad box or initial
+  ///         estimate outside it; NonFiniteError for a non-finite initial estimate.
+  CompositeAdaptiveController(const Model& model, const ParameterLayout& layout,
+                              const BaseParameters& base, const TrackingGains& gains,
+                              const CompositeAdaptiveOptions& options = {});
+
+  std::string name() const override { return "composite_adaptive"; }
+  void reset() override;
+  const Eigen::VectorXd& compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q_d,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd_d,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qdd_d) override;
+  void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
+
+  /// theta_hat, the base-parameter estimate.
+  const Eigen::VectorXd& parameters() const override { return theta_hat_; }
+  const std::vector<std::string>& parameter_names() const override {
+    return products_.base().names();
+  }
+  /// The gain P (b x b, symmetric positive definite).
+  const Eigen::MatrixXd& gain() const { return P_; }
+  /// The estimate of ||P|| and the forgetting rate lambda used by the last learning step.
+  double gain_norm() const { return gain_norm_; }
+  double forgetting_rate() const { return lambda_; }
+  /// e = W_b theta_hat - tau_f of the last learn() (with the estimate before its step).
+  const Eigen::VectorXd& prediction_error() const { return prediction_error_; }
+  const FilteredRegressor& filtered_regressor() const { return filter_; }
+  const CompositeAdaptiveOptions& options() const { return options_; }
+
+ private:
+  BaseRegressorProducts products_;
+  FilteredRegressor filter_;
+  CompositeAdaptiveOptions options_;
+  Eigen::VectorXd p0_, r_, lower_, upper_, theta_initial_, theta_hat_;
+  bool box_ = false;
+  Eigen::MatrixXd P_;
+  double gain_norm_ = 0.0, lambda_ = 0.0;
+  // Scratch of a learning step, sized at construction.
+  Eigen::VectorXd prediction_error_, weighted_error_, gradient_, step_, power_v_;
+  Eigen::MatrixXd X_, PX_, U_, S_, L_inverse_transpose_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+
+  double induced_one_norm() const;
+  void update_gain(double alpha, bool weighted);
+};
+
+}  // namespace ardl::control

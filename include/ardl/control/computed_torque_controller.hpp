@@ -1,0 +1,40 @@
+// Computed torque in Slotine-Li form with fixed base parameters.
+#pragma once
+
+#include "ardl/control/base_regressor_products.hpp"
+#include "ardl/control/controller.hpp"
+
+namespace ardl::control {
+
+/// tau = Y_b(q, qd, qd_r, qdd_r) theta_b - K_D s with a fixed theta_b, computed in O(n) without
+/// forming Y_b (BaseRegressorProducts). With the true parameters, theta_b =
+/// base.project(layout.parameters(model)), the closed loop is M sdot + (C + K_D) s = 0: s -> 0
+/// exponentially and e -> 0 (up to the discretisation of the control loop).
+class ComputedTorqueController : public Controller {
+ public:
+  /// @throws DimensionError if layout, base and theta_b (size base.size()) do not fit the model,
+  ///         NonFiniteError if theta_b is not finite, and as Controller for the gains.
+  ComputedTorqueController(const Model& model, const ParameterLayout& layout,
+                           const BaseParameters& base, const Eigen::Ref<const Eigen::VectorXd>& theta_b,
+                           const TrackingGains& gains);
+
+  std::string name() const override { return "computed_torque"; }
+  void reset() override;
+  const Eigen::VectorXd& compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q_d,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd_d,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qdd_d) override;
+  void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
+
+  const Eigen::VectorXd& parameters() const override { return theta_b_; }
+  const std::vector<std::string>& parameter_names() const override {
+    return products_.base().names();
+  }
+
+ private:
+  BaseRegressorProducts products_;
+  Eigen::VectorXd theta_b_;
+};
+
+}  // namespace ardl::control

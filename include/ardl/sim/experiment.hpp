@@ -1,0 +1,66 @@
+// The tracking experiment of the ARDL paper (§4.1): feedback only, learning, learned model frozen.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "ardl/control/controller.hpp"
+#include "ardl/sim/simulation.hpp"
+#include "ardl/sim/summary.hpp"
+#include "ardl/sim/trajectory.hpp"
+
+namespace ardl::sim {
+
+/// Phases: feedback only [0, feedback_end), learning [feedback_end, learning_end), frozen
+/// [learning_end, end). Times are rounded to whole control ticks.
+struct ExperimentOptions {
+  double feedback_end = 16.0;  ///< s
+  double learning_end = 96.0;  ///< s
+  double end = 112.0;          ///< s
+  /// Rows per second in the CSV; must divide the control rate.
+  double log_rate_hz = 100.0;
+  /// The run stops when |q - q_d| of any joint exceeds this (rad or m).
+  double divergence_threshold = 3.0;
+  /// Folder of the CSVs (created if missing); empty: nothing is written, only the summary.
+  std::string output_dir;
+  /// File stem: <output_dir>/<run_name>.csv, <run_name>_parameters.csv, <run_name>_summary.json.
+  /// Empty: controller.name().
+  std::string run_name;
+};
+
+/// Runs one controller through the experiment on `sim`, which is reset to the trajectory's
+/// start (q_d(0), qd_d(0)); the controller is reset too. Per control tick k at t_k:
+///   measure (q_k, qd_k) (with the simulation's noise), evaluate the reference,
+///   tau = controller.compute(t_k, q_k, qd_k, q_d, qd_d, qdd_d),
+///   controller.learn(the measured torque of the last period; at k = 0 the torque applied now),
+///   apply: controller.feedback() in the feedback-only window, controller.torque() after,
+///   sim.step(applied).
+/// Learning is off (set_learning(false)) except in the learning window.
+///
+/// CSV (one row every control_rate / log_rate ticks, 17 significant digits), columns:
+///   t, phase (feedback | learning | frozen), then for each j = 0..nv-1 in ARDL joint order, in
+///   groups: q_j, qd_j, q_d_j, qd_d_j, e_j = q_j - q_d_j, ed_j = qd_j - qd_d_j,
+///   tau_ff_j, tau_fb_j (the feed-forward and feedback parts of the applied torque: tau_ff = 0
+///   in the feedback-only window), tau_j (the torque the simulation applied: tau_ff + tau_fb,
+///   clipped when the simulation clips), then theta_0.. (controller.parameters() after the
+///   tick's learning step). q and qd are the measured values.
+/// <run_name>_parameters.csv: index,name,true_value (true_value empty when theta_true is null).
+/// The CSV is flushed every second of logged time and when the run ends.
+///
+/// The run stops early, with status "diverged at t = ... s: reason", when MuJoCo meets a NaN
+/// (NonFiniteError from step), the controller throws an ardl::Error or returns a non-finite
+/// torque, or |q - q_d| exceeds divergence_threshold; the tick that diverges is not logged and
+/// the summary covers the phases entered so far (the last one with completed = false).
+///
+/// @param theta_true the true parameters in the controller's parameterisation (nullptr:
+///        unknown) for PhaseSummary::parameter_error.
+/// @param progress called with the fraction of the run done, about 200 times per run.
+/// @throws InvalidArgumentError (phase times, log rate), DimensionError (sizes of the
+///         trajectory or theta_true), Error (a file cannot be written).
+RunSummary run_experiment(Simulation& sim, control::Controller& controller, const Trajectory& reference,
+                          const ExperimentOptions& options, const Eigen::VectorXd* theta_true = nullptr,
+                          const std::function<void(double)>& progress = {});
+
+}  // namespace ardl::sim

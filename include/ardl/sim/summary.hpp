@@ -1,0 +1,58 @@
+// Figures of merit of tracking experiments, and their JSON form.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ardl::sim {
+
+/// Statistics of one phase of a run, computed from the rows logged in that phase (so that they
+/// can be recomputed from the CSV): per joint (size nv) and over all joints ("all": RMS over
+/// every joint and row, max over every joint and row).
+struct PhaseSummary {
+  std::string name;      ///< "feedback", "learning" or "frozen"
+  double start = 0.0;    ///< s
+  double end = 0.0;      ///< s: the phase's end, or the time the run stopped inside it
+  bool completed = false;
+  int rows = 0;          ///< logged rows the figures come from
+  Eigen::VectorXd rms_position_error, max_position_error;  ///< |q - q_d|
+  Eigen::VectorXd rms_velocity_error, max_velocity_error;  ///< |qd - qd_d|
+  Eigen::VectorXd rms_feedback, rms_feedforward;           ///< applied torque parts
+  double rms_position_error_all = 0.0, max_position_error_all = 0.0;
+  double rms_velocity_error_all = 0.0, max_velocity_error_all = 0.0;
+  double rms_feedback_all = 0.0, rms_feedforward_all = 0.0;
+  /// ||theta_hat - theta_true|| / ||theta_true|| at the phase's end (NaN: unknown).
+  double parameter_error = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Wall-clock seconds of a run.
+struct RunTiming {
+  double simulation = 0.0;  ///< in Simulation::step (MuJoCo)
+  double controller = 0.0;  ///< in compute() and learn()
+  double logging = 0.0;     ///< writing the CSV
+  double total = 0.0;       ///< the whole loop
+  double real_time_factor = 0.0;  ///< simulated time / total
+};
+
+struct RunSummary {
+  std::string name;        ///< run name (file stem of its CSVs)
+  std::string controller;  ///< Controller::name()
+  /// "completed", or "diverged at t = ... s: reason".
+  std::string status;
+  bool completed = false;
+  double simulated_time = 0.0;  ///< s reached
+  double control_rate_hz = 0.0, log_rate_hz = 0.0;
+  std::vector<std::string> joints;
+  std::string csv_path, parameters_path;  ///< empty when nothing was written
+  std::vector<PhaseSummary> phases;       ///< the phases the run entered, in order
+  RunTiming timing;
+};
+
+/// Writes {"runs": [...]} for the given runs: numbers with 17 significant digits, null for
+/// NaN or infinity. @throws Error if the file cannot be written.
+void write_summary_json(const std::string& path, const std::vector<RunSummary>& runs);
+
+}  // namespace ardl::sim

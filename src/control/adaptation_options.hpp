@@ -1,0 +1,34 @@
+// Checks and resolves the options the adaptive controllers share (gains, initial estimate, box).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ardl/model/model.hpp"
+
+namespace ardl::detail {
+
+/// `diagonal` if it is non-empty (size `size`), else `scalar` repeated; every entry positive and
+/// finite. DimensionError / InvalidArgumentError name `who` and the option.
+Eigen::VectorXd positive_diagonal(const char* who, const char* scalar_name, double scalar,
+                                  const char* diagonal_name, const Eigen::VectorXd& diagonal,
+                                  Eigen::Index size, const char* size_name, const Model& model);
+
+/// A positive finite scalar option (dt, cut-off); InvalidArgumentError otherwise.
+void check_positive(const char* who, const char* name, double value, const Model& model);
+
+/// The box [lower, upper] (empty vectors: -inf / +inf) of size b, with lower <= upper and no NaN,
+/// and the initial estimate (empty: zero) inside it and finite.
+struct ParameterBox {
+  Eigen::VectorXd lower, upper;
+  bool active = false;  ///< some bound is finite
+  /// Clips theta into the box (the discrete projection, algorithms.md §5.1(a)).
+  void clip(Eigen::VectorXd& theta) const {
+    if (active) theta = theta.cwiseMax(lower).cwiseMin(upper);
+  }
+};
+ParameterBox parameter_box(const char* who, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                           Eigen::Index b, const Model& model);
+Eigen::VectorXd initial_estimate(const char* who, const Eigen::VectorXd& initial, const ParameterBox& box,
+                                 Eigen::Index b, const Model& model);
+
+}  // namespace ardl::detail

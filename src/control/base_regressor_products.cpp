@@ -1,0 +1,48 @@
+#include "ardl/control/base_regressor_products.hpp"
+
+#include <string>
+
+#include "../model/check_inputs.hpp"
+#include "ardl/core/errors.hpp"
+#include "ardl/regressors/regressors.hpp"
+
+namespace ardl::control {
+
+BaseRegressorProducts::BaseRegressorProducts(const Model& model, const ParameterLayout& layout,
+                                             const BaseParameters& base)
+    : model_(model), layout_(layout), base_(base), ws_(model_, layout_),
+      kept_(base.independent_columns()) {
+  if (!layout.fits(model))
+    throw DimensionError("BaseRegressorProducts(): the parameter layout was made for another model "
+                         "than \"" + model.name() + "\"");
+  if (base.full_size() != layout.size())
+    throw DimensionError("BaseRegressorProducts(): the base parameters were computed for a layout "
+                         "with " + std::to_string(base.full_size()) + " columns, this one has " +
+                         std::to_string(layout.size()) + " (model \"" + model.name() + "\")");
+  theta_full_ = Eigen::VectorXd::Zero(layout.size());
+  transpose_b_ = Eigen::VectorXd::Zero(base.size());
+}
+
+const Eigen::VectorXd& BaseRegressorProducts::times(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& qd_r,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& theta_b) {
+  const char* fn = "BaseRegressorProducts::times";
+  detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
+  if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
+  for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
+  return slotine_li_regressor_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_);
+}
+
+const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
+    const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+    const Eigen::Ref<const Eigen::VectorXd>& qd_r, const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
+    const Eigen::Ref<const Eigen::VectorXd>& s) {
+  const Eigen::VectorXd& full =
+      slotine_li_regressor_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
+  for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
+  return transpose_b_;
+}
+
+}  // namespace ardl::control

@@ -1,0 +1,180 @@
+#include "ardl/control/composite_adaptive_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "adaptation_options.hpp"
+#include "gain_kernels.hpp"
+#include "ardl/core/errors.hpp"
+
+namespace ardl::control {
+
+namespace {
+
+constexpr const char* kWho = "CompositeAdaptiveController";
+
+/// The largest diagonal entry (0 for the empty matrix of a model without base parameters).
+double largest_diagonal(const Eigen::MatrixXd& P) {
+  return P.rows() > 0 ? P.diagonal().maxCoeff() : 0.0;
+}
+
+/// dt and the cut-off, checked before the filter is built from them.
+const CompositeAdaptiveOptions& with_checked_periods(const CompositeAdaptiveOptions& o,
+                                                     const Model& model) {
+  ardl::detail::check_positive(kWho, "options.dt", o.dt, model);
+  ardl::detail::check_positive(kWho, "options.cutoff_hz", o.cutoff_hz, model);
+  return o;
+}
+
+[[noreturn]] void throw_invalid(const std::string& what, const Model& model) {
+  throw InvalidArgumentError(std::string(kWho) + "(): " + what + " (model \"" + model.name() + "\")");
+}
+
+}  // namespace
+
+CompositeAdaptiveController::CompositeAdaptiveController(const Model& model,
+                                                         const ParameterLayout& layout,
+                                                         const BaseParameters& base,
+                                                         const TrackingGains& gains,
+                                                         const CompositeAdaptiveOptions& options)
+    : Controller(model, gains, kWho), products_(model, layout, base),
+      filter_(model, layout, base, with_checked_periods(options, model).cutoff_hz, options.dt,
+              options.filter_start),
+      options_(options), llt_(model.nv()) {
+  const Eigen::Index b = base.size(), n = model.nv();
+  p0_ = ardl::detail::positive_diagonal(kWho, "options.p0", options.p0, "options.p0_diagonal",
+                                        options.p0_diagonal, b, "base.size()", model);
+  r_ = ardl::detail::positive_diagonal(kWho, "options.r", options.r, "options.r_diagonal",
+                                       options.r_diagonal, n, "model.nv()", model);
+  if (!(options.lambda0 >= 0.0 && std::isfinite(options.lambda0)))
+    throw_invalid("options.lambda0 is " + std::to_string(options.lambda0) +
+                      ", expected non-negative and finite", model);
+  if (!(options.k0 > 0.0))  // +inf allowed: no bound
+    throw_invalid("options.k0 is " + std::to_string(options.k0) + ", expected positive", model);
+  if (!(1.0 - options.lambda0 * options.dt > 0.0)) {
+    std::ostringstream s;
+    s << "alpha = 1 - options.lambda0 * options.dt = " << 1.0 - options.lambda0 * options.dt
+      << ", expected positive (lambda0 < 1 / dt)";
+    throw_invalid(s.str(), model);
+  }
+  // ||P0|| of the diagonal P0 is its largest entry; the bound k0 holds only if it starts below.
+  const double p0_norm = b > 0 ? p0_.maxCoeff() : 0.0;
+  if (options.law == CompositeLaw::SlotineLi && !(p0_norm < options.k0)) {
+    std::ostringstream s;
+    s << "||P0|| = " << p0_norm << " is not below options.k0 = " << options.k0;
+    throw_invalid(s.str(), model);
+  }
+  const ardl::detail::ParameterBox box =
+      ardl::detail::parameter_box(kWho, options.lower_bound, options.upper_bound, b, model);
+  lower_ = box.lower;
+  upper_ = box.upper;
+  box_ = box.active;
+  theta_initial_ = ardl::detail::initial_estimate(kWho, options.initial_estimate, box, b, model);
+
+  prediction_error_ = weighted_error_ = Eigen::VectorXd::Zero(n);
+  gradient_ = step_ = power_v_ = Eigen::VectorXd::Zero(b);
+  P_ = Eigen::MatrixXd::Zero(b, b);
+  X_ = PX_ = Eigen::MatrixXd::Zero(b, n + 2);
+  U_ = Eigen::MatrixXd::Zero(b, n);
+  S_ = L_inverse_transpose_ = Eigen::MatrixXd::Zero(n, n);
+  llt_.compute(Eigen::MatrixXd::Identity(n, n));  // sizes the factor's storage once
+  products_.set_check_finite(false);  // compute() and learn() check their arguments themselves
+  reset();
+}
+
+void CompositeAdaptiveController::reset() {
+  clear_tracking();
+  filter_.reset();
+  theta_hat_ = theta_initial_;
+  P_.setZero();
+  P_.diagonal() = p0_;
+  // Power iteration starts on the largest diagonal entry's axis: exact for the diagonal P0.
+  Eigen::Index top = 0;
+  gain_norm_ = p0_.size() > 0 ? p0_.maxCoeff(&top) : 0.0;
+  power_v_.setZero();
+  if (p0_.size() > 0) power_v_[top] = 1.0;
+  lambda_ = 0.0;
+  prediction_error_.setZero();
+}
+
+const Eigen::VectorXd& CompositeAdaptiveController::compute(
+    double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+    const Eigen::Ref<const Eigen::VectorXd>& q_d, const Eigen::Ref<const Eigen::VectorXd>& qd_d,
+    const Eigen::Ref<const Eigen::VectorXd>& qdd_d) {
+  check_compute_arguments("CompositeAdaptiveController::compute", t, q, qd, q_d, qd_d, qdd_d);
+  track(q, qd, q_d, qd_d, qdd_d);
+  feedforward_ = products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
+  finish_compute();
+  return torque_;
+}
+
+double CompositeAdaptiveController::induced_one_norm() const {
+  return P_.rows() > 0 ? P_.cwiseAbs().colwise().sum().maxCoeff() : 0.0;
+}
+
+/// P <- [P - U U^T] / alpha with U U^T = P W^T S^{-1} W P, S = (c R)^{-1} + W P W^T = L L^T,
+/// U = (P W^T) L^{-T}, from X_ = [W^T ...] and PX_ = P X_ of the step. Only the lower triangle is
+/// computed, then mirrored: P stays exactly symmetric. R = 1 when `weighted` is false.
+void CompositeAdaptiveController::update_gain(double alpha, bool weighted) {
+  const Eigen::Index n = S_.rows();
+  const double c = options_.dt / alpha;
+  for (Eigen::Index i = 0; i < n; ++i)  // S = W (P W^T) + (c R)^{-1}
+    for (Eigen::Index k = 0; k <= i; ++k) S_(i, k) = S_(k, i) = X_.col(i).dot(PX_.col(k));
+  if (weighted)
+    S_.diagonal().array() += 1.0 / (c * r_.array());
+  else
+    S_.diagonal().array() += 1.0 / c;
+  llt_.compute(S_);
+  // S is positive definite while P is; a failed factorisation (P degraded by rounding) leaves P
+  // as it was rather than writing a non-finite gain.
+  if (llt_.info() != Eigen::Success) return;
+  ardl::detail::inverse_transpose_of_lower(llt_.matrixLLT(), L_inverse_transpose_);
+  ardl::detail::small_right_product(PX_, L_inverse_transpose_, U_);
+  ardl::detail::scaled_lower_downdate(P_, U_, 1.0 / alpha);
+  ardl::detail::mirror_lower(P_);
+}
+
+void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) {
+  check_learn_argument("CompositeAdaptiveController::learn", tau_measured);
+  finish_learn();
+  const Eigen::MatrixXd& W = filter_.update(q_, qd_);
+  const Eigen::VectorXd& tau_f = filter_.filter_torque(tau_measured);
+  prediction_error_.noalias() = W * theta_hat_;
+  prediction_error_ -= tau_f;
+  if (!learning_) return;
+
+  // Y_b^T s + W_b^T R e: the tracking and the prediction parts of the adaptation direction.
+  gradient_ = products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
+  weighted_error_ = (r_.array() * prediction_error_.array()).matrix();
+  gradient_.noalias() += W.transpose() * weighted_error_;
+  // One pass over P_{k-1} for everything the step needs from it: X = [W^T, v, g], P X =
+  // [P W^T (the gain update), P v (one power-iteration step from the last direction v),
+  // P g (the parameter step)].
+  const int n = static_cast<int>(W.rows());
+  X_.leftCols(n) = W.transpose();
+  const double dt = options_.dt;
+  if (options_.law == CompositeLaw::SlotineLi) {
+    X_.col(n) = power_v_;
+    X_.col(n + 1) = gradient_;
+    ardl::detail::thin_product(P_, X_, n + 2, PX_);
+    // ||P v|| <= ||P|| for ||v|| = 1, and so is every diagonal entry of the positive definite
+    // P: the larger of the two is the estimate, a lower bound that tracks the slowly moving P.
+    const double pv = PX_.col(n).norm();
+    if (pv > 0.0) power_v_ = PX_.col(n) / pv;
+    gain_norm_ = std::max(pv, largest_diagonal(P_));
+    lambda_ = options_.lambda0 * std::max(0.0, 1.0 - gain_norm_ / options_.k0);
+    theta_hat_ -= dt * PX_.col(n + 1);
+    update_gain(1.0 - lambda_ * dt, true);
+  } else {
+    gain_norm_ = induced_one_norm();
+    lambda_ = gain_norm_ > options_.k0 ? 0.0 : options_.lambda0;
+    ardl::detail::thin_product(P_, X_, n, PX_);
+    update_gain(1.0 - lambda_ * dt, false);
+    step_.noalias() = P_ * gradient_;  // with the updated gain, as Listing 1
+    theta_hat_ -= dt * step_;
+  }
+  if (box_) theta_hat_ = theta_hat_.cwiseMax(lower_).cwiseMin(upper_);
+}
+
+}  // namespace ardl::control
