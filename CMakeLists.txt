@@ -127,3 +127,8 @@ endif()
 if(ARDL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+option(ARDL_BUILD_EXAMPLES "Build the examples" ON)
+if(ARDL_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,4 +1,6 @@
-add_executable(ardl-info ardl_info.cpp)
-target_link_libraries(ardl-info PRIVATE ardl::ardl)
-target_compile_definitions(ardl-info PRIVATE ARDL_DEFAULT_MODEL="${ARDL_MODEL_DIR}/kuka_lwr4.urdf")
-install(TARGETS ardl-info RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Command-line programs. `ardl` (demo, info) needs the simulation library for its demo.
+if(TARGET ardl_sim)
+  add_subdirectory(ardl)
+else()
+  message(STATUS "ardl command not built: it needs ARDL_BUILD_SIM (MuJoCo)")
+endif()

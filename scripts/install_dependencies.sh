@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml2-dev
   libmujoco-dev liborocos-kdl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev python3-matplotlib python3-numpy
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

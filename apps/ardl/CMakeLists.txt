@@ -1,0 +1,21 @@
+# ardl: the command-line program (subcommands demo and info). Needs ardl::sim for the demo.
+find_path(ARDL_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
+add_executable(ardl_cli main.cpp demo_command.cpp info_command.cpp)
+set_target_properties(ardl_cli PROPERTIES OUTPUT_NAME ardl)
+target_include_directories(ardl_cli PRIVATE ${ARDL_CLI11_INCLUDE})
+target_link_libraries(ardl_cli PRIVATE ardl::ardl ardl::sim)
+target_compile_options(ardl_cli PRIVATE -Wall -Wextra)
+target_compile_definitions(ardl_cli PRIVATE
+  ARDL_DEFAULT_URDF="${ARDL_MODEL_DIR}/kuka_lwr4.urdf"
+  ARDL_DEFAULT_MJCF="${ARDL_MODEL_DIR}/kuka_lwr4.xml"
+  ARDL_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_experiment.py")
+install(TARGETS ardl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(ARDL_BUILD_TESTS)
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME ardl_command COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/apps/test_ardl_command.py
+           $<TARGET_FILE:ardl_cli> ${CMAKE_BINARY_DIR}/ardl_command_test)
+  set_tests_properties(ardl_command PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,40 @@
+// `ardl demo`: the paper's adaptive-control experiment on a MuJoCo simulation (default: the
+// bundled KUKA LWR IV with its joint damping and friction loss), every controller, with a CSV
+// log, summary.json, plots and a comparison table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace ardl::app {
+
+struct DemoOptions {
+  std::vector<std::string> controllers{"feedback", "computed_torque", "direct_adaptive",
+                                       "composite_adaptive"};
+  std::string model;  ///< URDF for ARDL
+  std::string mjcf;   ///< MJCF (or URDF) for MuJoCo
+  std::string output = "ardl_demo_output";
+  double feedback_end = 16, learning_end = 96, end = 112;  ///< s
+  double rate_hz = 1000, log_rate_hz = 100;
+  double lambda = 10;                    ///< sliding-variable gain, every joint [1/s]
+  double kd = 20;                        ///< feedback bandwidth: K_D = kd diag(M(q_d(0))) [1/s]
+  std::vector<double> kd_values;         ///< K_D per joint instead (when given)
+  double gamma = 1.0;                    ///< direct adaptation gain
+  double p0 = 1.0, r = 1.0, lambda0 = 0.1, k0 = 10.0, cutoff_hz = 5.0;  ///< composite
+  double period = 10.0;                  ///< reference period, s
+  double amplitude = 0.5;                ///< largest |q_d - centre| per joint, rad
+  double q_noise = 0, qd_noise = 0, tau_noise = 0;
+  unsigned seed = 1;
+  bool no_friction = false;              ///< MuJoCo joint damping and friction loss off
+  bool learn_friction = false;           ///< viscous and Coulomb columns in the adapted model
+  bool plots = true;
+  bool quiet = false;
+};
+
+CLI::App* add_demo_command(CLI::App& app, DemoOptions& options);
+/// Runs the experiment; returns the process exit code (1 if a run diverged).
+int run_demo(const DemoOptions& options);
+
+}  // namespace ardl::app

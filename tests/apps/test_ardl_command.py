@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""The `ardl` command as a user runs it: bad options give one line and exit 2; a short demo
+writes the CSV logs, summary.json (whose figures are recomputed here from the CSV) and the
+plots; a diverging run exits 1 and keeps what it logged.
+
+usage: test_ardl_command.py ARDL_EXECUTABLE WORK_FOLDER
+"""
+import csv
+import json
+import math
+import pathlib
+import shutil
+import subprocess
+import sys
+
+ardl, work = sys.argv[1], pathlib.Path(sys.argv[2])
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+failures = []
+passed = 0
+
+
+def check(condition, what):
+    global passed
+    if condition:
+        passed += 1
+    else:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+def run(*args):
+    return subprocess.run([ardl, *args], capture_output=True, text=True, timeout=600)
+
+
+# Bad options: one clear line on stderr, exit code 2.
+for args, needle in [(["demo", "--bogus"], "--bogus"), (["demo", "--rate", "-5"], "must be positive"),
+                     (["demo", "--controllers", "pid"], "pid"), (["frobnicate"], "frobnicate"),
+                     (["demo", "--gamma", "abc"], "abc")]:
+    r = run(*args)
+    lines = r.stderr.strip().splitlines()
+    check(r.returncode == 2, f"{args}: exit code {r.returncode}, expected 2")
+    check(len(lines) == 1 and needle in r.stderr, f"{args}: stderr {r.stderr!r}")
+r = run("demo", "--feedback-end", "5", "--learning-end", "4")
+check(r.returncode == 1 and "feedback-end" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+      f"inverted phases: {r.returncode} {r.stderr!r}")
+
+# info: figures with units and significant digits, no -0.00000.
+r = run("info")
+check(r.returncode == 0 and "kg m^2" in r.stdout and "-0.00000" not in r.stdout, "ardl info output")
+
+# A short demo with every controller.
+out = work / "demo"
+r = run("demo", "--feedback-end", "1", "--learning-end", "3", "--end", "4", "-o", str(out))
+check(r.returncode == 0, f"short demo exit code {r.returncode}: {r.stderr}")
+summary = json.loads((out / "summary.json").read_text())
+runs = {run_["controller"]: run_ for run_ in summary["runs"]}
+check(sorted(runs) == ["composite_adaptive", "computed_torque", "direct_adaptive", "feedback"], f"runs {sorted(runs)}")
+for name, run_ in runs.items():
+    check(run_["status"] == "completed", f"{name}: {run_['status']}")
+    for png in (f"{name}_joint1.png", f"{name}_all_joints.png"):
+        check((out / png).stat().st_size > 10000, f"{png} missing or empty")
+    with open(run_["csv"], newline="") as f:
+        rows = list(csv.DictReader(f))
+    n = len(run_["joints"])
+    for phase in run_["phases"]:
+        mine = [row for row in rows if row["phase"] == phase["name"]]
+        check(len(mine) == phase["rows"], f"{name} {phase['name']}: {len(mine)} rows, summary {phase['rows']}")
+        for j in range(n):
+            e = [float(row[f"e_{j}"]) for row in mine]
+            fb = [float(row[f"tau_fb_{j}"]) for row in mine]
+            rms = math.sqrt(sum(x * x for x in e) / len(e))
+            check(math.isclose(rms, phase["rms_position_error"][j], rel_tol=1e-12, abs_tol=1e-300),
+                  f"{name} {phase['name']} joint {j}: RMS error {rms} vs {phase['rms_position_error'][j]}")
+            check(math.isclose(max(abs(x) for x in e), phase["max_position_error"][j], rel_tol=1e-15),
+                  f"{name} {phase['name']} joint {j}: max error")
+            rms_fb = math.sqrt(sum(x * x for x in fb) / len(fb))
+            check(math.isclose(rms_fb, phase["rms_feedback"][j], rel_tol=1e-12, abs_tol=1e-300),
+                  f"{name} {phase['name']} joint {j}: RMS feedback")
+        if name == "feedback" or phase["name"] == "feedback":
+            check(all(float(row[f"tau_ff_{j}"]) == 0.0 for row in mine for j in range(n)),
+                  f"{name} {phase['name']}: feed-forward not zero")
+check("composite_adaptive" in r.stdout and "param. error" in r.stdout, "comparison table printed")
+
+# A diverging run (an absurd adaptation gain) ends with exit code 1 and keeps its log.
+out = work / "diverging"
+r = run("demo", "-c", "direct_adaptive", "--gamma", "1e9", "--feedback-end", "0.5",
+        "--learning-end", "3", "--end", "4", "-o", str(out), "--no-plots")
+check(r.returncode == 1 and "diverged" in r.stderr, f"diverging run: {r.returncode} {r.stderr!r}")
+summary = json.loads((out / "summary.json").read_text())["runs"][0]
+check(summary["status"].startswith("diverged"), f"status {summary['status']}")
+check(summary["phases"][0]["completed"], "the feedback phase before the divergence is summarised")
+with open(summary["csv"], newline="") as f:
+    check(len(list(csv.DictReader(f))) >= 50, "the CSV keeps the rows logged before the divergence")
+
+print(f"{passed} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
