@@ -45,4 +45,18 @@ const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
   return transpose_b_;
 }
 
+const Eigen::VectorXd& BaseRegressorProducts::times_and_transpose_times(
+    const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+    const Eigen::Ref<const Eigen::VectorXd>& qd_r, const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
+    const Eigen::Ref<const Eigen::VectorXd>& theta_b, const Eigen::Ref<const Eigen::VectorXd>& s) {
+  const char* fn = "BaseRegressorProducts::times_and_transpose_times";
+  detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
+  if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
+  for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
+  slotine_li_regressor_times_and_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_, s);
+  const Eigen::VectorXd& full = ws_.regressor_product;
+  for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
+  return ws_.tau;
+}
+
 }  // namespace ardl::control

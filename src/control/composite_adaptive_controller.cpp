@@ -104,7 +104,10 @@ const Eigen::VectorXd& CompositeAdaptiveController::compute(
     const Eigen::Ref<const Eigen::VectorXd>& qdd_d) {
   check_compute_arguments("CompositeAdaptiveController::compute", t, q, qd, q_d, qd_d, qdd_d);
   track(q, qd, q_d, qd_d, qdd_d);
-  feedforward_ = products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
+  // While learning, Y_b^T s of this state comes from the same forward pass as the torque.
+  feedforward_ = learning_ ? products_.times_and_transpose_times(q_, qd_, qd_r_, qdd_r_, theta_hat_, s_)
+                           : products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
+  direction_ready_ = learning_;
   finish_compute();
   return torque_;
 }
@@ -145,7 +148,8 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
   if (!learning_) return;
 
   // Y_b^T s + W_b^T R e: the tracking and the prediction parts of the adaptation direction.
-  gradient_ = products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
+  gradient_ = direction_ready_ ? products_.last_transpose()
+                               : products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
   weighted_error_ = (r_.array() * prediction_error_.array()).matrix();
   gradient_.noalias() += W.transpose() * weighted_error_;
   // One pass over P_{k-1} for everything the step needs from it: X = [W^T, v, g], P X =

@@ -39,7 +39,11 @@ const Eigen::VectorXd& DirectAdaptiveController::compute(
     const Eigen::Ref<const Eigen::VectorXd>& qdd_d) {
   check_compute_arguments("DirectAdaptiveController::compute", t, q, qd, q_d, qd_d, qdd_d);
   track(q, qd, q_d, qd_d, qdd_d);
-  feedforward_ = products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
+  // While learning, the adaptation direction Y_b^T s of this state comes from the same forward
+  // pass as the torque (learn() uses it).
+  feedforward_ = learning_ ? products_.times_and_transpose_times(q_, qd_, qd_r_, qdd_r_, theta_hat_, s_)
+                           : products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
+  direction_ready_ = learning_;
   finish_compute();
   return torque_;
 }
@@ -48,7 +52,8 @@ void DirectAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>& ta
   check_learn_argument("DirectAdaptiveController::learn", tau_measured);
   finish_learn();
   if (!learning_) return;
-  direction_ = products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
+  direction_ = direction_ready_ ? products_.last_transpose()
+                                : products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
   theta_hat_.array() -= options_.dt * gamma_.array() * direction_.array();
   if (box_) theta_hat_ = theta_hat_.cwiseMax(lower_).cwiseMin(upper_);
 }

@@ -10,24 +10,39 @@
 
 namespace ardl {
 
+namespace {
+
+/// One data matrix of JointTrajectoryData: model.nv() x samples (samples = data.q.cols()), finite.
+/// The same errors for every function that takes recorded data; samples given as rows get a hint.
+void check_data(const char* fn, const char* name, const Eigen::MatrixXd& x, const Model& model,
+                Eigen::Index samples) {
+  const int n = model.nv();
+  if (x.rows() != n || x.cols() != samples) {
+    std::string message = std::string(fn) + "(): data." + name + " is " + std::to_string(x.rows()) +
+                          " x " + std::to_string(x.cols()) + ", expected model.nv() x samples = " +
+                          std::to_string(n) + " x " + std::to_string(samples) + " (model \"" +
+                          model.name() + "\"; one column per sample)";
+    if (x.cols() == n && x.rows() != n) message += "; it looks transposed (samples as rows): pass x.transpose()";
+    throw DimensionError(message);
+  }
+  for (Eigen::Index k = 0; k < x.cols(); ++k)
+    for (Eigen::Index j = 0; j < x.rows(); ++j)
+      if (!std::isfinite(x(j, k)))
+        throw NonFiniteError(std::string(fn) + "(): data." + name + "(" + std::to_string(j) + ", " +
+                             std::to_string(k) + ") is " + std::to_string(x(j, k)) +
+                             " (joint " + std::to_string(j) + ", sample " + std::to_string(k) + ")");
+}
+
+}  // namespace
+
 RegressionProblem stack_regressors(const Model& model, const ParameterLayout& layout,
                                    const JointTrajectoryData& d, const BaseParameters* base) {
   const int n = model.nv();
   const Eigen::Index N = d.q.cols();
-  auto check = [&](const Eigen::MatrixXd& x, const char* name) {
-    if (x.rows() != n || x.cols() != N)
-      throw DimensionError(std::string("stack_regressors(): data.") + name + " is " +
-                           std::to_string(x.rows()) + " x " + std::to_string(x.cols()) +
-                           ", expected model.nv() x samples = " + std::to_string(n) + " x " +
-                           std::to_string(N) + " (model \"" + model.name() + "\")");
-    if (!x.allFinite())
-      throw NonFiniteError(std::string("stack_regressors(): data.") + name +
-                           " contains NaN or infinity");
-  };
-  check(d.q, "q");
-  check(d.qd, "qd");
-  check(d.qdd, "qdd");
-  check(d.tau, "tau");
+  // Samples as rows are recognised from q itself too (its column count is nv).
+  const Eigen::Index samples = d.q.rows() != n && d.q.cols() == n ? d.q.rows() : N;
+  for (const auto& [x, name] : {std::pair{&d.q, "q"}, {&d.qd, "qd"}, {&d.qdd, "qdd"}, {&d.tau, "tau"}})
+    check_data("stack_regressors", name, *x, model, samples);
   if (base && base->full_size() != layout.size())
     throw DimensionError("stack_regressors(): the base parameters were computed for another layout");
   RegressionProblem pr;
@@ -52,10 +67,9 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
                                             int skip, const BaseParameters* base) {
   const int n = model.nv();
   const Eigen::Index N = d.q.cols();
-  for (const auto* x : {&d.q, &d.qd, &d.tau})
-    if (x->rows() != n || x->cols() != N || !x->allFinite())
-      throw DimensionError("stack_filtered_regressors(): data.q, qd and tau must be finite model.nv() x "
-                           "samples matrices (model \"" + model.name() + "\")");
+  const Eigen::Index samples = d.q.rows() != n && d.q.cols() == n ? d.q.rows() : N;
+  for (const auto& [x, name] : {std::pair{&d.q, "q"}, {&d.qd, "qd"}, {&d.tau, "tau"}})
+    check_data("stack_filtered_regressors", name, *x, model, samples);
   if (skip < 0 || skip >= N)
     throw InvalidArgumentError("stack_filtered_regressors(): skip must be in [0, samples)");
   if (base && base->full_size() != layout.size())

@@ -291,4 +291,25 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
   return ws.regressor_product;
 }
 
+void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspace& ws,
+                                                    const ParameterLayout& layout, const VectorRef& q,
+                                                    const VectorRef& qd, const VectorRef& qd_r,
+                                                    const VectorRef& qdd_r, const VectorRef& theta,
+                                                    const VectorRef& s) {
+  const char* fn = "slotine_li_regressor_times_and_transpose_times";
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qd_r", qd_r, model, ws);
+  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::check_v(fn, "s", s, model, ws);
+  // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
+  // transpose product reads exactly those (and writes only its own u in s.Sd).
+  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
+  detail::add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
+  detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
+  detail::add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+}
+
 }  // namespace ardl

@@ -1,44 +1,10 @@
 // Simulation::step and the reference do not allocate. malloc is interposed in this executable
 // and counted only inside allocations_during().
-#include <malloc.h>
-
-#include <atomic>
-
 #include "sim_test_support.hpp"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-extern "C" void* malloc(size_t n) {
-  if (counting) ++allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t s) {
-  if (counting) ++allocations;
-  return __libc_calloc(n, s);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  if (counting) ++allocations;
-  return __libc_realloc(p, n);
-}
+#include "support/allocation_counter.hpp"
 
 namespace ardl::test {
 namespace {
-
-template <class F>
-long allocations_during(F f) {
-  allocations = 0;
-  counting = true;
-  f();
-  counting = false;
-  return allocations;
-}
 
 TEST(SimNoAllocation, StepAndReferenceDoNotAllocate) {
   const Model model = lwr4();

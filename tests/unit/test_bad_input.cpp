@@ -101,5 +101,27 @@ TEST_F(BadInput, NonPhysicalParametersInForwardDynamicsRaisePhysicalConsistencyE
   EXPECT_THROW(forward_dynamics(m, ws, q, q, q, theta), PhysicalConsistencyError);
 }
 
+TEST_F(BadInput, RecordedDataErrorsAreTheSameForBothStackingFunctions) {
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  JointTrajectoryData d;
+  d.q = d.qd = d.qdd = d.tau = Eigen::MatrixXd::Constant(7, 20, 0.1);
+  d.qd(3, 11) = std::nan("");
+  for (auto stack : {+[](const Model& m, const ParameterLayout& l, const JointTrajectoryData& d) {
+                       stack_regressors(m, l, d);
+                     },
+                     +[](const Model& m, const ParameterLayout& l, const JointTrajectoryData& d) {
+                       stack_filtered_regressors(m, l, d, 5.0, 1e-3, 0);
+                     }}) {
+    EXPECT_THAT([&] { stack(m, layout, d); },
+                ::testing::ThrowsMessage<NonFiniteError>(HasSubstr("data.qd(3, 11) is nan (joint 3, sample 11)")));
+    JointTrajectoryData rows;  // samples as rows
+    rows.q = rows.qd = rows.qdd = rows.tau = Eigen::MatrixXd::Constant(20, 7, 0.1);
+    EXPECT_THAT([&] { stack(m, layout, rows); },
+                ::testing::ThrowsMessage<DimensionError>(HasSubstr("data.q is 20 x 7, expected model.nv() x samples = 7 x 20")));
+    EXPECT_THAT([&] { stack(m, layout, rows); },
+                ::testing::ThrowsMessage<DimensionError>(HasSubstr("looks transposed")));
+  }
+}
+
 }  // namespace
 }  // namespace ardl::test

@@ -1,44 +1,10 @@
 // The control-loop path does not allocate. malloc (which operator new and Eigen both use) is
 // interposed in this executable and counted while the algorithms run.
-#include <malloc.h>
-
-#include <atomic>
-
 #include "support/test_helpers.hpp"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-extern "C" void* malloc(size_t n) {
-  if (counting) ++allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t s) {
-  if (counting) ++allocations;
-  return __libc_calloc(n, s);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  if (counting) ++allocations;
-  return __libc_realloc(p, n);
-}
+#include "support/allocation_counter.hpp"
 
 namespace ardl::test {
 namespace {
-
-template <class F>
-long allocations_during(F f) {
-  allocations = 0;
-  counting = true;
-  f();
-  counting = false;
-  return allocations;
-}
 
 TEST(NoAllocation, RegressorsDoNotAllocate) {
   for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(29))}) {

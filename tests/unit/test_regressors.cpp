@@ -110,6 +110,10 @@ TEST_P(Regressors, ProductsWithoutFormingYEqualProductsWithY) {
   EXPECT_LT(relative_error(slotine_li_regressor_times(m, ws, layout, q, qd, qd_r, qdd_r, theta), Ysl * theta), 1e-12);
   EXPECT_LT(relative_error(slotine_li_regressor_transpose_times(m, ws, layout, q, qd, qd_r, qdd_r, s),
                            Ysl.transpose() * s), 1e-12);
+  // Both from one forward pass (an adaptive step), against the formed matrix.
+  slotine_li_regressor_times_and_transpose_times(m, ws, layout, q, qd, qd_r, qdd_r, theta, s);
+  EXPECT_LT(relative_error(ws.tau, Ysl * theta), 1e-12);
+  EXPECT_LT(relative_error(ws.regressor_product, Ysl.transpose() * s), 1e-12);
 }
 
 // ws.Y keeps its structural zeros from construction (only the subtree blocks are rewritten);

@@ -36,6 +36,17 @@ class BaseRegressorProducts {
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
                                          const Eigen::Ref<const Eigen::VectorXd>& s);
 
+  /// Both at one state with one forward pass: returns Y_b theta_b; Y_b^T s is then
+  /// last_transpose(). What a step of an adaptive controller needs.
+  const Eigen::VectorXd& times_and_transpose_times(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& qd_r,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& theta_b,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& s);
+  /// Y_b^T s of the last transpose_times() or times_and_transpose_times().
+  const Eigen::VectorXd& last_transpose() const { return transpose_b_; }
+
   void set_check_finite(bool on) { ws_.set_check_finite(on); }
   const Model& model() const { return model_; }
   const ParameterLayout& layout() const { return layout_; }

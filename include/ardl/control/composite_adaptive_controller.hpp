@@ -109,6 +109,7 @@ class CompositeAdaptiveController : public Controller {
   CompositeAdaptiveOptions options_;
   Eigen::VectorXd p0_, r_, lower_, upper_, theta_initial_, theta_hat_;
   bool box_ = false;
+  bool direction_ready_ = false;  // compute() ran while learning: products_.last_transpose() is Y_b^T s
   Eigen::MatrixXd P_;
   double gain_norm_ = 0.0, lambda_ = 0.0;
   // Scratch of a learning step, sized at construction.

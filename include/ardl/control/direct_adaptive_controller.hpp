@@ -75,6 +75,7 @@ class DirectAdaptiveController : public Controller {
   DirectAdaptiveOptions options_;
   Eigen::VectorXd gamma_, lower_, upper_, theta_initial_, theta_hat_, direction_;
   bool box_ = false;
+  bool direction_ready_ = false;  // compute() ran while learning: products_.last_transpose() is Y_b^T s
 };
 
 }  // namespace ardl::control

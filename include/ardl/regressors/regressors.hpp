@@ -61,4 +61,13 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s);
 
+/// Y theta (into ws.tau) and Y^T s (into ws.regressor_product) of the Slotine-Li regressor at one
+/// state, sharing one forward pass: what each step of an adaptive controller needs (the torque
+/// and the adaptation direction). Equal to the two calls above, about 40 % cheaper.
+void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspace& ws,
+                                                    const ParameterLayout& layout, const VectorRef& q,
+                                                    const VectorRef& qd, const VectorRef& qd_r,
+                                                    const VectorRef& qdd_r, const VectorRef& theta,
+                                                    const VectorRef& s);
+
 }  // namespace ardl

@@ -1,0 +1,45 @@
+// Counts heap allocations: malloc, calloc and realloc (which operator new and Eigen use) are
+// interposed in the executable that includes this header, and counted only inside
+// allocations_during(). Include it from exactly one source file of a test executable.
+#pragma once
+
+#include <malloc.h>
+
+#include <atomic>
+#include <cstddef>
+
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+
+namespace ardl::test::detail {
+inline std::atomic<bool> counting{false};
+inline std::atomic<long> allocations{0};
+}  // namespace ardl::test::detail
+
+extern "C" void* malloc(size_t n) {
+  if (ardl::test::detail::counting) ++ardl::test::detail::allocations;
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(size_t n, size_t s) {
+  if (ardl::test::detail::counting) ++ardl::test::detail::allocations;
+  return __libc_calloc(n, s);
+}
+extern "C" void* realloc(void* p, size_t n) {
+  if (ardl::test::detail::counting) ++ardl::test::detail::allocations;
+  return __libc_realloc(p, n);
+}
+
+namespace ardl::test {
+
+/// Number of allocations while f() runs.
+template <class F>
+long allocations_during(F f) {
+  detail::allocations = 0;
+  detail::counting = true;
+  f();
+  detail::counting = false;
+  return detail::allocations;
+}
+
+}  // namespace ardl::test
