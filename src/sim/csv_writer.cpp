@@ -17,7 +17,9 @@ constexpr std::size_t kBufferSize = 1 << 20;  // written out when full or on flu
 int format_number(char* buf, double x) {
   if (std::isnan(x)) return static_cast<int>(std::strlen(std::strcpy(buf, "nan")));
   if (std::isinf(x)) return static_cast<int>(std::strlen(std::strcpy(buf, x > 0 ? "inf" : "-inf")));
-  const auto r = std::to_chars(buf, buf + 32, x, std::chars_format::general, 17);
+  // The shortest text that reads back as the same double (Ryu): exact like 17 digits, shorter
+  // and faster to write.
+  const auto r = std::to_chars(buf, buf + 32, x);
   return static_cast<int>(r.ptr - buf);
 }
 

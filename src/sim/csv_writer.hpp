@@ -7,7 +7,7 @@
 
 namespace ardl::sim::detail {
 
-/// x with 17 significant digits (exact round trip; "nan", "inf", "-inf" when not finite) into
+/// x as the shortest text that reads back as the same double (exact round trip; "nan", "inf", "-inf" when not finite) into
 /// buf (at least 32 chars); returns the length.
 int format_number(char* buf, double x);
 

@@ -3,6 +3,8 @@
 #include "ardl/control/feedback_controller.hpp"
 #include "sim_test_support.hpp"
 
+#include <charconv>
+
 namespace ardl::test {
 namespace {
 
@@ -181,9 +183,11 @@ assert len(r["joints"]) == 7 and r["timing"]["real_time_factor"] > 0
   std::ifstream js(json);
   std::stringstream text;
   text << js.rdbuf();
-  char expected[64];
-  std::snprintf(expected, sizeof(expected), "\"rms_position_error\": %.17g", run.phases[2].rms_position_error_all);
-  EXPECT_THAT(text.str(), ::testing::HasSubstr(expected));
+  // Numbers are written as the shortest text that reads back as the same double.
+  char number[32];
+  const auto end = std::to_chars(number, number + sizeof(number), run.phases[2].rms_position_error_all).ptr;
+  EXPECT_THAT(text.str(), ::testing::HasSubstr("\"rms_position_error\": " + std::string(number, end)));
+  EXPECT_EQ(std::strtod(number, nullptr), run.phases[2].rms_position_error_all);
 
   EXPECT_GT(run.timing.simulation, 0.0);
   EXPECT_GT(run.timing.controller, 0.0);

@@ -39,7 +39,8 @@ struct ExperimentOptions {
 ///   sim.step(applied).
 /// Learning is off (set_learning(false)) except in the learning window.
 ///
-/// CSV (one row every control_rate / log_rate ticks, 17 significant digits), columns:
+/// CSV (one row every control_rate / log_rate ticks, numbers as the shortest text that reads back
+/// exactly), columns:
 ///   t, phase (feedback | learning | frozen), then for each j = 0..nv-1 in ARDL joint order, in
 ///   groups: q_j, qd_j, q_d_j, qd_d_j, e_j = q_j - q_d_j, ed_j = qd_j - qd_d_j,
 ///   tau_ff_j, tau_fb_j (the feed-forward and feedback parts of the applied torque: tau_ff = 0

@@ -51,7 +51,7 @@ struct RunSummary {
   RunTiming timing;
 };
 
-/// Writes {"runs": [...]} for the given runs: numbers with 17 significant digits, null for
+/// Writes {"runs": [...]} for the given runs: numbers as the shortest text that reads back exactly, null for
 /// NaN or infinity. @throws Error if the file cannot be written.
 void write_summary_json(const std::string& path, const std::vector<RunSummary>& runs);
 
