@@ -151,6 +151,17 @@ void check_layout(const char* fn, const Model& model, const Workspace& ws,
                          "; construct it as Workspace(model, layout)");
 }
 
+/// The checks every Slotine-Li entry point makes: layout and workspace, q, qd, qd_r, qdd_r.
+void check_slotine_li_state(const char* fn, const Model& model, const Workspace& ws,
+                            const ParameterLayout& layout, const VectorRef& q, const VectorRef& qd,
+                            const VectorRef& qd_r, const VectorRef& qdd_r) {
+  check_layout(fn, model, ws, layout);
+  check_q(fn, q, model, ws);
+  check_v(fn, "qd", qd, model, ws);
+  check_v(fn, "qd_r", qd_r, model, ws);
+  check_v(fn, "qdd_r", qdd_r, model, ws);
+}
+
 }  // namespace
 
 /// Inertial columns of Y1 (Y1 theta = M qd) and Y3 (Y3 theta = C^T qd) at (q, qd):
@@ -249,11 +260,7 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
                                                   const VectorRef& qd, const VectorRef& qd_r,
                                                   const VectorRef& qdd_r, const VectorRef& theta) {
   const char* fn = "slotine_li_regressor_times";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qd_r", qd_r, model, ws);
-  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
   detail::add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
@@ -279,11 +286,7 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s) {
   const char* fn = "slotine_li_regressor_transpose_times";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qd_r", qd_r, model, ws);
-  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_v(fn, "s", s, model, ws);
   detail::reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
   detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
@@ -297,11 +300,7 @@ void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspac
                                                     const VectorRef& qdd_r, const VectorRef& theta,
                                                     const VectorRef& s) {
   const char* fn = "slotine_li_regressor_times_and_transpose_times";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qd_r", qd_r, model, ws);
-  detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::check_v(fn, "s", s, model, ws);
   // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
