@@ -90,10 +90,9 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   detail::standard_regressor(model_, ws_, layout_, q, zero_, zero_, Y2_, false);
   detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_, false);
   if (layout_.per_joint() > 0) {
-    const double width = layout_.options().coulomb_width;
     for (int j = 0; j < model_.nv(); ++j) {
       if (int c = layout_.joint_column(j, "Fv"); c >= 0) Y2_(j, c) = qd[j];
-      if (int c = layout_.joint_column(j, "Fc"); c >= 0) Y2_(j, c) = std::tanh(qd[j] / width);
+      if (int c = layout_.joint_column(j, "Fc"); c >= 0) Y2_(j, c) = std::tanh(qd[j] / layout_.coulomb_width(j));
       if (int c = layout_.joint_column(j, "Ia"); c >= 0) Y1_(j, c) = qd[j];
     }
   }

@@ -13,10 +13,19 @@ ParameterLayout ParameterLayout::inertial(const Model& model) {
 
 ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
                                                        const JointParameterOptions& o) {
+  const char* fn = "ParameterLayout::with_joint_parameters()";
   if (o.coulomb && !(o.coulomb_width > 0.0 && std::isfinite(o.coulomb_width)))
-    throw InvalidArgumentError("ParameterLayout::with_joint_parameters(): coulomb_width must be "
-                               "positive and finite");
+    throw InvalidArgumentError(std::string(fn) + ": coulomb_width must be positive and finite");
+  if (!o.coulomb_widths.empty() && static_cast<int>(o.coulomb_widths.size()) != model.nv())
+    throw DimensionError(std::string(fn) + ": coulomb_widths has size " +
+                         std::to_string(o.coulomb_widths.size()) + ", expected model.nv() = " +
+                         std::to_string(model.nv()) + " (model \"" + model.name() + "\")");
+  for (std::size_t j = 0; j < o.coulomb_widths.size(); ++j)
+    if (!(o.coulomb_widths[j] > 0.0 && std::isfinite(o.coulomb_widths[j])))
+      throw InvalidArgumentError(std::string(fn) + ": coulomb_widths[" + std::to_string(j) + "] (joint '" +
+                                 model.body(static_cast<int>(j)).joint_name + "') must be positive and finite");
   ParameterLayout l;
+  l.widths_ = o.coulomb_widths.empty() ? std::vector<double>(model.nv(), o.coulomb_width) : o.coulomb_widths;
   l.nb_ = model.num_bodies();
   l.nv_ = model.nv();
   l.options_ = o;

@@ -76,12 +76,11 @@ void joint_columns(const Model& model, const ParameterLayout& layout, const doub
                    const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
   if (layout.per_joint() == 0) return;
   if (write_zeros) Y.rightCols(layout.size() - layout.num_inertial()).setZero();
-  const double width = layout.options().coulomb_width;
   const int base = layout.num_inertial();
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.body(j).v_index;
     if (int c = layout.joint_column(j, "Fv"); c >= 0) Y(v, c) = x[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) Y(v, c) = std::tanh(x[v] / width);
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(j));
     if (int c = layout.joint_column(j, "Fo"); c >= 0) Y(v, c) = 1.0;
     if (int c = layout.joint_column(j, "Ia"); c >= 0) Y(v, c) = xdd[v];
   }
@@ -92,11 +91,10 @@ void joint_columns(const Model& model, const ParameterLayout& layout, const doub
 void add_joint_torques(const Model& model, const ParameterLayout& layout, const double* x,
                        const double* xdd, const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
   if (layout.per_joint() == 0) return;
-  const double width = layout.options().coulomb_width;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.body(j).v_index;
     if (int c = layout.joint_column(j, "Fv"); c >= 0) tau[v] += theta[c] * x[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / width);
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / layout.coulomb_width(j));
     if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
     if (int c = layout.joint_column(j, "Ia"); c >= 0) tau[v] += theta[c] * xdd[v];
   }
@@ -105,11 +103,10 @@ void add_joint_torques(const Model& model, const ParameterLayout& layout, const 
 void add_joint_transpose(const Model& model, const ParameterLayout& layout, const double* x,
                          const double* xdd, const VectorRef& s, Eigen::Ref<Eigen::VectorXd> out) {
   if (layout.per_joint() == 0) return;
-  const double width = layout.options().coulomb_width;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.body(j).v_index;
     if (int c = layout.joint_column(j, "Fv"); c >= 0) out[c] = x[v] * s[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) out[c] = std::tanh(x[v] / width) * s[v];
+    if (int c = layout.joint_column(j, "Fc"); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
     if (int c = layout.joint_column(j, "Fo"); c >= 0) out[c] = s[v];
     if (int c = layout.joint_column(j, "Ia"); c >= 0) out[c] = xdd[v] * s[v];
   }

@@ -160,5 +160,36 @@ TEST(ParameterLayout, NamesAndDefaults) {
                DimensionError);
 }
 
+TEST(ParameterLayout, CoulombWidthPerJoint) {
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  JointParameterOptions o;
+  o.coulomb = true;
+  o.coulomb_widths = {0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07};
+  const ParameterLayout l = ParameterLayout::with_joint_parameters(m, o);
+  EXPECT_EQ(l.coulomb_width(3), 0.04);
+  Workspace ws(m, l);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(7, 0.3), qd = Eigen::VectorXd::Constant(7, 0.02),
+                        qdd = Eigen::VectorXd::Zero(7);
+  const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, l, q, qd, qdd);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(l.size());
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_DOUBLE_EQ(Y(j, l.joint_column(j, "Fc")), std::tanh(0.02 / o.coulomb_widths[j]));
+    theta[l.joint_column(j, "Fc")] = 1.0 + j;
+  }
+  // The O(n) products and the filtered regressor use the same widths.
+  EXPECT_LT(relative_error(inverse_dynamics_regressor_times(m, ws, l, q, qd, qdd, theta), Y * theta), 1e-14);
+  EXPECT_LT(relative_error(slotine_li_regressor_transpose_times(m, ws, l, q, qd, qd, qdd, qd), Y.transpose() * qd), 1e-14);
+  FilteredRegressor f(m, l, 5.0, 1e-3, FilterStart::AtRest);  // W_0 = Y2_0 at rest start
+  const Eigen::MatrixXd W = f.update(q, qd);
+  for (int j = 0; j < 7; ++j)
+    EXPECT_DOUBLE_EQ(W(j, l.joint_column(j, "Fc")), std::tanh(0.02 / o.coulomb_widths[j]));
+  o.coulomb_widths = {0.01, 0.02};
+  EXPECT_THAT([&] { ParameterLayout::with_joint_parameters(m, o); },
+              ::testing::ThrowsMessage<DimensionError>(::testing::HasSubstr("coulomb_widths has size 2, expected model.nv() = 7")));
+  o.coulomb_widths = {0.01, 0.02, 0.03, 0.0, 0.05, 0.06, 0.07};
+  EXPECT_THAT([&] { ParameterLayout::with_joint_parameters(m, o); },
+              ::testing::ThrowsMessage<InvalidArgumentError>(::testing::HasSubstr("coulomb_widths[3] (joint 'lwr_joint_4')")));
+}
+
 }  // namespace
 }  // namespace ardl::test

@@ -20,6 +20,9 @@ struct JointParameterOptions {
   bool armature = false;
   /// Width of the smooth sign tanh(qd / width) of the Coulomb column, in rad/s (m/s).
   double coulomb_width = 0.01;
+  /// One width per joint instead (size model.nv(), joint order): the best-fit width of real
+  /// joints differs several times between joints. Empty: coulomb_width for every joint.
+  std::vector<double> coulomb_widths;
 };
 
 /// The columns of a regressor: [10 per body (Model::parameters() order)] then the selected
@@ -41,6 +44,8 @@ class ParameterLayout {
   int column(const std::string& name) const;
   /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of joint j, or -1 if not in the layout.
   int joint_column(int joint, const char* which) const;
+  /// Width of joint j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
+  double coulomb_width(int joint) const { return widths_[static_cast<std::size_t>(joint)]; }
 
   /// theta for this layout: the model's inertial parameters, Fv = damping and Fc = friction from
   /// the model file, Fo = 0, Ia = 0.
@@ -57,6 +62,7 @@ class ParameterLayout {
   int offset_[4] = {-1, -1, -1, -1};  // position of Fv, Fc, Fo, Ia within a joint's group
   JointParameterOptions options_;
   std::vector<std::string> names_;
+  std::vector<double> widths_;  // per joint
 };
 
 }  // namespace ardl
