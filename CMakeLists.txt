@@ -37,6 +37,7 @@ add_library(ardl SHARED
   src/algorithms/mass_matrix.cpp
   src/algorithms/workspace.cpp
   src/control/adaptation_options.cpp
+  src/control/adaptive_controller.cpp
   src/control/base_regressor_products.cpp
   src/control/composite_adaptive_controller.cpp
   src/control/computed_torque_controller.cpp

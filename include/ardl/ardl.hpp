@@ -5,6 +5,7 @@
 #include "ardl/algorithms/jacobian.hpp"
 #include "ardl/algorithms/kinematics.hpp"
 #include "ardl/algorithms/workspace.hpp"
+#include "ardl/control/adaptive_controller.hpp"
 #include "ardl/control/base_regressor_products.hpp"
 #include "ardl/control/composite_adaptive_controller.hpp"
 #include "ardl/control/computed_torque_controller.hpp"

@@ -38,7 +38,8 @@ CompositeAdaptiveController::CompositeAdaptiveController(const Model& model,
                                                          const BaseParameters& base,
                                                          const TrackingGains& gains,
                                                          const CompositeAdaptiveOptions& options)
-    : Controller(model, gains, kWho), products_(model, layout, base),
+    : AdaptiveController(model, layout, base, gains, kWho, options.initial_estimate,
+                         options.lower_bound, options.upper_bound),
       filter_(model, layout, base, with_checked_periods(options, model).cutoff_hz, options.dt,
               options.filter_start),
       options_(options), llt_(model.nv()) {
@@ -65,12 +66,6 @@ CompositeAdaptiveController::CompositeAdaptiveController(const Model& model,
     s << "||P0|| = " << p0_norm << " is not below options.k0 = " << options.k0;
     throw_invalid(s.str(), model);
   }
-  const ardl::detail::ParameterBox box =
-      ardl::detail::parameter_box(kWho, options.lower_bound, options.upper_bound, b, model);
-  lower_ = box.lower;
-  upper_ = box.upper;
-  box_ = box.active;
-  theta_initial_ = ardl::detail::initial_estimate(kWho, options.initial_estimate, box, b, model);
 
   prediction_error_ = weighted_error_ = Eigen::VectorXd::Zero(n);
   gradient_ = step_ = power_v_ = Eigen::VectorXd::Zero(b);
@@ -79,14 +74,12 @@ CompositeAdaptiveController::CompositeAdaptiveController(const Model& model,
   U_ = Eigen::MatrixXd::Zero(b, n);
   S_ = L_inverse_transpose_ = Eigen::MatrixXd::Zero(n, n);
   llt_.compute(Eigen::MatrixXd::Identity(n, n));  // sizes the factor's storage once
-  products_.set_check_finite(false);  // compute() and learn() check their arguments themselves
   reset();
 }
 
 void CompositeAdaptiveController::reset() {
-  clear_tracking();
+  restart();
   filter_.reset();
-  theta_hat_ = theta_initial_;
   P_.setZero();
   P_.diagonal() = p0_;
   // Power iteration starts on the largest diagonal entry's axis: exact for the diagonal P0.
@@ -96,20 +89,6 @@ void CompositeAdaptiveController::reset() {
   if (p0_.size() > 0) power_v_[top] = 1.0;
   lambda_ = 0.0;
   prediction_error_.setZero();
-}
-
-const Eigen::VectorXd& CompositeAdaptiveController::compute(
-    double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
-    const Eigen::Ref<const Eigen::VectorXd>& q_d, const Eigen::Ref<const Eigen::VectorXd>& qd_d,
-    const Eigen::Ref<const Eigen::VectorXd>& qdd_d) {
-  check_compute_arguments("CompositeAdaptiveController::compute", t, q, qd, q_d, qd_d, qdd_d);
-  track(q, qd, q_d, qd_d, qdd_d);
-  // While learning, Y_b^T s of this state comes from the same forward pass as the torque.
-  feedforward_ = learning_ ? products_.times_and_transpose_times(q_, qd_, qd_r_, qdd_r_, theta_hat_, s_)
-                           : products_.times(q_, qd_, qd_r_, qdd_r_, theta_hat_);
-  direction_ready_ = learning_;
-  finish_compute();
-  return torque_;
 }
 
 double CompositeAdaptiveController::induced_one_norm() const {
@@ -148,8 +127,7 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
   if (!learning_) return;
 
   // Y_b^T s + W_b^T R e: the tracking and the prediction parts of the adaptation direction.
-  gradient_ = direction_ready_ ? products_.last_transpose()
-                               : products_.transpose_times(q_, qd_, qd_r_, qdd_r_, s_);
+  gradient_ = tracking_direction();
   weighted_error_ = (r_.array() * prediction_error_.array()).matrix();
   gradient_.noalias() += W.transpose() * weighted_error_;
   // One pass over P_{k-1} for everything the step needs from it: X = [W^T, v, g], P X =
@@ -178,7 +156,7 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
     step_.noalias() = P_ * gradient_;  // with the updated gain, as Listing 1
     theta_hat_ -= dt * step_;
   }
-  if (box_) theta_hat_ = theta_hat_.cwiseMax(lower_).cwiseMin(upper_);
+  clip_estimate();
 }
 
 }  // namespace ardl::control

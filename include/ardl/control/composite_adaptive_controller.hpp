@@ -6,8 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "ardl/control/base_regressor_products.hpp"
-#include "ardl/control/controller.hpp"
+#include "ardl/control/adaptive_controller.hpp"
 #include "ardl/regressors/filtered_regressor.hpp"
 
 namespace ardl::control {
@@ -69,7 +68,7 @@ struct CompositeAdaptiveOptions {
 /// the P^{-1} metric that keeps V non-increasing, so with a non-diagonal P it can raise V; use
 /// it as a safeguard (it keeps the estimate bounded), not as part of the proof. Physical
 /// consistency of the estimate is not enforced (see DirectAdaptiveController).
-class CompositeAdaptiveController : public Controller {
+class CompositeAdaptiveController : public AdaptiveController {
  public:
   /// @throws DimensionError if layout or base does not fit the model or an option vector has the
   ///         wrong size; InvalidArgumentError for a non-positive dt, cut-off, p0 or r, a negative
@@ -81,18 +80,8 @@ class CompositeAdaptiveController : public Controller {
 
   std::string name() const override { return "composite_adaptive"; }
   void reset() override;
-  const Eigen::VectorXd& compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                 const Eigen::Ref<const Eigen::VectorXd>& q_d,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd_d,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qdd_d) override;
   void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
 
-  /// theta_hat, the base-parameter estimate.
-  const Eigen::VectorXd& parameters() const override { return theta_hat_; }
-  const std::vector<std::string>& parameter_names() const override {
-    return products_.base().names();
-  }
   /// The gain P (b x b, symmetric positive definite).
   const Eigen::MatrixXd& gain() const { return P_; }
   /// The estimate of ||P|| and the forgetting rate lambda used by the last learning step.
@@ -104,12 +93,9 @@ class CompositeAdaptiveController : public Controller {
   const CompositeAdaptiveOptions& options() const { return options_; }
 
  private:
-  BaseRegressorProducts products_;
   FilteredRegressor filter_;
   CompositeAdaptiveOptions options_;
-  Eigen::VectorXd p0_, r_, lower_, upper_, theta_initial_, theta_hat_;
-  bool box_ = false;
-  bool direction_ready_ = false;  // compute() ran while learning: products_.last_transpose() is Y_b^T s
+  Eigen::VectorXd p0_, r_;
   Eigen::MatrixXd P_;
   double gain_norm_ = 0.0, lambda_ = 0.0;
   // Scratch of a learning step, sized at construction.

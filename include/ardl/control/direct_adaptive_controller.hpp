@@ -1,8 +1,7 @@
 // Direct adaptive control of Slotine & Li (1987), algorithms.md §5.1.
 #pragma once
 
-#include "ardl/control/base_regressor_products.hpp"
-#include "ardl/control/controller.hpp"
+#include "ardl/control/adaptive_controller.hpp"
 
 namespace ardl::control {
 
@@ -39,7 +38,7 @@ struct DirectAdaptiveOptions {
 /// estimate is in base coordinates, which have no per-body meaning; a consistent projection needs
 /// the full parameters (BaseParameters::full_parameters with a prior) and a per-step semidefinite
 /// problem, not provided here.
-class DirectAdaptiveController : public Controller {
+class DirectAdaptiveController : public AdaptiveController {
  public:
   /// @throws DimensionError if layout or base does not fit the model or an option vector has the
   ///         wrong size; InvalidArgumentError for a non-positive dt or gain, a box with
@@ -51,19 +50,9 @@ class DirectAdaptiveController : public Controller {
 
   std::string name() const override { return "direct_adaptive"; }
   void reset() override;
-  const Eigen::VectorXd& compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                 const Eigen::Ref<const Eigen::VectorXd>& q_d,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd_d,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qdd_d) override;
   /// The adaptation step; tau_measured is checked but not used (the direct law needs no torque).
   void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
 
-  /// theta_hat, the base-parameter estimate.
-  const Eigen::VectorXd& parameters() const override { return theta_hat_; }
-  const std::vector<std::string>& parameter_names() const override {
-    return products_.base().names();
-  }
   /// diag(Gamma), size base.size().
   const Eigen::VectorXd& adaptation_gain() const { return gamma_; }
   /// Y_b^T s of the last learning step (zero before the first).
@@ -71,11 +60,8 @@ class DirectAdaptiveController : public Controller {
   const DirectAdaptiveOptions& options() const { return options_; }
 
  private:
-  BaseRegressorProducts products_;
   DirectAdaptiveOptions options_;
-  Eigen::VectorXd gamma_, lower_, upper_, theta_initial_, theta_hat_, direction_;
-  bool box_ = false;
-  bool direction_ready_ = false;  // compute() ran while learning: products_.last_transpose() is Y_b^T s
+  Eigen::VectorXd gamma_, direction_;
 };
 
 }  // namespace ardl::control
