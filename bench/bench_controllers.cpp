@@ -64,29 +64,14 @@ struct Problem {
 std::vector<std::unique_ptr<Problem>> g_problems;
 
 void make_states(Problem& p, unsigned seed) {
-  const int n = p.n;
-  VectorXd lo = p.model.lower_position_limits(), hi = p.model.upper_position_limits();
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) lo[i] = -M_PI, hi[i] = M_PI;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u01(0.0, 1.0), u11(-1.0, 1.0);
-  auto position = [&] {
-    VectorXd x(n);
-    for (int i = 0; i < n; ++i) x[i] = lo[i] + (hi[i] - lo[i]) * u01(rng);
-    return x;
-  };
-  auto random = [&](double scale) {
-    VectorXd x(n);
-    for (int i = 0; i < n; ++i) x[i] = scale * u11(rng);
-    return x;
-  };
+  ardl::bench::StateSampler sample(p.model, seed);
   for (int k = 0; k < ardl::bench::kStates; ++k) {
-    p.q.push_back(position());
-    p.qd.push_back(random(1.0));
-    p.q_d.push_back(p.q.back() + random(0.05));
-    p.qd_d.push_back(random(1.0));
-    p.qdd_d.push_back(random(1.0));
-    p.tau.push_back(random(10.0));
+    p.q.push_back(sample.position());
+    p.qd.push_back(sample.uniform(1.0));
+    p.q_d.push_back(p.q.back() + sample.uniform(0.05));
+    p.qd_d.push_back(sample.uniform(1.0));
+    p.qdd_d.push_back(sample.uniform(1.0));
+    p.tau.push_back(sample.uniform(10.0));
   }
 }
 

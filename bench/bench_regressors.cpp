@@ -61,27 +61,16 @@ std::vector<std::unique_ptr<Problem>> g_problems;
 
 void make_states(Problem& p, unsigned seed) {
   const int n = p.n;
-  VectorXd lo = p.model.lower_position_limits(), hi = p.model.upper_position_limits();
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) lo[i] = -M_PI, hi[i] = M_PI;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u01(0.0, 1.0), u11(-1.0, 1.0);
+  ardl::bench::StateSampler sample(p.model, seed);
   std::vector<double> fq, fqd, fqdd;
-  auto random = [&] {
-    VectorXd x(n);
-    for (int i = 0; i < n; ++i) x[i] = u11(rng);
-    return x;
-  };
   for (int k = 0; k < kStates; ++k) {
-    VectorXd q(n);
-    for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * u01(rng);
-    p.q.push_back(q);
-    p.qd.push_back(random());
-    p.qdd.push_back(random());
-    p.qd_r.push_back(random());
-    p.qdd_r.push_back(random());
-    p.s.push_back(random());
-    fq.insert(fq.end(), q.data(), q.data() + n);
+    p.q.push_back(sample.position());
+    p.qd.push_back(sample.uniform());
+    p.qdd.push_back(sample.uniform());
+    p.qd_r.push_back(sample.uniform());
+    p.qdd_r.push_back(sample.uniform());
+    p.s.push_back(sample.uniform());
+    fq.insert(fq.end(), p.q.back().data(), p.q.back().data() + n);
     fqd.insert(fqd.end(), p.qd.back().data(), p.qd.back().data() + n);
     fqdd.insert(fqdd.end(), p.qdd.back().data(), p.qdd.back().data() + n);
   }
