@@ -47,13 +47,14 @@ set(ARDL_TEST_SOURCES
   unit/test_filtered_regressor.cpp
   unit/test_controllers.cpp
   unit/test_controller_api.cpp
+  unit/test_gain_kernels.cpp
   oracle/test_vs_mujoco.cpp
-  oracle/test_identification_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})
 # Internal kernels inlined into the library: test them with the library's instruction set.
 if(ARDL_NATIVE)
   set_source_files_properties(unit/test_lane_sincos.cpp unit/test_regressor_entries.cpp
+                              unit/test_gain_kernels.cpp
                               PROPERTIES COMPILE_OPTIONS -march=native)
 endif()
 target_link_libraries(ardl_tests PRIVATE ardl_test_support GTest::gtest_main)
@@ -93,7 +94,8 @@ if(ARDL_BUILD_SIM)
     sim/test_trajectory.cpp
     sim/test_experiment.cpp
     sim/test_sim_no_allocation.cpp
-    sim/test_adaptive_control_mujoco.cpp)
+    sim/test_adaptive_control_mujoco.cpp
+    oracle/test_identification_mujoco.cpp)
   target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
   target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")
   gtest_discover_tests(ardl_sim_tests DISCOVERY_TIMEOUT 60)

@@ -96,8 +96,8 @@ double CompositeAdaptiveController::induced_one_norm() const {
 }
 
 /// P <- [P - U U^T] / alpha with U U^T = P W^T S^{-1} W P, S = (c R)^{-1} + W P W^T = L L^T,
-/// U = (P W^T) L^{-T}, from X_ = [W^T ...] and PX_ = P X_ of the step. Only the lower triangle is
-/// computed, then mirrored: P stays exactly symmetric. R = 1 when `weighted` is false.
+/// U = (P W^T) L^{-T}, from X_ = [W^T ...] and PX_ = P X_ of the step. P stays exactly symmetric
+/// (see scaled_downdate). R = 1 when `weighted` is false.
 void CompositeAdaptiveController::update_gain(double alpha, bool weighted) {
   const Eigen::Index n = S_.rows();
   const double c = options_.dt / alpha;
@@ -113,8 +113,7 @@ void CompositeAdaptiveController::update_gain(double alpha, bool weighted) {
   if (llt_.info() != Eigen::Success) return;
   ardl::detail::inverse_transpose_of_lower(llt_.matrixLLT(), L_inverse_transpose_);
   ardl::detail::small_right_product(PX_, L_inverse_transpose_, U_);
-  ardl::detail::scaled_lower_downdate(P_, U_, 1.0 / alpha);
-  ardl::detail::mirror_lower(P_);
+  ardl::detail::scaled_downdate(P_, U_, 1.0 / alpha);
 }
 
 void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) {

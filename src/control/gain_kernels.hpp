@@ -1,5 +1,5 @@
 // Register-blocked dense kernels of the composite gain update (CompositeAdaptiveController):
-// the thin products P W^T (b x b times b x nv) and P - U U^T (lower part), nv small. Eigen's
+// the thin products P W^T (b x b times b x nv) and P - U U^T, nv small. Eigen's
 // general products reach the same speed only with blocking buffers, which they allocate on the
 // heap beyond 128 KiB; these allocate nothing at any size.
 #pragma once
@@ -31,19 +31,22 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
       }
     }
   };
+  // beta C + alpha acc is written alpha (acc + (beta / alpha) C): a sum with one product, which
+  // the compiler fuses the same way in every instantiation (with two products it may fuse either
+  // one, and equal inputs would give different bits in different places). Every entry of a
+  // packet row, the lanes of the last (overlapping) packet included, comes from this one packet
+  // expression, which keeps P - U U^T exactly symmetric when both triangles are computed.
+  const double ratio = alpha != 0.0 ? beta / alpha : 0.0;
   auto store = [&](int row, const Packet& acc, int c, int first_lane) {
+    Eigen::Map<Packet> out(C + row + c * ldc);
+    const Packet value = beta == 0.0   ? Packet(alpha * acc)
+                         : alpha == 0.0 ? Packet(beta * out)
+                                        : Packet(alpha * (acc + ratio * out));
     if (first_lane == 0) {
-      Eigen::Map<Packet> out(C + row + c * ldc);
-      if (beta == 0.0)
-        out = alpha * acc;
-      else
-        out = beta * out + alpha * acc;
+      out = value;
       return;
     }
-    for (int lane = first_lane; lane < 8; ++lane) {
-      double& out = C[row + lane + c * ldc];
-      out = beta == 0.0 ? alpha * acc[lane] : beta * out + alpha * acc[lane];
-    }
+    for (int lane = first_lane; lane < 8; ++lane) C[row + lane + c * ldc] = value[lane];
   };
   int i = 0;
   for (; i + 8 * RP <= m; i += 8 * RP) {
@@ -70,7 +73,7 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
       for (int c = 0; c < NR; ++c) acc[c] += A[i + d * lda] * b[d * b_step + c * b_stride];
     for (int c = 0; c < NR; ++c) {
       double& out = C[i + c * ldc];
-      out = beta == 0.0 ? alpha * acc[c] : beta * out + alpha * acc[c];
+      out = beta == 0.0 ? alpha * acc[c] : alpha == 0.0 ? beta * out : alpha * (acc[c] + ratio * out);
     }
   }
 }
@@ -111,23 +114,29 @@ inline void small_right_product(const Eigen::MatrixXd& U, const Eigen::MatrixXd&
   multiply_add(b, n, n, U.data(), b, T.data(), 1, T.rows(), 1.0, 0.0, V.data(), V.rows());
 }
 
-/// P <- scale (P - U U^T) on and below the diagonal, in column blocks of 8 (the entries above the
-/// diagonal inside each diagonal block are written too: callers mirror the lower triangle after).
-inline void scaled_lower_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double scale) {
-  const int b = static_cast<int>(P.rows()), n = static_cast<int>(U.cols());
-  for (int j0 = 0; j0 < b; j0 += 8) {
-    const int w = b - j0 < 8 ? b - j0 : 8;
-    // Rows j0..b of P's columns j0..j0+w: A = U(j0:b, :), B(d, c) = U(j0 + c, d).
-    multiply_add(b - j0, w, n, U.data() + j0, U.rows(), U.data() + j0, U.rows(), 1, -scale, scale,
-                 P.data() + j0 + static_cast<Eigen::Index>(j0) * b, b);
-  }
-}
-
 /// Copies the lower triangle of the square P onto its upper triangle.
 inline void mirror_lower(Eigen::MatrixXd& P) {
   const Eigen::Index b = P.rows();
   for (Eigen::Index j = 1; j < b; ++j)
     for (Eigen::Index i = 0; i < j; ++i) P(i, j) = P(j, i);
+}
+
+/// P <- scale (P - U U^T) (P: b x b, U: b x n), in column blocks of 8; a symmetric P stays
+/// exactly symmetric. Each entry costs n multiply-adds, eight to a packet, and a copy across the
+/// diagonal one move: below n = 8 both triangles are computed (each entry by the same operations
+/// as its mirror image, see block_multiply_add's store), from n = 8 the lower one (with the
+/// entries above the diagonal inside each diagonal block) and then mirrored.
+inline void scaled_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double scale) {
+  const int b = static_cast<int>(P.rows()), n = static_cast<int>(U.cols());
+  const bool both_triangles = n < 8;
+  for (int j0 = 0; j0 < b; j0 += 8) {
+    const int w = b - j0 < 8 ? b - j0 : 8;
+    const int first_row = both_triangles ? 0 : j0;
+    // Rows first_row..b of P's columns j0..j0+w: A = U(first_row:b, :), B(d, c) = U(j0 + c, d).
+    multiply_add(b - first_row, w, n, U.data() + first_row, U.rows(), U.data() + j0, U.rows(), 1,
+                 -scale, scale, P.data() + first_row + static_cast<Eigen::Index>(j0) * b, b);
+  }
+  if (!both_triangles) mirror_lower(P);
 }
 
 /// T = L^{-T} for the lower-triangular L (n x n) by forward substitution on L X = 1, X = L^{-1},

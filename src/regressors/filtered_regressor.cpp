@@ -53,9 +53,19 @@ void FilteredRegressor::set_columns(const std::vector<int>& source) {
       row_end_[j] = joint_of[c] + 1;
     }
   }
-  // Every column whole and in order: the matrices are one contiguous run.
+  // Every column whole: the filter runs over the whole layout as one contiguous run (flat), and
+  // a subset of the columns (the base parameters' kept ones) is gathered from it afterwards:
+  // short columns one by one cost more than the columns nobody reads.
   flat_ = !chain;
-  for (std::size_t j = 0; j < source.size(); ++j) flat_ = flat_ && source[j] == static_cast<int>(j);
+  gather_ = false;
+  for (std::size_t j = 0; j < source.size(); ++j) gather_ = gather_ || source[j] != static_cast<int>(j);
+  gather_ = flat_ && (gather_ || source.size() != static_cast<std::size_t>(layout_.size()));
+  if (gather_) {
+    state_ = W_full_ = Eigen::MatrixXd::Zero(n, layout_.size());
+  } else {
+    state_ = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(source.size()));
+    W_full_.resize(0, 0);
+  }
 }
 
 FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
@@ -68,8 +78,7 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
                          std::to_string(layout.size()));
   reduced_ = true;
   base_ = base;
-  const int n = model.nv(), b = base.size();
-  state_ = W_ = Eigen::MatrixXd::Zero(n, b);
+  W_ = Eigen::MatrixXd::Zero(model.nv(), base.size());
   set_columns(base.independent_columns());  // Y E_b: the kept columns
 }
 
@@ -103,14 +112,15 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   const bool flat = flat_;
   const std::size_t columns = source_.empty() ? 0 : flat ? 1 : source_.size();
   for (std::size_t j = 0; j < columns; ++j) {
-    const int c = source_[j];
-    const double* y1 = Y1_.col(c).data();
-    const double* y2 = Y2_.col(c).data();
-    const double* y3 = Y3_.col(c).data();
-    double* st = state_.col(static_cast<Eigen::Index>(j)).data();
-    double* w = W_.col(static_cast<Eigen::Index>(j)).data();
+    const int c = flat ? 0 : source_[j];
+    // Five distinct matrices: no aliasing, which lets the short columns vectorise unguarded.
+    const double* __restrict y1 = Y1_.col(c).data();
+    const double* __restrict y2 = Y2_.col(c).data();
+    const double* __restrict y3 = Y3_.col(c).data();
+    double* __restrict st = state_.col(static_cast<Eigen::Index>(j)).data();
+    double* __restrict w = (gather_ ? W_full_ : W_).col(static_cast<Eigen::Index>(j)).data();
     const int begin = flat ? 0 : row_begin_[j];
-    const int end = flat ? static_cast<int>(W_.size()) : row_end_[j];
+    const int end = flat ? static_cast<int>(state_.size()) : row_end_[j];
     if (started_) {
       for (int r = begin; r < end; ++r) {
         const double by1 = beta_ * y1[r];
@@ -125,6 +135,8 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
       }
     }
   }
+  if (gather_)
+    for (std::size_t j = 0; j < source_.size(); ++j) W_.col(static_cast<Eigen::Index>(j)) = W_full_.col(source_[j]);
   started_ = true;
   return W_;
 }

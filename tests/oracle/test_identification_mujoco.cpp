@@ -2,6 +2,7 @@
 // optimised excitation trajectory under PD + feed-forward control).
 #include <iostream>
 
+#include "ardl/sim/simulation.hpp"
 #include "support/mujoco_oracle.hpp"
 #include "support/test_helpers.hpp"
 
@@ -14,19 +15,25 @@ struct SimulatedRun {
   Eigen::VectorXd theta_true;      // MuJoCo's compiled inertias
 };
 
-/// Tracks the excitation trajectory for `duration` seconds at `dt`.
+/// Tracks the excitation trajectory for `duration` seconds at `dt` in ardl::sim's MuJoCo
+/// simulation with joint damping, friction loss and contacts off (M qacc + bias = tau exactly).
 SimulatedRun simulate(const Model& model, const FourierTrajectory& tr, double duration, double dt,
                       int decimation) {
-  MujocoOracle mj(model_path("kuka_lwr4.xml"));
-  mj.prepare_rigid_body_simulation(model, dt);
+  sim::SimulationOptions options;
+  options.control_rate_hz = 1.0 / dt;
+  options.timestep = dt;
+  options.joint_damping = false;
+  options.joint_friction = false;
+  options.contacts = false;
+  sim::Simulation mj(model, model_path("kuka_lwr4.xml"), options);
   SimulatedRun run;
-  run.theta_true = mj.parameters_for(model);
+  run.theta_true = MujocoOracle(model_path("kuka_lwr4.xml")).parameters_for(model);
   const Model truth = model.with_parameters(run.theta_true);
   Workspace ws(truth);
   const int n = model.nv();
   Eigen::VectorXd qd_(n), qdd_(n), q_(n);
   tr.evaluate(0.0, q_, qd_, qdd_);
-  mj.set_state(q_, qd_);
+  mj.reset(q_, qd_);
   const int steps = static_cast<int>(duration / dt);
   std::vector<Eigen::VectorXd> Q, QD, QDD, TAU;
   for (int k = 0; k < steps; ++k) {
@@ -35,7 +42,8 @@ SimulatedRun simulate(const Model& model, const FourierTrajectory& tr, double du
     // Computed torque: exact feedback linearisation, so the gains are accelerations.
     const Eigen::VectorXd tau =
         inverse_dynamics(truth, ws, q, qd, qdd_ + 100.0 * (q_ - q) + 20.0 * (qd_ - qd));
-    const Eigen::VectorXd qacc = mj.step(tau);
+    mj.step(tau);
+    const Eigen::VectorXd qacc = mj.acceleration();
     run.q.push_back(q);
     run.qd.push_back(qd);
     run.tau.push_back(tau);

@@ -88,43 +88,4 @@ void MujocoOracle::evaluate(const Model& model, const Eigen::VectorXd& q, const 
   }
 }
 
-void MujocoOracle::prepare_rigid_body_simulation(const Model& model, double timestep) {
-  sim_dof_ = dof_of(model);
-  m_->opt.timestep = timestep;
-  m_->opt.disableflags |= mjDSBL_FRICTIONLOSS | mjDSBL_CONTACT;
-  for (int i = 0; i < m_->nv; ++i) m_->dof_damping[i] = 0.0;
-  for (int i = 0; i < m_->nu; ++i) m_->actuator_ctrllimited[i] = 0;
-  mj_resetData(m_, d_);
-}
-
-void MujocoOracle::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  for (std::size_t i = 0; i < sim_dof_.size(); ++i) {
-    d_->qpos[sim_dof_[i]] = q[i];
-    d_->qvel[sim_dof_[i]] = qd[i];
-  }
-}
-
-Eigen::VectorXd MujocoOracle::step(const Eigen::VectorXd& tau) {
-  // Generalised forces directly (no actuator model in between).
-  for (int i = 0; i < m_->nv; ++i) d_->qfrc_applied[i] = 0.0;
-  for (int i = 0; i < m_->nu; ++i) d_->ctrl[i] = 0.0;
-  for (std::size_t i = 0; i < sim_dof_.size(); ++i) d_->qfrc_applied[sim_dof_[i]] = tau[i];
-  mj_step(m_, d_);
-  Eigen::VectorXd qacc(sim_dof_.size());
-  for (std::size_t i = 0; i < sim_dof_.size(); ++i) qacc[i] = d_->qacc[sim_dof_[i]];
-  return qacc;
-}
-
-Eigen::VectorXd MujocoOracle::q() const {
-  Eigen::VectorXd x(sim_dof_.size());
-  for (std::size_t i = 0; i < sim_dof_.size(); ++i) x[i] = d_->qpos[sim_dof_[i]];
-  return x;
-}
-
-Eigen::VectorXd MujocoOracle::qd() const {
-  Eigen::VectorXd x(sim_dof_.size());
-  for (std::size_t i = 0; i < sim_dof_.size(); ++i) x[i] = d_->qvel[sim_dof_[i]];
-  return x;
-}
-
 }  // namespace ardl::test

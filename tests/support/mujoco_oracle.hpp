@@ -1,4 +1,5 @@
-// MuJoCo (Debian's libmujoco 2.2.2) as an independent oracle for M(q) and C(q, qd) qd + g(q).
+// MuJoCo (Debian's libmujoco 2.2.2) as an independent oracle for M(q) and C(q, qd) qd + g(q), and
+// for the inertial parameters MuJoCo compiled. Simulation is ardl::sim's (src/sim).
 #pragma once
 
 #include <memory>
@@ -31,18 +32,8 @@ class MujocoOracle {
   void evaluate(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                 Eigen::MatrixXd& M, Eigen::VectorXd& bias);
 
-  // Simulation (ARDL's joint order). Joint damping and friction loss are switched off and the
-  // actuators unclamped, so that M qacc + bias = tau holds exactly.
-  void prepare_rigid_body_simulation(const Model& model, double timestep);
-  void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
-  /// Applies tau for one step; returns the acceleration MuJoCo integrated over it.
-  Eigen::VectorXd step(const Eigen::VectorXd& tau);
-  Eigen::VectorXd q() const;
-  Eigen::VectorXd qd() const;
-
  private:
   std::vector<int> dof_of(const Model& model) const;
-  std::vector<int> sim_dof_;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
 };
