@@ -48,6 +48,7 @@ set(ARDL_TEST_SOURCES
   unit/test_controllers.cpp
   unit/test_controller_api.cpp
   unit/test_gain_kernels.cpp
+  unit/test_physical_identification.cpp
   oracle/test_vs_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})
@@ -60,6 +61,12 @@ endif()
 target_link_libraries(ardl_tests PRIVATE ardl_test_support GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(ardl_tests DISCOVERY_TIMEOUT 60)
+
+# Threads sharing one model (its own executable: the ThreadSanitizer run builds only this).
+find_package(Threads REQUIRED)
+add_executable(ardl_thread_tests unit/test_shared_model.cpp)
+target_link_libraries(ardl_thread_tests PRIVATE ardl_test_support GTest::gtest_main Threads::Threads)
+gtest_discover_tests(ardl_thread_tests DISCOVERY_TIMEOUT 60)
 
 # The real-time path must not allocate: malloc is interposed in this executable only.
 add_executable(ardl_no_allocation_tests unit/test_no_allocation.cpp)

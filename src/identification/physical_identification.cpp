@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "ardl/core/errors.hpp"
 
@@ -23,11 +25,11 @@ const std::array<Eigen::Matrix4d, 10>& pseudo_inertia_basis() {
 }
 
 struct Barrier {
-  double value = 0.0;  // -sum log det (J_i - eps 1)
+  double value = 0.0;  // -sum log det (J_i - eps 1) - sum log (theta_k - eps) over `positive`
   bool feasible = true;
 };
 
-Barrier barrier(const Eigen::VectorXd& theta, int nb, double eps) {
+Barrier barrier(const Eigen::VectorXd& theta, int nb, double eps, const std::vector<int>& positive) {
   Barrier b;
   for (int i = 0; i < nb; ++i) {
     const Eigen::Matrix4d J = pseudo_inertia(theta.segment<10>(10 * i)) - eps * Eigen::Matrix4d::Identity();
@@ -39,7 +41,15 @@ Barrier barrier(const Eigen::VectorXd& theta, int nb, double eps) {
       b.value -= 2.0 * std::log(L(k, k));
     }
   }
+  for (int k : positive) {
+    if (!(theta[k] - eps > 0.0)) return {0.0, false};
+    b.value -= std::log(theta[k] - eps);
+  }
   return b;
+}
+
+[[noreturn]] void throw_invalid(const std::string& what) {
+  throw InvalidArgumentError("identify_physically_consistent(): " + what);
 }
 
 }  // namespace
@@ -63,24 +73,62 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
   if (theta.size() != p)
     throw DimensionError(std::string(fn) + "(): options.initial has size " + std::to_string(theta.size()) +
                          ", expected layout.size() = " + std::to_string(p));
-  if (!barrier(theta, nb, o.epsilon).feasible)
+  // Held parameters, and the joint parameters that must be non-negative: Fv, Fc, Ia. Those
+  // held enter no barrier (they are constants) but must be admissible.
+  if (!theta.allFinite()) throw NonFiniteError(std::string(fn) + "(): options.initial is not finite");
+  if (o.prior.size() && !o.prior.allFinite()) throw NonFiniteError(std::string(fn) + "(): options.prior is not finite");
+  std::vector<bool> is_fixed(p, false);
+  for (int k : o.fixed) {
+    if (k < 0 || k >= p)
+      throw_invalid("options.fixed holds index " + std::to_string(k) + ", expected 0 to layout.size() - 1 = " +
+                    std::to_string(p - 1));
+    is_fixed[k] = true;
+  }
+  std::vector<int> positive;
+  for (int j = 0; j < model.nv(); ++j)
+    for (const char* kind : {"Fv", "Fc", "Ia"}) {
+      const int k = layout.joint_column(j, kind);
+      if (k < 0) continue;
+      if (is_fixed[k]) {
+        if (!(theta[k] >= 0.0))
+          throw PhysicalConsistencyError(std::string(fn) + "(): " + layout.names()[k] + " is held at " +
+                                         std::to_string(theta[k]) + ", expected >= 0");
+        continue;
+      }
+      positive.push_back(k);
+      const double start = std::max(1e-3, o.epsilon + 1e-3);
+      if (!(theta[k] > o.epsilon)) theta[k] = start;
+    }
+  std::vector<int> free;
+  for (int k = 0; k < p; ++k)
+    if (!is_fixed[k]) free.push_back(k);
+  if (!barrier(theta, nb, o.epsilon, positive).feasible)
     throw PhysicalConsistencyError(std::string(fn) + "(): options.initial is not physically consistent");
 
   const Eigen::VectorXd prior = o.prior.size() ? o.prior : theta;
   if (prior.size() != p)
     throw DimensionError(std::string(fn) + "(): options.prior has size " + std::to_string(prior.size()) +
                          ", expected layout.size() = " + std::to_string(p));
+  const Eigen::VectorXd weights = o.prior_weights.size() ? o.prior_weights : Eigen::VectorXd::Ones(p);
+  if (weights.size() != p)
+    throw DimensionError(std::string(fn) + "(): options.prior_weights has size " + std::to_string(weights.size()) +
+                         ", expected layout.size() = " + std::to_string(p));
+  for (int k = 0; k < p; ++k)
+    if (!(weights[k] >= 0.0 && std::isfinite(weights[k])))
+      throw_invalid("options.prior_weights[" + std::to_string(k) + "] (" + layout.names()[k] + ") is " +
+                    std::to_string(weights[k]) + ", expected non-negative and finite");
   // 1/2 |W theta - T|^2 + delta/2 |theta - prior|^2 = 1/2 theta^T G theta - c^T theta + const.
   const Eigen::MatrixXd GW = problem.W.transpose() * problem.W;
   const Eigen::VectorXd cW = problem.W.transpose() * problem.T;
   const double TT = problem.T.squaredNorm();
   const double delta = o.regularization * GW.diagonal().mean();
-  const Eigen::MatrixXd G = GW + delta * Eigen::MatrixXd::Identity(p, p);
-  const Eigen::VectorXd c = cW + delta * prior;
-  const double cc = TT + delta * prior.squaredNorm();
+  Eigen::MatrixXd G = GW;
+  G.diagonal() += delta * weights;
+  const Eigen::VectorXd c = cW + delta * weights.cwiseProduct(prior);
+  const double cc = TT + delta * weights.dot(prior.cwiseProduct(prior));
   auto residual = [&](const Eigen::VectorXd& x) { return 0.5 * x.dot(G * x) - c.dot(x) + 0.5 * cc; };
   const auto& E = pseudo_inertia_basis();
-  const double m = 4.0 * nb;  // barrier degree
+  const double m = 4.0 * nb + static_cast<double>(positive.size());  // barrier degree
   double t = m / std::max(residual(theta), 1e-300);
   PhysicalIdentificationResult r;
   Eigen::MatrixXd H(p, p);
@@ -105,7 +153,17 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
           }
         }
       }
-      const Eigen::VectorXd step = -H.ldlt().solve(grad);
+      for (int k : positive) {
+        const double slack = theta[k] - o.epsilon;
+        grad[k] -= 1.0 / slack;
+        H(k, k) += 1.0 / (slack * slack);
+      }
+      // Newton on the free parameters; the held ones do not move.
+      Eigen::VectorXd step = Eigen::VectorXd::Zero(p);
+      if (free.size() == static_cast<std::size_t>(p))
+        step = -H.ldlt().solve(grad);
+      else if (!free.empty())
+        step(free) = -H(free, free).ldlt().solve(grad(free));
       const double decrement = -grad.dot(step);
       // decrement / 2 bounds the distance to the centre of t * residual + barrier (1e-8 / t in
       // residual units). Near the centre Newton shrinks it by orders of magnitude per step; when
@@ -114,12 +172,12 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
       if (!step.allFinite() || !(decrement > 1e-8)) break;
       if (decrement < 1e-3 && decrement > 0.5 * previous_decrement) break;
       previous_decrement = decrement;
-      const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon).value;
+      const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon, positive).value;
       double s = 1.0;
       bool accepted = false;
       for (int ls = 0; ls < 60 && !accepted; ++ls, s *= 0.5) {
         const Eigen::VectorXd trial = theta + s * step;
-        const Barrier bt = barrier(trial, nb, o.epsilon);
+        const Barrier bt = barrier(trial, nb, o.epsilon, positive);
         // The slack absorbs rounding of f at large t.
         accepted = bt.feasible &&
                    t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0);

@@ -179,4 +179,22 @@ Eigen::VectorXd BaseParameters::full_parameters(const Eigen::Ref<const Eigen::Ve
   return theta;
 }
 
+bool BaseParameters::identifiable_alone(int k) const {
+  if (k < 0 || k >= full_size())
+    throw InvalidArgumentError("BaseParameters::identifiable_alone(): parameter index " + std::to_string(k) +
+                               " is outside [0, " + std::to_string(full_size()) + ")");
+  // Column k of K is e_i for a kept column alone in its group (and row i of K is then e_k^T).
+  for (int i = 0; i < size(); ++i)
+    if (independent_[static_cast<std::size_t>(i)] == k)
+      return beta_.cols() == 0 || (beta_.row(i).array() == 0.0).all();
+  return false;
+}
+
+std::vector<int> BaseParameters::identifiable_alone() const {
+  std::vector<int> alone;
+  for (int k = 0; k < full_size(); ++k)
+    if (identifiable_alone(k)) alone.push_back(k);
+  return alone;
+}
+
 }  // namespace ardl

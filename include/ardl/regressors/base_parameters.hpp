@@ -34,7 +34,15 @@ class BaseParameters {
   const std::vector<int>& dependent_columns() const { return dependent_; }
   /// Names of the base parameters: the kept column's name, with the columns regrouped into it,
   /// e.g. "lwr_link_2.Izz + 1*lwr_link_3.Iyy + ...".
+  /// A name with more than one term is a group: its estimate is the whole sum, and the leading
+  /// term (say an armature grouped with a link's Izz) read alone means nothing.
   const std::vector<std::string>& names() const { return names_; }
+  /// True if layout parameter k is a base parameter by itself (kept, with nothing regrouped
+  /// into it): the estimate of that base parameter is an estimate of k alone.
+  /// @throws InvalidArgumentError for k outside [0, full_size()).
+  bool identifiable_alone(int k) const;
+  /// The layout parameters that are identifiable alone, in layout order.
+  std::vector<int> identifiable_alone() const;
   /// K (b x p), theta_b = K theta.
   const Eigen::MatrixXd& regrouping_matrix() const { return K_; }
   /// beta (b x (p - b)): Y E_d = Y E_b beta.
