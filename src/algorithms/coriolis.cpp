@@ -12,10 +12,12 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
 void velocities(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& qd);
 }  // namespace detail
 
-void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
-                          const VectorRef& qd, const VectorRef& theta,
-                          Eigen::Ref<Eigen::MatrixXd> C) {
-  const char* fn = "coriolis_matrix";
+namespace {
+
+/// coriolis_matrix_into() with the checks naming `fn`.
+void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& qd, const VectorRef& theta,
+                             Eigen::Ref<Eigen::MatrixXd> C) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
@@ -81,9 +83,17 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
       C(bodies[i].v_index, bodies[j].v_index) = C(bodies[j].v_index, bodies[i].v_index) = 0.0;
 }
 
+}  // namespace
+
+void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          const VectorRef& qd, const VectorRef& theta,
+                          Eigen::Ref<Eigen::MatrixXd> C) {
+  checked_coriolis_matrix("coriolis_matrix_into", model, ws, q, qd, theta, C);
+}
+
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& qd, const VectorRef& theta) {
-  coriolis_matrix_into(model, ws, q, qd, theta, ws.C);
+  checked_coriolis_matrix("coriolis_matrix", model, ws, q, qd, theta, ws.C);
   return ws.C;
 }
 

@@ -7,10 +7,12 @@
 
 namespace ardl {
 
-void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
-                           const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
-                           Eigen::Ref<Eigen::VectorXd> qdd) {
-  const char* fn = "forward_dynamics";
+namespace {
+
+/// forward_dynamics_into() with the checks naming `fn`.
+void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
+                              const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
+                              Eigen::Ref<Eigen::VectorXd> qdd) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
@@ -61,10 +63,18 @@ void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
   }
 }
 
+}  // namespace
+
+void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
+                           Eigen::Ref<Eigen::VectorXd> qdd) {
+  checked_forward_dynamics("forward_dynamics_into", model, ws, q, qd, tau, theta, qdd);
+}
+
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau,
                                         const VectorRef& theta) {
-  forward_dynamics_into(model, ws, q, qd, tau, theta, ws.qdd);
+  checked_forward_dynamics("forward_dynamics", model, ws, q, qd, tau, theta, ws.qdd);
   return ws.qdd;
 }
 

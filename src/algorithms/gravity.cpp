@@ -4,9 +4,11 @@
 
 namespace ardl {
 
-void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
-                          const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g) {
-  const char* fn = "gravity_torques";
+namespace {
+
+/// gravity_torques_into() with the checks naming `fn`.
+void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
@@ -31,9 +33,16 @@ void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
   }
 }
 
+}  // namespace
+
+void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g) {
+  checked_gravity_torques("gravity_torques_into", model, ws, q, theta, g);
+}
+
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& theta) {
-  gravity_torques_into(model, ws, q, theta, ws.g);
+  checked_gravity_torques("gravity_torques", model, ws, q, theta, ws.g);
   return ws.g;
 }
 

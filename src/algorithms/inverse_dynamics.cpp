@@ -60,10 +60,12 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
 
 }  // namespace detail
 
-void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
-                           const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
-                           Eigen::Ref<Eigen::VectorXd> tau) {
-  const char* fn = "inverse_dynamics";
+namespace {
+
+/// inverse_dynamics_into() with the checks naming `fn`.
+void checked_inverse_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
+                              const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
+                              Eigen::Ref<Eigen::VectorXd> tau) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
@@ -73,10 +75,18 @@ void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
   detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
 }
 
+}  // namespace
+
+void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
+                           Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_inverse_dynamics("inverse_dynamics_into", model, ws, q, qd, qdd, theta, tau);
+}
+
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& qdd,
                                         const VectorRef& theta) {
-  inverse_dynamics_into(model, ws, q, qd, qdd, theta, ws.tau);
+  checked_inverse_dynamics("inverse_dynamics", model, ws, q, qd, qdd, theta, ws.tau);
   return ws.tau;
 }
 

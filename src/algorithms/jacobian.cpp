@@ -38,10 +38,12 @@ void to_local(const Eigen::Matrix3d& R, Eigen::Ref<Eigen::MatrixXd> J) {
 
 }  // namespace
 
-void frame_jacobian_into(const Model& model, Workspace& ws,
-                         const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
-                         ReferenceFrame reference, Eigen::Ref<Eigen::MatrixXd> J) {
-  const char* fn = "frame_jacobian";
+namespace {
+
+/// frame_jacobian_into() with the checks naming `fn`.
+void checked_frame_jacobian(const char* fn, const Model& model, Workspace& ws,
+                            const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
+                            ReferenceFrame reference, Eigen::Ref<Eigen::MatrixXd> J) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_frame(fn, model, frame);
@@ -55,19 +57,29 @@ void frame_jacobian_into(const Model& model, Workspace& ws,
   if (reference == ReferenceFrame::Local) to_local(Xf.rotation, J);
 }
 
+}  // namespace
+
+void frame_jacobian_into(const Model& model, Workspace& ws,
+                         const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
+                         ReferenceFrame reference, Eigen::Ref<Eigen::MatrixXd> J) {
+  checked_frame_jacobian("frame_jacobian_into", model, ws, q, frame, reference, J);
+}
+
 const Eigen::MatrixXd& frame_jacobian(const Model& model, Workspace& ws,
                                       const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
                                       ReferenceFrame reference) {
-  frame_jacobian_into(model, ws, q, frame, reference, ws.jacobian);
+  checked_frame_jacobian("frame_jacobian", model, ws, q, frame, reference, ws.jacobian);
   return ws.jacobian;
 }
 
-void frame_jacobian_time_derivative_into(const Model& model, Workspace& ws,
-                                         const Eigen::Ref<const Eigen::VectorXd>& q,
-                                         const Eigen::Ref<const Eigen::VectorXd>& qd, int frame,
-                                         ReferenceFrame reference,
-                                         Eigen::Ref<Eigen::MatrixXd> Jdot) {
-  const char* fn = "frame_jacobian_time_derivative";
+namespace {
+
+/// frame_jacobian_time_derivative_into() with the checks naming `fn`.
+void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, Workspace& ws,
+                                            const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Ref<const Eigen::VectorXd>& qd, int frame,
+                                            ReferenceFrame reference,
+                                            Eigen::Ref<Eigen::MatrixXd> Jdot) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
@@ -116,11 +128,23 @@ void frame_jacobian_time_derivative_into(const Model& model, Workspace& ws,
   }
 }
 
+}  // namespace
+
+void frame_jacobian_time_derivative_into(const Model& model, Workspace& ws,
+                                         const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& qd, int frame,
+                                         ReferenceFrame reference,
+                                         Eigen::Ref<Eigen::MatrixXd> Jdot) {
+  checked_frame_jacobian_time_derivative("frame_jacobian_time_derivative_into", model, ws, q, qd,
+                                         frame, reference, Jdot);
+}
+
 const Eigen::MatrixXd& frame_jacobian_time_derivative(const Model& model, Workspace& ws,
                                                       const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
                                                       int frame, ReferenceFrame reference) {
-  frame_jacobian_time_derivative_into(model, ws, q, qd, frame, reference, ws.jacobian_dot);
+  checked_frame_jacobian_time_derivative("frame_jacobian_time_derivative", model, ws, q, qd, frame,
+                                         reference, ws.jacobian_dot);
   return ws.jacobian_dot;
 }
 

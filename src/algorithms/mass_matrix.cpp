@@ -5,9 +5,11 @@
 
 namespace ardl {
 
-void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& theta,
-                      Eigen::Ref<Eigen::MatrixXd> M) {
-  const char* fn = "mass_matrix";
+namespace {
+
+/// mass_matrix_into() with the checks naming `fn`.
+void checked_mass_matrix(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
+                         const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> M) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
@@ -47,9 +49,16 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
       M(bodies[i].v_index, bodies[j].v_index) = M(bodies[j].v_index, bodies[i].v_index) = 0.0;
 }
 
+}  // namespace
+
+void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& theta,
+                      Eigen::Ref<Eigen::MatrixXd> M) {
+  checked_mass_matrix("mass_matrix_into", model, ws, q, theta, M);
+}
+
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                    const VectorRef& theta) {
-  mass_matrix_into(model, ws, q, theta, ws.M);
+  checked_mass_matrix("mass_matrix", model, ws, q, theta, ws.M);
   return ws.M;
 }
 

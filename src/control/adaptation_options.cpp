@@ -6,6 +6,7 @@
 
 #include "../model/check_inputs.hpp"
 #include "ardl/core/errors.hpp"
+#include "../regressors/check_fits.hpp"
 
 namespace ardl::detail {
 
@@ -22,6 +23,12 @@ std::string entry(const char* name, Eigen::Index i, double value) {
 }
 
 }  // namespace
+
+const ParameterLayout& fitting_layout(const char* who, const Model& model,
+                                      const ParameterLayout& layout, const BaseParameters& base) {
+  ardl::detail::check_layout_and_base_fit(who, model, layout, base);
+  return layout;
+}
 
 void check_positive(const char* who, const char* name, double value, const Model& model) {
   if (!(value > 0.0 && std::isfinite(value))) {
@@ -63,7 +70,8 @@ ParameterBox parameter_box(const char* who, const Eigen::VectorXd& lower, const 
     if (std::isnan(box.lower[i]) || std::isnan(box.upper[i]) || box.lower[i] > box.upper[i]) {
       std::ostringstream s;
       s << "the box of parameter " << i << " is [" << box.lower[i] << ", " << box.upper[i]
-        << "], expected lower <= upper and no NaN";
+        << "] = [options.lower_bound[" << i << "], options.upper_bound[" << i
+        << "]], expected lower <= upper and no NaN";
       throw_invalid(who, s.str(), model);
     }
     box.active = box.active || std::isfinite(box.lower[i]) || std::isfinite(box.upper[i]);

@@ -1,9 +1,12 @@
-// Checks and resolves the options the adaptive controllers share (gains, initial estimate, box).
+// Checks and resolves what the model-based controllers share (layout, gains, initial estimate,
+// box).
 #pragma once
 
 #include <Eigen/Core>
 
 #include "ardl/model/model.hpp"
+#include "ardl/regressors/base_parameters.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
 
 namespace ardl::detail {
 
@@ -12,6 +15,10 @@ namespace ardl::detail {
 Eigen::VectorXd positive_diagonal(const char* who, const char* scalar_name, double scalar,
                                   const char* diagonal_name, const Eigen::VectorXd& diagonal,
                                   Eigen::Index size, const char* size_name, const Model& model);
+
+/// `layout` if it fits the model and `base` was computed for it; DimensionError naming `who`.
+const ParameterLayout& fitting_layout(const char* who, const Model& model,
+                                      const ParameterLayout& layout, const BaseParameters& base);
 
 /// A positive finite scalar option (dt, cut-off); InvalidArgumentError otherwise.
 void check_positive(const char* who, const char* name, double value, const Model& model);

@@ -9,7 +9,8 @@ AdaptiveController::AdaptiveController(const Model& model, const ParameterLayout
                                        const char* who, const Eigen::VectorXd& initial_estimate,
                                        const Eigen::VectorXd& lower_bound,
                                        const Eigen::VectorXd& upper_bound)
-    : Controller(model, gains, who), products_(model, layout, base),
+    : Controller(model, gains, who),
+      products_(model, ardl::detail::fitting_layout(who, model, layout, base), base),
       compute_name_(std::string(who) + "::compute") {
   const Eigen::Index b = base.size();
   const ardl::detail::ParameterBox box = ardl::detail::parameter_box(who, lower_bound, upper_bound, b, model);

@@ -2,11 +2,26 @@
 
 #include <string>
 
-#include "../model/check_inputs.hpp"
+#include "../algorithms/common.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
 
 namespace ardl::control {
+
+namespace {
+
+/// The state of every product, checked under the product's own name.
+void check_state(const char* fn, const Model& model, const Workspace& ws,
+                 const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                 const Eigen::Ref<const Eigen::VectorXd>& qd_r,
+                 const Eigen::Ref<const Eigen::VectorXd>& qdd_r) {
+  ardl::detail::check_q(fn, q, model, ws);
+  ardl::detail::check_v(fn, "qd", qd, model, ws);
+  ardl::detail::check_v(fn, "qd_r", qd_r, model, ws);
+  ardl::detail::check_v(fn, "qdd_r", qdd_r, model, ws);
+}
+
+}  // namespace
 
 BaseRegressorProducts::BaseRegressorProducts(const Model& model, const ParameterLayout& layout,
                                              const BaseParameters& base)
@@ -29,6 +44,7 @@ const Eigen::VectorXd& BaseRegressorProducts::times(const Eigen::Ref<const Eigen
                                                     const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
                                                     const Eigen::Ref<const Eigen::VectorXd>& theta_b) {
   const char* fn = "BaseRegressorProducts::times";
+  check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
   detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
@@ -39,6 +55,9 @@ const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
     const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
     const Eigen::Ref<const Eigen::VectorXd>& qd_r, const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
     const Eigen::Ref<const Eigen::VectorXd>& s) {
+  const char* fn = "BaseRegressorProducts::transpose_times";
+  check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
+  ardl::detail::check_v(fn, "s", s, model_, ws_);
   const Eigen::VectorXd& full =
       slotine_li_regressor_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
@@ -50,8 +69,10 @@ const Eigen::VectorXd& BaseRegressorProducts::times_and_transpose_times(
     const Eigen::Ref<const Eigen::VectorXd>& qd_r, const Eigen::Ref<const Eigen::VectorXd>& qdd_r,
     const Eigen::Ref<const Eigen::VectorXd>& theta_b, const Eigen::Ref<const Eigen::VectorXd>& s) {
   const char* fn = "BaseRegressorProducts::times_and_transpose_times";
+  check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
   detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
+  ardl::detail::check_v(fn, "s", s, model_, ws_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
   slotine_li_regressor_times_and_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_, s);
   const Eigen::VectorXd& full = ws_.regressor_product;

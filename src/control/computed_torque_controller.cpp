@@ -1,6 +1,7 @@
 #include "ardl/control/computed_torque_controller.hpp"
 
 #include "../model/check_inputs.hpp"
+#include "adaptation_options.hpp"
 
 namespace ardl::control {
 
@@ -8,7 +9,10 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const Par
                                                    const BaseParameters& base,
                                                    const Eigen::Ref<const Eigen::VectorXd>& theta_b,
                                                    const TrackingGains& gains)
-    : Controller(model, gains, "ComputedTorqueController"), products_(model, layout, base),
+    : Controller(model, gains, "ComputedTorqueController"),
+      products_(model,
+                ardl::detail::fitting_layout("ComputedTorqueController", model, layout, base),
+                base),
       theta_b_(theta_b) {
   const char* fn = "ComputedTorqueController";
   detail::check_size(fn, "theta_b", theta_b.size(), base.size(), "base.size()", model);

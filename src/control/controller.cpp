@@ -10,6 +10,8 @@ namespace ardl::control {
 
 TrackingGains TrackingGains::uniform(int nv, double lambda, double kd) {
   if (nv < 0) throw InvalidArgumentError("TrackingGains::uniform(): nv is " + std::to_string(nv));
+  ardl::detail::check_positive_finite("TrackingGains::uniform", "lambda", lambda);
+  ardl::detail::check_positive_finite("TrackingGains::uniform", "kd", kd);
   return {Eigen::VectorXd::Constant(nv, lambda), Eigen::VectorXd::Constant(nv, kd)};
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <string>
 
+#include "../model/check_inputs.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
@@ -18,6 +19,7 @@ void check_samples(const char* fn, const Model& model, const Eigen::Ref<const Ei
                          " rows, expected model.nq() = " + std::to_string(model.nq()) + " (model \"" +
                          model.name() + "\")");
   if (q.cols() < 1) throw InvalidArgumentError(std::string(fn) + "(): no sample (q has no column)");
+  ardl::detail::check_finite(fn, "q", q);
 }
 
 }  // namespace
@@ -26,8 +28,10 @@ Eigen::VectorXd inertia_scaled_feedback_gains(const Model& model, const Eigen::R
                                               double bandwidth, double dt, double max_radius) {
   const char* fn = "inertia_scaled_feedback_gains";
   check_samples(fn, model, q);
-  if (!(bandwidth > 0) || !(dt > 0) || !(max_radius > 0) || !std::isfinite(bandwidth) || !std::isfinite(dt))
-    throw InvalidArgumentError(std::string(fn) + "(): bandwidth, dt and max_radius must be positive and finite");
+  ardl::detail::check_positive_finite(fn, "bandwidth", bandwidth);
+  ardl::detail::check_positive_finite(fn, "dt", dt);
+  if (!(max_radius > 0))  // +inf allowed: no bound
+    ardl::detail::throw_invalid_value(fn, "max_radius", max_radius, "positive");
   Workspace ws(model);
   Eigen::VectorXd kd = bandwidth * mass_matrix(model, ws, q.col(0)).diagonal();
   const Eigen::VectorXd root = kd.cwiseSqrt();
@@ -57,10 +61,14 @@ Eigen::VectorXd mass_normalized_adaptation_gains(const Model& model, const Param
     throw DimensionError(std::string(fn) + "(): qd and qdd must be model.nv() x " + std::to_string(q.cols()) +
                          " like q, got " + std::to_string(qd.rows()) + " x " + std::to_string(qd.cols()) +
                          " and " + std::to_string(qdd.rows()) + " x " + std::to_string(qdd.cols()));
+  ardl::detail::check_finite(fn, "qd", qd);
+  ardl::detail::check_finite(fn, "qdd", qdd);
+  if (!layout.fits(model))
+    throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
+                         "than \"" + model.name() + "\"");
   if (base.full_size() != layout.size())
     throw DimensionError(std::string(fn) + "(): the base parameters were computed for another layout");
-  if (!(rate > 0) || !std::isfinite(rate))
-    throw InvalidArgumentError(std::string(fn) + "(): rate must be positive and finite");
+  ardl::detail::check_positive_finite(fn, "rate", rate);
   Workspace ws(model, layout);
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(base.size());
   for (Eigen::Index k = 0; k < q.cols(); ++k) {

@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 
+#include "../model/check_inputs.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/filtered_regressor.hpp"
 #include "ardl/regressors/regressors.hpp"
@@ -72,6 +73,8 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
     check_data("stack_filtered_regressors", name, *x, model, samples);
   if (skip < 0 || skip >= N)
     throw InvalidArgumentError("stack_filtered_regressors(): skip must be in [0, samples)");
+  detail::check_positive_finite("stack_filtered_regressors", "cutoff_hz", cutoff_hz);
+  detail::check_positive_finite("stack_filtered_regressors", "dt", dt);
   if (base && base->full_size() != layout.size())
     throw DimensionError("stack_filtered_regressors(): the base parameters were computed for another layout");
   // In base coordinates the filter state is nv x b (algorithms.md §4.3).
@@ -93,6 +96,15 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
 }
 
 namespace {
+
+/// problem.T of size problem.W.rows(), both finite.
+void check_problem(const char* fn, const RegressionProblem& pr) {
+  if (pr.T.size() != pr.W.rows())
+    throw DimensionError(std::string(fn) + "(): problem.T has size " + std::to_string(pr.T.size()) +
+                         ", expected problem.W.rows() = " + std::to_string(pr.W.rows()));
+  detail::check_finite(fn, "problem.W", pr.W);
+  detail::check_finite(fn, "problem.T", pr.T);
+}
 
 LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, const char* fn) {
   if (W.rows() < W.cols() || W.rows() != T.size())
@@ -117,10 +129,9 @@ LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, con
   return r;
 }
 
-}  // namespace
-
-LeastSquaresResult least_squares(const RegressionProblem& pr) {
-  LeastSquaresResult r = solve(pr.W, pr.T, "least_squares");
+/// least_squares() without the checks of the problem.
+LeastSquaresResult ordinary_least_squares(const RegressionProblem& pr, const char* fn) {
+  LeastSquaresResult r = solve(pr.W, pr.T, fn);
   const Eigen::VectorXd e = pr.T - pr.W * r.estimate;
   const double dof = static_cast<double>(pr.W.rows() - pr.W.cols());
   const double sigma = std::sqrt(e.squaredNorm() / dof);
@@ -133,11 +144,19 @@ LeastSquaresResult least_squares(const RegressionProblem& pr) {
   return r;
 }
 
+}  // namespace
+
+LeastSquaresResult least_squares(const RegressionProblem& pr) {
+  check_problem("least_squares", pr);
+  return ordinary_least_squares(pr, "least_squares");
+}
+
 LeastSquaresResult weighted_least_squares(const RegressionProblem& pr) {
-  const LeastSquaresResult ols = least_squares(pr);
+  check_problem("weighted_least_squares", pr);
   const int n = pr.nv;
   if (n <= 0 || pr.W.rows() % n != 0)
     throw InvalidArgumentError("weighted_least_squares(): problem.nv must divide the number of rows");
+  const LeastSquaresResult ols = ordinary_least_squares(pr, "weighted_least_squares");
   const Eigen::VectorXd e = pr.T - pr.W * ols.estimate;
   const Eigen::Index samples = pr.W.rows() / n;
   const double b = static_cast<double>(pr.W.cols());

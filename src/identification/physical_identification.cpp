@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../model/check_inputs.hpp"
 #include "ardl/core/errors.hpp"
 
 namespace ardl {
@@ -60,10 +61,26 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
                                                             const PhysicalIdentificationOptions& o) {
   const char* fn = "identify_physically_consistent";
   const int p = layout.size(), nb = model.num_bodies();
-  if (!layout.fits(model) || problem.W.cols() != p || problem.W.rows() != problem.T.size())
-    throw DimensionError(std::string(fn) + "(): W is " + std::to_string(problem.W.rows()) + " x " +
-                         std::to_string(problem.W.cols()) + ", expected rows x layout.size() = " +
-                         std::to_string(p) + " (the full layout, not base parameters)");
+  if (!layout.fits(model))
+    throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
+                         "than \"" + model.name() + "\"");
+  if (problem.W.cols() != p)
+    throw DimensionError(std::string(fn) + "(): problem.W is " + std::to_string(problem.W.rows()) +
+                         " x " + std::to_string(problem.W.cols()) +
+                         ", expected rows x layout.size() = " + std::to_string(p) +
+                         " (the full layout, not base parameters)");
+  if (problem.T.size() != problem.W.rows())
+    throw DimensionError(std::string(fn) + "(): problem.T has size " +
+                         std::to_string(problem.T.size()) + ", expected problem.W.rows() = " +
+                         std::to_string(problem.W.rows()));
+  detail::check_finite(fn, "problem.W", problem.W);
+  detail::check_finite(fn, "problem.T", problem.T);
+  detail::check_non_negative_finite(fn, "options.regularization", o.regularization);
+  detail::check_non_negative_finite(fn, "options.epsilon", o.epsilon);
+  detail::check_positive_finite(fn, "options.relative_gap", o.relative_gap);
+  if (o.max_newton_iterations < 0)
+    detail::throw_invalid_value(fn, "options.max_newton_iterations", o.max_newton_iterations,
+                                ">= 0");
   Eigen::VectorXd theta = o.initial;
   if (theta.size() == 0) {
     theta = Eigen::VectorXd::Zero(p);

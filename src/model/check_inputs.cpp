@@ -20,4 +20,25 @@ void throw_non_finite(const char* function, const char* argument, Eigen::Index i
   throw NonFiniteError(s.str());
 }
 
+void throw_non_finite(const char* function, const char* argument, Eigen::Index index,
+                      double value) {
+  std::ostringstream s;
+  s << function << "(): " << argument << "[" << index << "] is " << value;
+  throw NonFiniteError(s.str());
+}
+
+void throw_non_finite(const char* function, const char* argument, Eigen::Index row,
+                      Eigen::Index col, double value) {
+  std::ostringstream s;
+  s << function << "(): " << argument << "(" << row << ", " << col << ") is " << value;
+  throw NonFiniteError(s.str());
+}
+
+void throw_invalid_value(const char* function, const char* argument, double value,
+                         const char* expected) {
+  std::ostringstream s;
+  s << function << "(): " << argument << " is " << value << ", expected " << expected;
+  throw InvalidArgumentError(s.str());
+}
+
 }  // namespace ardl::detail

@@ -17,6 +17,15 @@ namespace ardl::detail {
 [[noreturn]] void throw_non_finite(const char* function, const char* argument, Eigen::Index index,
                                    double value, const Model& model);
 
+/// The same without a model (for objects that do not keep one: BaseParameters, problems, ...).
+[[noreturn]] void throw_non_finite(const char* function, const char* argument, Eigen::Index index,
+                                   double value);
+[[noreturn]] void throw_non_finite(const char* function, const char* argument, Eigen::Index row,
+                                   Eigen::Index col, double value);
+/// InvalidArgumentError "function(): argument is value, expected <expected>".
+[[noreturn]] void throw_invalid_value(const char* function, const char* argument, double value,
+                                      const char* expected);
+
 inline void check_size(const char* function, const char* argument, Eigen::Index actual,
                        Eigen::Index expected, const char* expected_name, const Model& model) {
   if (actual != expected) throw_size(function, argument, actual, expected, expected_name, model);
@@ -29,6 +38,30 @@ void check_finite(const char* function, const char* argument,
     const double value = x.derived().data()[i];
     if (!std::isfinite(value)) throw_non_finite(function, argument, i, value, model);
   }
+}
+
+/// Finiteness of a vector ("argument[i]") or matrix ("argument(i, j)") without a model.
+template <class Derived>
+void check_finite(const char* function, const char* argument, const Eigen::DenseBase<Derived>& x) {
+  for (Eigen::Index j = 0; j < x.cols(); ++j)
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      const double value = x.coeff(i, j);
+      if (std::isfinite(value)) continue;
+      if (Derived::IsVectorAtCompileTime) throw_non_finite(function, argument, i + j, value);
+      throw_non_finite(function, argument, i, j, value);
+    }
+}
+
+/// value > 0 and finite; InvalidArgumentError otherwise.
+inline void check_positive_finite(const char* function, const char* argument, double value) {
+  if (!(value > 0.0 && std::isfinite(value)))
+    throw_invalid_value(function, argument, value, "positive and finite");
+}
+
+/// value >= 0 and finite; InvalidArgumentError otherwise.
+inline void check_non_negative_finite(const char* function, const char* argument, double value) {
+  if (!(value >= 0.0 && std::isfinite(value)))
+    throw_invalid_value(function, argument, value, "non-negative and finite");
 }
 
 }  // namespace ardl::detail

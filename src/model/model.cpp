@@ -53,6 +53,14 @@ const Frame& Model::frame(int i) const {
   return frames_[i];
 }
 
+Vector10d Model::body_parameters(int body) const {
+  if (body < 0 || body >= num_bodies())
+    throw InvalidArgumentError("Model::body_parameters(): body " + std::to_string(body) +
+                               " outside [0, " + std::to_string(num_bodies()) + ") (model \"" +
+                               name_ + "\")");
+  return parameters_.segment<10>(10 * body);
+}
+
 std::optional<int> Model::find_body(const std::string& n) const {
   return find_by_name(bodies_, n, link_of);
 }

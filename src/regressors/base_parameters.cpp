@@ -58,6 +58,13 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
   if (!layout.fits(model))
     throw DimensionError("compute_base_parameters(): the parameter layout was made for another "
                          "model than \"" + model.name() + "\"");
+  if (options.samples < 0)
+    detail::throw_invalid_value("compute_base_parameters", "options.samples", options.samples,
+                                ">= 0");
+  detail::check_non_negative_finite("compute_base_parameters", "options.tolerance",
+                                    options.tolerance);
+  detail::check_non_negative_finite("compute_base_parameters", "options.coefficient_tolerance",
+                                    options.coefficient_tolerance);
   const int n = model.nv(), p = layout.size();
   BaseParameters base;
   if (p == 0) {  // a model without moving joints: nothing to reduce
@@ -147,32 +154,51 @@ Eigen::VectorXd BaseParameters::project(const Eigen::Ref<const Eigen::VectorXd>&
   if (theta.size() != full_size())
     throw DimensionError("BaseParameters::project(): theta has size " + std::to_string(theta.size()) +
                          ", expected " + std::to_string(full_size()));
+  detail::check_finite("BaseParameters::project", "theta", theta);
   return K_ * theta;
 }
 
+namespace {
+
+/// Y_b = Y E_b with the checks naming `fn`.
+void checked_reduce(const char* fn, const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                    Eigen::Ref<Eigen::MatrixXd> Yb, const std::vector<int>& independent,
+                    int full_size) {
+  const int size = static_cast<int>(independent.size());
+  if (Y.cols() != full_size || Yb.cols() != size || Yb.rows() != Y.rows())
+    throw DimensionError(std::string(fn) + "(): Y is " + std::to_string(Y.rows()) + " x " +
+                         std::to_string(Y.cols()) + " and Yb " + std::to_string(Yb.rows()) + " x " +
+                         std::to_string(Yb.cols()) + ", expected r x " + std::to_string(full_size) +
+                         " and r x " + std::to_string(size));
+  detail::check_finite(fn, "Y", Y);
+  for (int i = 0; i < size; ++i) Yb.col(i) = Y.col(independent[i]);
+}
+
+}  // namespace
+
 void BaseParameters::reduce_into(const Eigen::Ref<const Eigen::MatrixXd>& Y,
                                  Eigen::Ref<Eigen::MatrixXd> Yb) const {
-  if (Y.cols() != full_size() || Yb.cols() != size() || Yb.rows() != Y.rows())
-    throw DimensionError("BaseParameters::reduce(): Y is " + std::to_string(Y.rows()) + " x " +
-                         std::to_string(Y.cols()) + " and Yb " + std::to_string(Yb.rows()) + " x " +
-                         std::to_string(Yb.cols()) + ", expected r x " + std::to_string(full_size()) +
-                         " and r x " + std::to_string(size()));
-  for (int i = 0; i < size(); ++i) Yb.col(i) = Y.col(independent_[i]);
+  checked_reduce("BaseParameters::reduce_into", Y, Yb, independent_, full_size());
 }
 
 Eigen::MatrixXd BaseParameters::reduce(const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
   Eigen::MatrixXd Yb(Y.rows(), size());
-  reduce_into(Y, Yb);
+  checked_reduce("BaseParameters::reduce", Y, Yb, independent_, full_size());
   return Yb;
 }
 
 Eigen::VectorXd BaseParameters::full_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta_b,
                                                 const Eigen::Ref<const Eigen::VectorXd>& prior) const {
-  if (theta_b.size() != size() || prior.size() != full_size())
+  if (theta_b.size() != size())
     throw DimensionError("BaseParameters::full_parameters(): theta_b has size " +
-                         std::to_string(theta_b.size()) + " (expected " + std::to_string(size()) +
-                         "), prior " + std::to_string(prior.size()) + " (expected " +
-                         std::to_string(full_size()) + ")");
+                         std::to_string(theta_b.size()) + ", expected size() = " +
+                         std::to_string(size()));
+  if (prior.size() != full_size())
+    throw DimensionError("BaseParameters::full_parameters(): prior has size " +
+                         std::to_string(prior.size()) + ", expected full_size() = " +
+                         std::to_string(full_size()));
+  detail::check_finite("BaseParameters::full_parameters", "theta_b", theta_b);
+  detail::check_finite("BaseParameters::full_parameters", "prior", prior);
   Eigen::VectorXd theta = prior;
   const Eigen::VectorXd delta = theta_b - K_ * prior;
   for (int i = 0; i < size(); ++i) theta[independent_[i]] += delta[i];

@@ -46,8 +46,14 @@ int ParameterLayout::column(const std::string& name) const {
   throw InvalidArgumentError("ParameterLayout::column(): no column named '" + name + "'");
 }
 
+void ParameterLayout::throw_joint_index(const char* function, int joint) const {
+  throw InvalidArgumentError(std::string(function) + "(): joint index " + std::to_string(joint) +
+                             " outside [0, " + std::to_string(nv_) + ")");
+}
+
 int ParameterLayout::joint_column(int joint, const char* which) const {
   static const char* suffix[4] = {"Fv", "Fc", "Fo", "Ia"};
+  if (joint < 0 || joint >= nv_) throw_joint_index("ParameterLayout::joint_column", joint);
   for (int k = 0; k < 4; ++k)
     if (std::strcmp(which, suffix[k]) == 0)
       return offset_[k] < 0 ? -1 : 10 * nb_ + per_joint_ * joint + offset_[k];

@@ -17,7 +17,8 @@ namespace ardl::control {
 struct TrackingGains {
   Eigen::VectorXd lambda;  ///< 1/s, size nv, > 0
   Eigen::VectorXd kd;      ///< N m s / rad, size nv, > 0
-  /// The same gain on every joint.
+  /// The same gain on every joint. @throws InvalidArgumentError (nv < 0, a gain not positive
+  /// and finite).
   static TrackingGains uniform(int nv, double lambda, double kd);
 };
 

@@ -15,8 +15,9 @@ namespace ardl::control {
 /// scaled down if needed so that the spectral radius of dt M(q)^-1 K_D stays within max_radius
 /// on every column of `q` (nq x N samples, e.g. along the reference). A feedback -K_D s held
 /// over the period dt is stable only while that radius is below 2.
-/// @throws DimensionError (q rows), InvalidArgumentError (bandwidth, dt, max_radius not
-///         positive, no sample), PhysicalConsistencyError (M not positive definite at a sample).
+/// @throws DimensionError (q rows), NonFiniteError (q), InvalidArgumentError (bandwidth, dt,
+///         max_radius not positive, no sample), PhysicalConsistencyError (M not positive definite
+///         at a sample).
 Eigen::VectorXd inertia_scaled_feedback_gains(const Model& model, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                               double bandwidth, double dt, double max_radius = 0.5);
 
@@ -26,7 +27,8 @@ Eigen::VectorXd inertia_scaled_feedback_gains(const Model& model, const Eigen::R
 /// E is the mean over the samples (columns of q, qd, qdd: nq x N, nv x N, nv x N) of the
 /// Slotine-Li regressor with qd_r = qd, qdd_r = qdd, and M the nominal mass matrix. Columns
 /// that are zero on every sample get the largest gain of the others.
-/// @throws DimensionError (sizes), InvalidArgumentError (rate not positive, no sample).
+/// @throws DimensionError (sizes, layout), NonFiniteError (q, qd, qdd), InvalidArgumentError
+///         (rate not positive, no sample).
 Eigen::VectorXd mass_normalized_adaptation_gains(const Model& model, const ParameterLayout& layout,
                                                  const BaseParameters& base,
                                                  const Eigen::Ref<const Eigen::MatrixXd>& q,

@@ -20,6 +20,8 @@ struct FourierTrajectory {
 
   int harmonics() const { return static_cast<int>(a.cols()); }
   double period() const { return 1.0 / base_frequency_hz; }
+  /// @throws DimensionError (a, b not q0.size() x harmonics, q, qd, qdd not q0.size()),
+  ///         NonFiniteError (t, q0, a, b), InvalidArgumentError (base_frequency_hz).
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
                 Eigen::Ref<Eigen::VectorXd> qdd) const;
 };
@@ -37,6 +39,8 @@ struct ExcitationOptions {
 };
 
 /// Condition number of the base regressor stacked over `samples` states of one period.
+/// @throws DimensionError (layout, base, trajectory sizes), NonFiniteError (trajectory),
+///         InvalidArgumentError (samples < 1, base frequency).
 double excitation_condition_number(const Model& model, const ParameterLayout& layout,
                                    const BaseParameters& base, const FourierTrajectory& trajectory,
                                    int samples);
@@ -44,6 +48,7 @@ double excitation_condition_number(const Model& model, const ParameterLayout& la
 /// A trajectory within limits (positions within the range shrunk by the margin around its middle,
 /// velocities within the shrunk limits, checked on a fine grid), found by random search that
 /// lowers cond(W_b).
+/// @throws InvalidArgumentError for an option outside its range, DimensionError (layout, base).
 FourierTrajectory optimize_excitation(const Model& model, const ParameterLayout& layout,
                                       const BaseParameters& base, const ExcitationOptions& options = {});
 

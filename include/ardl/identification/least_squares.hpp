@@ -38,12 +38,15 @@ RegressionProblem stack_regressors(const Model& model, const ParameterLayout& la
 /// rows W_k and targets tau_f,k of a FilteredRegressor with the given cut-off, skipping the first
 /// `skip` samples (the filter's start). data.tau column k must be the torque applied over
 /// (k-1, k]; data.qdd is not used and may be empty.
+/// @throws as stack_regressors, and InvalidArgumentError for cutoff_hz or dt not positive and
+///         finite or skip outside [0, samples).
 RegressionProblem stack_filtered_regressors(const Model& model, const ParameterLayout& layout,
                                             const JointTrajectoryData& data, double cutoff_hz,
                                             double dt, int skip, const BaseParameters* base = nullptr);
 
 /// Ordinary least squares by column-pivoted QR (no normal equations).
-/// @throws InvalidArgumentError if W has fewer rows than columns or is rank deficient.
+/// @throws DimensionError if T does not have W.rows() entries, NonFiniteError for NaN or inf in
+///         W or T, InvalidArgumentError if W has fewer rows than columns or is rank deficient.
 LeastSquaresResult least_squares(const RegressionProblem& problem);
 
 /// Weighted least squares (Gautier): OLS, per-joint noise sigma_j from the residuals, rows of

@@ -51,10 +51,12 @@ struct PhysicalIdentificationResult {
 /// means: every body's pseudo-inertia positive definite (mass positive, the rotational inertia
 /// satisfying the triangle inequalities about the centre of mass) and, for each joint column of
 /// the layout, Fv >= 0, Fc >= 0 and Ia >= 0 (Fo, a torque offset, has either sign).
-/// @throws DimensionError if W does not have layout.size() columns or an option has the wrong
-///         size, InvalidArgumentError for a negative or non-finite prior weight or an unknown
-///         fixed index, PhysicalConsistencyError if options.initial's bodies are not strictly
-///         feasible.
+/// @throws DimensionError if W does not have layout.size() columns, T not W.rows() entries or an
+///         option has the wrong size, NonFiniteError for NaN or inf in W, T, options.initial or
+///         options.prior, InvalidArgumentError for a negative or non-finite prior weight,
+///         regularization or epsilon, a relative_gap not positive and finite, a negative
+///         max_newton_iterations or an unknown fixed index, PhysicalConsistencyError if
+///         options.initial's bodies are not strictly feasible.
 PhysicalIdentificationResult identify_physically_consistent(
     const Model& model, const ParameterLayout& layout, const RegressionProblem& problem,
     const PhysicalIdentificationOptions& options = {});

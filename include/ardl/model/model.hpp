@@ -103,7 +103,8 @@ class Model {
   /// Nominal inertial parameters theta (10 per body, ARDL order, body frame, about its origin;
   /// fixed-joint children merged). Every dynamics function also accepts a caller's theta.
   const Eigen::VectorXd& parameters() const { return parameters_; }
-  Vector10d body_parameters(int body) const { return parameters_.segment<10>(10 * body); }
+  /// @throws InvalidArgumentError for a body outside [0, num_bodies()).
+  Vector10d body_parameters(int body) const;
   /// "link.m", "link.mcx", ... for each entry of parameters().
   std::vector<std::string> parameter_names() const;
   /// A copy of this model with other nominal parameters (size 10 nb, finite; not required to be

@@ -51,6 +51,7 @@ class BaseParameters {
   const Eigen::VectorXd& relative_pivots() const { return pivots_; }
   double threshold() const { return threshold_; }
 
+  /// The methods below throw DimensionError for wrong sizes, NonFiniteError for NaN or inf.
   Eigen::VectorXd project(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
   /// Y_b = Y E_b (nv x b). The _into form writes a caller's matrix without allocating.
   Eigen::MatrixXd reduce(const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
@@ -73,6 +74,8 @@ class BaseParameters {
 /// Stacks standard regressors at random states (q within limits, qd and qdd random) and reduces
 /// them by column-pivoted QR on the stacked regressor itself (not on Y^T Y), with columns scaled to
 /// unit norm so that units do not decide the rank. Deterministic for a given seed.
+/// @throws DimensionError (layout of another model), InvalidArgumentError (negative samples,
+///         tolerances not non-negative and finite, a reduction that fails its identity check).
 BaseParameters compute_base_parameters(const Model& model, const ParameterLayout& layout,
                                        const BaseParameterOptions& options = {});
 

@@ -43,9 +43,14 @@ class ParameterLayout {
   /// Column of a name; throws InvalidArgumentError if it is not a column.
   int column(const std::string& name) const;
   /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of joint j, or -1 if not in the layout.
+  /// @throws InvalidArgumentError for j outside [0, nv()) or an unknown parameter.
   int joint_column(int joint, const char* which) const;
   /// Width of joint j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
-  double coulomb_width(int joint) const { return widths_[static_cast<std::size_t>(joint)]; }
+  /// @throws InvalidArgumentError for j outside [0, nv()).
+  double coulomb_width(int joint) const {
+    if (joint < 0 || joint >= nv_) throw_joint_index("ParameterLayout::coulomb_width", joint);
+    return widths_[static_cast<std::size_t>(joint)];
+  }
 
   /// theta for this layout: the model's inertial parameters, Fv = damping and Fc = friction from
   /// the model file, Fo = 0, Ia = 0.
@@ -63,6 +68,7 @@ class ParameterLayout {
   JointParameterOptions options_;
   std::vector<std::string> names_;
   std::vector<double> widths_;  // per joint
+  [[noreturn]] void throw_joint_index(const char* function, int joint) const;
 };
 
 }  // namespace ardl
