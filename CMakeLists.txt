@@ -78,7 +78,8 @@ target_include_directories(ardl PRIVATE ${urdfdom_INCLUDE_DIRS})
 set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16
     EIGEN_MALLOC_ALREADY_ALIGNED=0)
 target_compile_definitions(ardl PUBLIC ${ARDL_EIGEN_DEFINITIONS})
-target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(ARDL_NATIVE)
   target_compile_options(ardl PRIVATE -march=native)
 endif()
@@ -118,11 +119,15 @@ if(ARDL_BUILD_SIM)
   add_subdirectory(src/sim)
 endif()
 
+# Before every subdirectory that registers tests (apps, examples): add_test() is ignored where
+# testing is not yet enabled.
+if(ARDL_BUILD_TESTS)
+  enable_testing()
+endif()
 if(ARDL_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 if(ARDL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(ARDL_BUILD_BENCHMARKS)

@@ -13,7 +13,12 @@ target_include_directories(ardl_kdl_peer_module PRIVATE ${ARDL_KDL_PEER_DIR})
 target_include_directories(ardl_kdl_peer_module SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(ardl_kdl_peer_module PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
 target_compile_options(ardl_kdl_peer_module PRIVATE -Wall -Wextra)
-target_link_options(ardl_kdl_peer_module PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
+target_link_options(ardl_kdl_peer_module PRIVATE -Wl,-Bsymbolic)
+# Every symbol resolved at link time, except under Clang's sanitizers: their runtime lives in the
+# executable that loads the module.
+if(NOT CMAKE_SHARED_LINKER_FLAGS MATCHES "-fsanitize")
+  target_link_options(ardl_kdl_peer_module PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(ardl_kdl_peer_module PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(CMAKE_CXX_FLAGS MATCHES "-march" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "-march")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages ARDL needs to build, test and benchmark.
+# Installs the Debian 12 packages ARDL needs to build, test and benchmark (Clang: the
+# sanitizer and fuzzing builds of scripts/run_sanitizer_tests.sh).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config python3
@@ -7,6 +8,7 @@ packages=(
   libmujoco-dev liborocos-kdl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev python3-matplotlib python3-numpy
+  clang libclang-rt-14-dev time
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

@@ -1,14 +1,34 @@
 #!/usr/bin/env bash
-# Builds ARDL with AddressSanitizer + UndefinedBehaviorSanitizer into ./build-sanitize and runs
-# the test suite there. Any report fails the run (halt_on_error, no recovery from UB). Left out:
-# the tests that count allocations by interposing malloc (the sanitizer owns malloc there).
+# The test suite under the sanitizers (Clang), each in its own build folder:
+#   build-sanitize  AddressSanitizer + UndefinedBehaviorSanitizer with libFuzzer's coverage:
+#                   every test but three kinds, then each fuzz target for ARDL_FUZZ_SECONDS
+#                   (default 60; 0 skips them). Left out: the tests that count allocations by
+#                   interposing malloc (the sanitizer owns malloc), the KDL oracle (it loads KDL
+#                   with RTLD_DEEPBIND, which the sanitizer runtime refuses) and the packaging
+#                   test (it builds an unsanitized consumer against the installed library);
+#   build-tsan      ThreadSanitizer: the library and the test of threads sharing one model.
+# Any report fails the run (halt_on_error, no recovery from undefined behaviour). Debug builds
+# (Eigen's bounds assertions on) at -O1 with line tables only (-g1: full -g triples the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$flags" \
+jobs="$(nproc)"
+fuzz_seconds="${ARDL_FUZZ_SECONDS:-60}"
+export CC=clang CXX=clang++
+
+asan="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all"
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$asan" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" "$@"
-cmake --build build-sanitize -j "$(nproc)"
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_FUZZERS=ON
+cmake --build build-sanitize -j "$jobs"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "NoAllocation"
+ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -E "NoAllocation|KdlOracle|packaging_consumer"
+if [ "$fuzz_seconds" -gt 0 ]; then ./scripts/run_fuzzers.sh "$fuzz_seconds"; fi
+
+tsan="-O1 -g1 -fno-omit-frame-pointer -fsanitize=thread"
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$tsan" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
+  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_SIM=OFF -DARDL_BUILD_APPS=OFF -DARDL_BUILD_EXAMPLES=OFF
+cmake --build build-tsan -j "$jobs" --target ardl_thread_tests
+TSAN_OPTIONS="halt_on_error=1" build-tsan/tests/ardl_thread_tests

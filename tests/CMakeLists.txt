@@ -48,6 +48,8 @@ set(ARDL_TEST_SOURCES
   unit/test_controllers.cpp
   unit/test_controller_api.cpp
   unit/test_gain_kernels.cpp
+  unit/test_fuzz_regressions.cpp
+  unit/test_api_input_table.cpp
   unit/test_physical_identification.cpp
   oracle/test_vs_mujoco.cpp
 )
@@ -130,3 +132,9 @@ foreach(snippet ${ARDL_DOC_SNIPPETS})
   target_link_libraries(doc_${snippet} PRIVATE ardl::ardl)
   add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Fuzzing (Clang's libFuzzer); the crashes it found are replayed by ardl_tests (FuzzRegressions).
+option(ARDL_BUILD_FUZZERS "Build the libFuzzer targets (Clang only)" OFF)
+if(ARDL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -45,11 +45,51 @@ Pose pose_of(const urdf::Pose& p) {
   return {rotation_of(p.rotation), Eigen::Vector3d(p.position.x, p.position.y, p.position.z)};
 }
 
-/// Declaration order and line numbers of the <link> and <joint> elements.
+/// Declaration order and line numbers of the <link> and <joint> elements, and the links each
+/// joint connects (empty where the attribute is missing: urdfdom reports that).
 struct Elements {
   std::vector<std::pair<std::string, int>> links, joints;
   std::map<std::string, std::string> joint_type_text;
+  std::vector<std::pair<std::string, std::string>> joint_parent_child;  // per joint, in order
 };
+
+std::string link_attribute(const tinyxml2::XMLElement* joint, const char* element) {
+  const tinyxml2::XMLElement* e = joint->FirstChildElement(element);
+  const char* link = e ? e->Attribute("link") : nullptr;
+  return link ? link : "";
+}
+
+/// The joints must form a tree: no joint from a link to itself, no link that is the child of
+/// two joints, no cycle. Checked before urdfdom, whose link graph keeps such files in reference
+/// cycles (their memory is never freed), and with the joint's line.
+void check_tree(const Elements& e, const std::string& file) {
+  std::map<std::string, std::size_t> parent_joint_of;  // child link -> joint index
+  for (std::size_t j = 0; j < e.joints.size(); ++j) {
+    const auto& [parent, child] = e.joint_parent_child[j];
+    const auto& [name, line] = e.joints[j];
+    if (parent.empty() || child.empty()) continue;
+    if (parent == child)
+      throw ModelError("joint connects link '" + child + "' to itself", file, "joint '" + name + "'", line);
+    const auto [it, inserted] = parent_joint_of.emplace(child, j);
+    if (!inserted)
+      throw ModelError("link '" + child + "' is the child of two joints, '" + e.joints[it->second].first +
+                           "' (line " + std::to_string(e.joints[it->second].second) + ") and this one",
+                       file, "joint '" + name + "'", line);
+  }
+  // Each link has at most one parent joint now: walking up from any link either ends at a
+  // root or comes back to where it started.
+  for (const auto& [start, joint] : parent_joint_of) {
+    std::string link = start;
+    for (std::size_t steps = 0; steps <= parent_joint_of.size(); ++steps) {
+      const auto up = parent_joint_of.find(link);
+      if (up == parent_joint_of.end()) break;
+      link = e.joint_parent_child[up->second].first;
+      if (link == start)
+        throw ModelError("the joints form a cycle through link '" + start + "'", file,
+                         "joint '" + e.joints[joint].first + "'", e.joints[joint].second);
+    }
+  }
+}
 
 Elements scan(const tinyxml2::XMLDocument& doc) {
   Elements e;
@@ -61,6 +101,7 @@ Elements scan(const tinyxml2::XMLDocument& doc) {
     const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
     e.joints.emplace_back(name, j->GetLineNum());
     e.joint_type_text[name] = j->Attribute("type") ? j->Attribute("type") : "";
+    e.joint_parent_child.emplace_back(link_attribute(j, "parent"), link_attribute(j, "child"));
   }
   return e;
 }
@@ -92,6 +133,7 @@ Model load_urdf_string(const std::string& xml, const std::string& file,
   if (!doc.FirstChildElement("robot"))
     throw ModelError("no <robot> element: not a URDF file", file, "robot");
   const Elements elements = scan(doc);
+  check_tree(elements, file);
 
   urdf::ModelInterfaceSharedPtr urdf_model;
   CapturedLog log;

@@ -20,7 +20,8 @@ set_target_properties(ardl_sim PROPERTIES EXPORT_NAME sim
 # The public headers do not include MuJoCo's: its include folder and library stay private.
 target_link_libraries(ardl_sim PUBLIC ardl::ardl PRIVATE ${ARDL_MUJOCO_LIBRARY})
 target_include_directories(ardl_sim PRIVATE ${ARDL_MUJOCO_INCLUDE})
-target_compile_options(ardl_sim PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+target_compile_options(ardl_sim PRIVATE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(ARDL_NATIVE)
   target_compile_options(ardl_sim PRIVATE -march=native)
 endif()

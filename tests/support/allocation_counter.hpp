@@ -1,13 +1,18 @@
 // Counts heap allocations: malloc, calloc and realloc (which operator new and Eigen use) are
 // interposed in the executable that includes this header, and counted only inside
 // allocations_during(). Include it from exactly one source file of a test executable.
-// Under AddressSanitizer, which owns malloc, nothing is interposed and allocations_during()
+// Under AddressSanitizer or ThreadSanitizer, which own malloc, nothing is interposed and allocations_during()
 // returns -1 (not counted): scripts/run_sanitizer_tests.sh leaves the counting tests out.
 #pragma once
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)  // GCC
 #define ARDL_TEST_COUNTS_ALLOCATIONS 0
-#else
+#elif defined(__has_feature)  // Clang
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ARDL_TEST_COUNTS_ALLOCATIONS 0
+#endif
+#endif
+#ifndef ARDL_TEST_COUNTS_ALLOCATIONS
 #define ARDL_TEST_COUNTS_ALLOCATIONS 1
 #endif
 

@@ -130,7 +130,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"nan_mass.urdf", "mass [nan] is not a float", false},
         BadCase{"non_numeric_inertia.urdf", "inertia element ixx is not a valid double", false},
         BadCase{"malformed_inertial_origin.urdf", "Could not parse inertial element for Link [link2]", false},
-        BadCase{"inverted_limits.urdf", "lower limit 2 is above upper limit -2", false}),
+        BadCase{"inverted_limits.urdf", "lower limit 2 is above upper limit -2", false},
+        // Not a tree: refused before urdfdom sees them (it would leak their link graph).
+        BadCase{"joint_to_itself.urdf", ":13: joint 'joint2': joint connects link 'link1' to itself", false},
+        BadCase{"two_parents.urdf",
+                ":19: joint 'joint3': link 'link2' is the child of two joints, 'joint2' (line 15) and this one",
+                false},
+        BadCase{"joint_cycle.urdf", "the joints form a cycle through link 'link", false}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));
