@@ -92,6 +92,8 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
     pr.W.middleRows(row, n) = W;
     pr.T.segment(row, n) = tf;
   }
+  // The filter's output noise is (1 - a) sum_l a^(k-l) e_l for white e: AR(1) with rho = a.
+  pr.row_correlation = filter.pole();
   return pr;
 }
 
@@ -104,9 +106,44 @@ void check_problem(const char* fn, const RegressionProblem& pr) {
                          ", expected problem.W.rows() = " + std::to_string(pr.W.rows()));
   detail::check_finite(fn, "problem.W", pr.W);
   detail::check_finite(fn, "problem.T", pr.T);
+  if (!(pr.row_correlation >= 0.0 && pr.row_correlation < 1.0))
+    throw InvalidArgumentError(std::string(fn) + "(): problem.row_correlation is " +
+                               std::to_string(pr.row_correlation) + ", expected in [0, 1)");
+  if (pr.row_correlation > 0.0 && (pr.nv <= 0 || pr.W.rows() % pr.nv != 0))
+    throw InvalidArgumentError(std::string(fn) + "(): problem.nv must divide the number of rows "
+                               "when problem.row_correlation > 0");
 }
 
-LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, const char* fn) {
+/// W^T C W for rows of sample k and joint j at k n + j, C_(kn+j, ln+j) = variance_j rho^|k - l|
+/// and no correlation between joints: sum_j variance_j (W_j^T F_j + F_j^T W_j - W_j^T W_j) with
+/// F_j's rows f_k = w_k + rho f_(k-1) (sum_l<=k rho^(k-l) w_l): O(rows b^2), no rows x rows matrix.
+Eigen::MatrixXd correlated_information(const Eigen::MatrixXd& W, int n, double rho,
+                                       const Eigen::VectorXd& variance) {
+  Eigen::MatrixXd F = W;
+  for (Eigen::Index r = n; r < W.rows(); ++r) F.row(r) += rho * F.row(r - n);
+  Eigen::MatrixXd Wv = W;
+  for (Eigen::Index r = 0; r < W.rows(); ++r) Wv.row(r) *= variance[r % n];
+  const Eigen::MatrixXd S = Wv.transpose() * F;
+  Eigen::MatrixXd B = S + S.transpose();
+  B.noalias() -= Wv.transpose() * W;
+  return B;
+}
+
+/// Residual variance per joint (rows k n + j), with b / n fitted parameters per joint.
+Eigen::VectorXd joint_variances(const Eigen::VectorXd& e, int n, Eigen::Index parameters) {
+  const Eigen::Index samples = e.size() / n;
+  Eigen::VectorXd v(n);
+  for (int j = 0; j < n; ++j) {
+    double ss = 0.0;
+    for (Eigen::Index k = 0; k < samples; ++k) ss += e[k * n + j] * e[k * n + j];
+    v[j] = ss / std::max(1.0, static_cast<double>(samples) - static_cast<double>(parameters) / n);
+  }
+  return v;
+}
+
+/// The estimate and (W^T W)^-1 (`inverse_information`); standard_deviation = sqrt(diag) of it.
+LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, const char* fn,
+                         Eigen::MatrixXd* inverse_information = nullptr) {
   if (W.rows() < W.cols() || W.rows() != T.size())
     throw InvalidArgumentError(std::string(fn) + "(): W is " + std::to_string(W.rows()) + " x " +
                                std::to_string(W.cols()) + " with " + std::to_string(T.size()) +
@@ -126,21 +163,35 @@ LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, con
   const auto& perm = qr.colsPermutation();
   const Eigen::MatrixXd cov = perm * cov_perm * perm.transpose();
   r.standard_deviation = cov.diagonal().cwiseSqrt();
+  if (inverse_information) *inverse_information = cov;
+  // W P = Q R with orthonormal Q: W and R have the same singular values (R is only p x p).
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
+  r.condition_number = sv[0] / sv[sv.size() - 1];
   return r;
+}
+
+/// sqrt(diag(A^-1 (W^T C W) A^-1)) with A^-1 = inverse_information (see correlated_information).
+Eigen::VectorXd sandwich_deviation(const Eigen::MatrixXd& inverse_information, const Eigen::MatrixXd& W,
+                                   int n, double rho, const Eigen::VectorXd& variance) {
+  const Eigen::MatrixXd cov = inverse_information * correlated_information(W, n, rho, variance) * inverse_information;
+  return cov.diagonal().cwiseMax(0.0).cwiseSqrt();
 }
 
 /// least_squares() without the checks of the problem.
 LeastSquaresResult ordinary_least_squares(const RegressionProblem& pr, const char* fn) {
-  LeastSquaresResult r = solve(pr.W, pr.T, fn);
+  Eigen::MatrixXd inverse_information;
+  LeastSquaresResult r = solve(pr.W, pr.T, fn, &inverse_information);
   const Eigen::VectorXd e = pr.T - pr.W * r.estimate;
   const double dof = static_cast<double>(pr.W.rows() - pr.W.cols());
   const double sigma = std::sqrt(e.squaredNorm() / dof);
-  r.standard_deviation *= sigma;
+  if (pr.row_correlation > 0.0)
+    r.standard_deviation = sandwich_deviation(inverse_information, pr.W, pr.nv, pr.row_correlation,
+                                              joint_variances(e, pr.nv, pr.W.cols()));
+  else
+    r.standard_deviation *= sigma;
   r.residual_rms = std::sqrt(e.squaredNorm() / static_cast<double>(e.size()));
   const int n = pr.nv > 0 ? pr.nv : 1;
   r.joint_noise = Eigen::VectorXd::Constant(n, sigma);
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(pr.W).singularValues();
-  r.condition_number = sv[0] / sv[sv.size() - 1];
   return r;
 }
 
@@ -159,15 +210,10 @@ LeastSquaresResult weighted_least_squares(const RegressionProblem& pr) {
   const LeastSquaresResult ols = ordinary_least_squares(pr, "weighted_least_squares");
   const Eigen::VectorXd e = pr.T - pr.W * ols.estimate;
   const Eigen::Index samples = pr.W.rows() / n;
-  const double b = static_cast<double>(pr.W.cols());
-  Eigen::VectorXd sigma(n);
-  for (int j = 0; j < n; ++j) {
-    double ss = 0.0;
-    for (Eigen::Index k = 0; k < samples; ++k) ss += e[k * n + j] * e[k * n + j];
-    // Each joint's rows carry about b / n of the fitted parameters.
-    sigma[j] = std::sqrt(ss / std::max(1.0, static_cast<double>(samples) - b / n));
+  // Each joint's rows carry about b / n of the fitted parameters.
+  Eigen::VectorXd sigma = joint_variances(e, n, pr.W.cols()).cwiseSqrt();
+  for (int j = 0; j < n; ++j)
     if (!(sigma[j] > 0.0)) sigma[j] = std::numeric_limits<double>::min();
-  }
   Eigen::MatrixXd Ww = pr.W;
   Eigen::VectorXd Tw = pr.T;
   for (Eigen::Index k = 0; k < samples; ++k)
@@ -175,9 +221,13 @@ LeastSquaresResult weighted_least_squares(const RegressionProblem& pr) {
       Ww.row(k * n + j) /= sigma[j];
       Tw[k * n + j] /= sigma[j];
     }
-  LeastSquaresResult r = solve(Ww, Tw, "weighted_least_squares");
+  Eigen::MatrixXd inverse_information;
+  LeastSquaresResult r = solve(Ww, Tw, "weighted_least_squares", &inverse_information);
   r.joint_noise = sigma;
   const Eigen::VectorXd eu = pr.T - pr.W * r.estimate;
+  if (pr.row_correlation > 0.0)  // the weighted rows' noise has about unit variance per joint
+    r.standard_deviation = sandwich_deviation(inverse_information, Ww, n, pr.row_correlation,
+                                              joint_variances(Tw - Ww * r.estimate, n, pr.W.cols()));
   r.residual_rms = std::sqrt(eu.squaredNorm() / static_cast<double>(eu.size()));
   r.condition_number = ols.condition_number;
   return r;

@@ -19,11 +19,19 @@ struct RegressionProblem {
   Eigen::MatrixXd W;
   Eigen::VectorXd T;
   int nv = 0;  ///< rows per sample (for per-joint weighting)
+  /// Correlation rho of the noise of a row with the same joint's row of the next sample, the
+  /// noise being AR(1) (correlation rho^|k - l| between samples k and l): 0 for independent
+  /// samples (stack_regressors), the filter's pole for stack_filtered_regressors, whose low-pass
+  /// filter turns white torque noise into such noise. The standard deviations account for it.
+  double row_correlation = 0.0;
 };
 
 struct LeastSquaresResult {
   Eigen::VectorXd estimate;            ///< the parameters (base parameters if W was reduced)
-  Eigen::VectorXd standard_deviation;  ///< sqrt(diag Cov), Cov = sigma^2 (W^T W)^-1 (or weighted)
+  /// sqrt(diag Cov): Cov = sigma^2 (W^T W)^-1 (or weighted) for independent rows; with
+  /// problem.row_correlation > 0 the sandwich A^-1 (W^T C W) A^-1 (A = W^T W, or weighted),
+  /// C the AR(1) noise covariance per joint with the variances of the residuals.
+  Eigen::VectorXd standard_deviation;
   Eigen::VectorXd joint_noise;         ///< estimated noise standard deviation per joint
   double condition_number = 0.0;       ///< of W (unweighted)
   double residual_rms = 0.0;           ///< rms of T - W estimate (unweighted)
