@@ -78,11 +78,10 @@ target_include_directories(ardl PRIVATE ${urdfdom_INCLUDE_DIRS})
 set(ARDL_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16
     EIGEN_MALLOC_ALREADY_ALIGNED=0)
 target_compile_definitions(ardl PUBLIC ${ARDL_EIGEN_DEFINITIONS})
-target_compile_options(ardl PRIVATE -Wall -Wextra -Wpedantic
-                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-if(ARDL_NATIVE)
-  target_compile_options(ardl PRIVATE -march=native)
-endif()
+# Warnings and the machine flag of the libraries (libardl, libardl_sim).
+set(ARDL_LIBRARY_COMPILE_OPTIONS -Wall -Wextra -Wpedantic
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<BOOL:${ARDL_NATIVE}>:-march=native>)
+target_compile_options(ardl PRIVATE ${ARDL_LIBRARY_COMPILE_OPTIONS})
 target_link_options(ardl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/ardl.map)
 set_target_properties(ardl PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ardl.map)
 set_target_properties(ardl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -20,11 +20,7 @@ set_target_properties(ardl_sim PROPERTIES EXPORT_NAME sim
 # The public headers do not include MuJoCo's: its include folder and library stay private.
 target_link_libraries(ardl_sim PUBLIC ardl::ardl PRIVATE ${ARDL_MUJOCO_LIBRARY})
 target_include_directories(ardl_sim PRIVATE ${ARDL_MUJOCO_INCLUDE})
-target_compile_options(ardl_sim PRIVATE -Wall -Wextra -Wpedantic
-                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-if(ARDL_NATIVE)
-  target_compile_options(ardl_sim PRIVATE -march=native)
-endif()
+target_compile_options(ardl_sim PRIVATE ${ARDL_LIBRARY_COMPILE_OPTIONS})
 # Export only ARDL's symbols, as libardl does (see ardl_sim.map).
 target_link_options(ardl_sim PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/ardl_sim.map)
 set_target_properties(ardl_sim PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ardl_sim.map)
