@@ -52,6 +52,7 @@ set(ARDL_TEST_SOURCES
   unit/test_api_input_table.cpp
   unit/test_physical_identification.cpp
   unit/test_filtered_identification_uncertainty.cpp
+  unit/test_numerical_edge_cases.cpp
   oracle/test_vs_mujoco.cpp
 )
 add_executable(ardl_tests ${ARDL_TEST_SOURCES})

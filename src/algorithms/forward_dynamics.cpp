@@ -1,6 +1,8 @@
 // Articulated-body algorithm (Featherstone 2008, §7.3).
+#include <cstdio>
 #include <string>
 
+#include "../detail/format_number.hpp"
 #include "../detail/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
@@ -8,6 +10,45 @@
 namespace ardl {
 
 namespace {
+
+/// Relative size below which an articulated inertia is rounding noise.
+constexpr double kSingularRatio = 1e-12;
+
+/// The inertia about joint i before its children's joint motions were projected out of their
+/// articulated inertias: D_i + sum over children c of (U_c . X_c S_i)^2 / D_c.
+double inertia_before_projection(const Model& model, const detail::Scratch& s, int i) {
+  double before = s.D[i];
+  for (const int c : model.bodies()[i].children) {
+    const double along = dot(s.X[c].apply(s.S[i]), s.U[c]);
+    before += along * along / s.D[c];
+  }
+  return before;
+}
+
+/// Throws PhysicalConsistencyError if the articulated inertia D_i about joint i is not above
+/// kSingularRatio of the inertia before projection (M singular to working precision) or is
+/// clearly negative (parameters no body can have).
+[[gnu::noinline]] void check_not_singular(const char* fn, const Model& model, const detail::Scratch& s,
+                                          int i) {
+  const double D = s.D[i], before = inertia_before_projection(model, s, i);
+  if (D > kSingularRatio * before) return;
+  const std::string head = std::string(fn) + "(): ", joint = model.bodies()[i].joint_name;
+  if (D < 0.0 && -D > kSingularRatio * before)
+    throw PhysicalConsistencyError(head + "the articulated inertia about joint '" + joint + "' is " +
+                                   detail::format_number(D) +
+                                   ", negative (the inertial parameters are not physical)");
+  if (before == 0.0)
+    throw PhysicalConsistencyError(head + "M is singular: joint '" + joint +
+                                   "' moves no mass (a massless subtree)");
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.2g", D / before);
+  throw PhysicalConsistencyError(
+      head + "M is singular to working precision along joint '" + joint +
+      "': its articulated inertia is " + ratio + " of the inertia about it (" +
+      detail::format_number(before) +
+      "); another joint moves the same bodies about the same line, or the bodies it carries "
+      "have no inertia about it");
+}
 
 /// forward_dynamics_into() with the checks naming `fn`.
 void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
@@ -35,20 +76,33 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
     s.IA[i] = spatial_inertia_matrix(theta.segment<10>(10 * i));
     s.f[i] = cross(s.v[i], detail::inertia_times(pi, s.v[i]));
   }
-  // Pass 2: articulated inertias and bias forces, leaves to root.
+  // Pass 2: articulated inertias and bias forces, leaves to root. D_i = S_i^T IA_i S_i is what
+  // is left of the inertia about joint i once each child's own joint motion is projected out;
+  // the ratio of D_i to the inertia before those projections measures how far M is from
+  // singular along joint i (0 for a massless subtree or for two joints that move the same
+  // bodies about one line). Below kSingularRatio rounding dominates D_i and the solution would
+  // be noise: inertia_before_projection() decides, called only when D_i is small against
+  // D_i + D_removed[i], an upper bound of that inertia that costs a few multiply-adds per body.
+  for (int i = 0; i < nb; ++i) s.D_removed[i] = 0.0;
   for (int i = nb - 1; i >= 0; --i) {
     s.U[i] = detail::times(s.IA[i], s.S[i]);
     s.D[i] = dot(s.S[i], s.U[i]);
-    if (!(s.D[i] > 0.0))
-      throw PhysicalConsistencyError(std::string(fn) + "(): the articulated inertia about joint '" +
-                                     bodies[i].joint_name +
-                                     "' is not positive (the inertial parameters are not physical)");
+    if (!(s.D[i] > kSingularRatio * (s.D[i] + s.D_removed[i])))
+      check_not_singular(fn, model, s, i);
     s.u[i] = tau[bodies[i].v_index] - dot(s.S[i], s.f[i]);
     const int p = bodies[i].parent;
     if (p < 0) continue;
+    const double inverse_D = 1.0 / s.D[i];
+    // Child i removes (U_i . X_i S_p)^2 / D_i from the inertia about joint p; with
+    // |X_i S_p|_angular = |S_p,angular| and |X_i S_p|_linear <= |S_p,linear| + |r_i| |S_p,angular|,
+    // (a + b)^2 <= 2 a^2 + 2 b^2 bounds it.
+    const double Sa2 = s.S[p].angular.squaredNorm(), Sl2 = s.S[p].linear.squaredNorm();
+    const double r2 = s.X[i].translation.squaredNorm();
+    s.D_removed[p] += (2.0 * s.U[i].angular.squaredNorm() * Sa2 +
+                       4.0 * s.U[i].linear.squaredNorm() * (Sl2 + r2 * Sa2)) * inverse_D;
     const Eigen::Matrix<double, 6, 1> U = s.U[i].vector();
-    const detail::Matrix6d Ia = s.IA[i] - U * U.transpose() / s.D[i];
-    const Force pa = s.f[i] + detail::times(Ia, s.a[i]) + s.U[i] * (s.u[i] / s.D[i]);
+    const detail::Matrix6d Ia = s.IA[i] - (U * inverse_D) * U.transpose();
+    const Force pa = s.f[i] + detail::times(Ia, s.a[i]) + s.U[i] * (s.u[i] * inverse_D);
     detail::add_symmetric_congruence(s.X[i], Ia, s.IA[p]);
     s.f[p] += s.X[i].apply_transpose(pa);
   }

@@ -35,7 +35,7 @@ struct BodyForceBlocks {
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
-        composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), IA(nb), BCtop(nb), BCbottom(nb),
+        composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
         row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
 
@@ -47,6 +47,7 @@ struct Scratch {
   std::vector<Force> U;          // ABA: IA S
   Eigen::VectorXd composite;     // composite inertias, 10 per body
   std::vector<double> D, u;      // ABA
+  std::vector<double> D_removed; // ABA: bound on the inertia about the joint that the children's projections removed
   std::vector<Matrix6d> IA;      // articulated inertias
   std::vector<Eigen::Matrix3d> BCtop, BCbottom;  // Coriolis composites B = [top, 0; bottom, 0]
   std::vector<Pose> world;       // body poses in the base frame

@@ -149,10 +149,17 @@ LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, con
                                std::to_string(W.cols()) + " with " + std::to_string(T.size()) +
                                " targets: need at least as many rows as columns");
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
-  if (qr.rank() < W.cols())
+  if (qr.rank() < W.cols()) {
+    // Columns that are zero in every row (a Coulomb or viscous column of data at rest, a
+    // parameter the trajectory never excites) are the usual cause: name them.
+    std::string zero;
+    for (Eigen::Index c = 0; c < W.cols(); ++c)
+      if (W.col(c).cwiseAbs().maxCoeff() == 0.0) zero += (zero.empty() ? "" : ", ") + std::to_string(c);
     throw InvalidArgumentError(std::string(fn) + "(): W has rank " + std::to_string(qr.rank()) +
-                               " < " + std::to_string(W.cols()) +
-                               " columns: reduce it to base parameters or excite the robot more");
+                               " < " + std::to_string(W.cols()) + " columns" +
+                               (zero.empty() ? std::string() : " (zero in every row: columns " + zero + ")") +
+                               ": reduce it to base parameters or excite the robot more");
+  }
   LeastSquaresResult r;
   r.estimate = qr.solve(T);
   // Covariance (W^T W)^-1 = P R^-1 R^-T P^T.

@@ -78,7 +78,9 @@ const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, con
                                           const VectorRef& qdd_r, const VectorRef& theta);
 
 /// qdd = M^{-1} (tau - C qd - g) by the articulated-body algorithm, O(n). Result in ws.qdd.
-/// @throws PhysicalConsistencyError if theta makes an articulated inertia non-positive.
+/// @throws PhysicalConsistencyError if M is singular to working precision (a joint that moves no
+///         mass, two joints that move the same bodies about one line: an articulated inertia
+///         at or below 1e-12 of its value before projection) or theta is not physical.
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau);
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
