@@ -1,28 +1,38 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of build-sanitize (scripts/run_sanitizer_tests.sh builds it) for
-# SECONDS (default 60), seeded with the loader's test files and tests/fuzz/regressions. The grown
-# corpus stays in build-sanitize/fuzz-corpus/<target>, crashes go to build-sanitize/fuzz-crashes/:
-# keep each in tests/fuzz/regressions once fixed. Prints executions and coverage per target.
+# SECONDS (default 60): fuzz_urdf seeded with the loader's test files and tests/fuzz/regressions,
+# fuzz_command_line with tests/fuzz/command_line. The grown corpus stays in
+# build-sanitize/fuzz-corpus/<target>, crashes go to build-sanitize/fuzz-crashes/<target>/: keep
+# each in the target's seed folder once fixed. Prints executions and coverage per target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-if [ ! -x build-sanitize/tests/fuzz/fuzz_urdf ]; then
-  echo "run_fuzzers.sh: build-sanitize/tests/fuzz/fuzz_urdf is missing: run scripts/run_sanitizer_tests.sh first" >&2
-  exit 2
-fi
-mkdir -p build-sanitize/fuzz-crashes
-for target in fuzz_urdf; do
+
+seeds() {
+  case "$1" in
+    fuzz_urdf) echo "tests/data tests/data/corpus tests/data/bad tests/fuzz/regressions" ;;
+    fuzz_command_line) echo "tests/fuzz/command_line" ;;
+  esac
+}
+
+for target in fuzz_urdf fuzz_command_line; do
+  binary="build-sanitize/tests/fuzz/$target"
+  if [ ! -x "$binary" ]; then
+    echo "run_fuzzers.sh: $binary is missing: run scripts/run_sanitizer_tests.sh first" >&2
+    exit 2
+  fi
   corpus="build-sanitize/fuzz-corpus/$target"
-  mkdir -p "$corpus"
+  crashes="build-sanitize/fuzz-crashes/$target"
+  mkdir -p "$corpus" "$crashes"
   echo "== $target: ${seconds} s"
-  build-sanitize/tests/fuzz/$target -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix=build-sanitize/fuzz-crashes/ \
-    "$corpus" tests/data tests/data/corpus tests/data/bad tests/fuzz/regressions 2>&1 |
+  # shellcheck disable=SC2046 # seed folders are split on purpose
+  "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $(seeds "$target") 2>&1 |
     grep -E "^#[0-9]+[[:space:]]+(INITED|DONE)|stat::number_of_executed_units|stat::peak_rss|ERROR|SUMMARY|Test unit written" || true
   # libFuzzer's exit status is lost in the pipe: a crash leaves an artifact.
-  if compgen -G "build-sanitize/fuzz-crashes/*" > /dev/null; then
+  if compgen -G "$crashes/*" > /dev/null; then
     echo "run_fuzzers.sh: $target found crashes:" >&2
-    ls -l build-sanitize/fuzz-crashes >&2
+    ls -l "$crashes" >&2
     exit 1
   fi
 done

@@ -140,3 +140,13 @@ option(ARDL_BUILD_FUZZERS "Build the libFuzzer targets (Clang only)" OFF)
 if(ARDL_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# The command line's parser (apps/ardl/command_line.cpp) with the fuzzer's seeds and findings.
+if(TARGET ardl_command_line)
+  add_executable(ardl_command_line_tests apps/test_command_line.cpp)
+  target_include_directories(ardl_command_line_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(ardl_command_line_tests PRIVATE ardl_command_line GTest::gmock GTest::gtest_main)
+  target_compile_definitions(ardl_command_line_tests PRIVATE
+    ARDL_COMMAND_LINE_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/command_line")
+  gtest_discover_tests(ardl_command_line_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -9,15 +9,13 @@
 #include <iostream>
 #include <memory>
 
+#include "command_line.hpp"
 #include "format.hpp"
 #include "progress_bar.hpp"
 
 namespace ardl::app {
 
 namespace {
-
-const std::vector<std::string> kControllers{"feedback", "computed_torque", "direct_adaptive",
-                                            "composite_adaptive"};
 
 /// The parameters the adapted model is compared with: the model file's, in base coordinates.
 /// MuJoCo's damping and friction loss are the true friction only when they are simulated.
@@ -110,76 +108,10 @@ void print_table(const std::vector<sim::RunSummary>& runs) {
   }
 }
 
-/// Option checks with one short message (CLI11's own range checks print the largest double).
-CLI::Validator number_check(bool allow_zero) {
-  return CLI::Validator(
-      [allow_zero](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !std::isfinite(x)) return "not a number: " + text;
-        if (allow_zero ? x < 0 : x <= 0)
-          return std::string("must be ") + (allow_zero ? "non-negative" : "positive") + ", got " + text;
-        return {};
-      },
-      allow_zero ? ">= 0" : "> 0");
-}
-
 }  // namespace
 
-CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
-  const CLI::Validator positive = number_check(false), non_negative = number_check(true);
-  CLI::App* demo = app.add_subcommand(
-      "demo", "Run the adaptive-control experiment (feedback only, learning, learned model frozen) "
-              "on a MuJoCo simulation and write CSV logs, summary.json and plots");
-  demo->add_option("-c,--controllers", o.controllers, "controllers to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember(kControllers))
-      ->capture_default_str();
-  demo->add_option("--model", o.model, "URDF of the robot for ARDL")->check(CLI::ExistingFile)->capture_default_str();
-  demo->add_option("--mjcf", o.mjcf, "MJCF (or URDF) of the same robot for MuJoCo")
-      ->check(CLI::ExistingFile)->capture_default_str();
-  demo->add_option("-o,--output", o.output, "output folder")->capture_default_str();
-  demo->add_option("--feedback-end", o.feedback_end, "end of the feedback-only window [s]")->capture_default_str();
-  demo->add_option("--learning-end", o.learning_end, "end of the learning window [s]")->capture_default_str();
-  demo->add_option("--end", o.end, "end of the run (learned model frozen after --learning-end) [s]")
-      ->capture_default_str();
-  demo->add_option("--rate", o.rate_hz, "control rate [Hz]")->check(positive)->capture_default_str();
-  demo->add_option("--log-rate", o.log_rate_hz, "CSV rows per second [Hz]")->check(positive)->capture_default_str();
-  demo->add_option("--lambda", o.lambda, "sliding-variable gain Lambda, every joint [1/s]")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--kd", o.kd, "feedback bandwidth: K_D = kd diag(M(q_d(0))) of the nominal model [1/s]")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--kd-values", o.kd_values, "K_D per joint instead [N m s/rad]")->delimiter(',')->check(positive);
-  demo->add_option("--gamma", o.gamma, "direct adaptation rate: Gamma = gamma diag(1 / E[sum_i Y_ik^2 / M_ii]) [1/s]")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--p0", o.p0, "composite: initial gain P0 = p0 diag(1 / E[sum_i Y_ik^2 / M_ii]) [1/s]")->check(positive)->capture_default_str();
-  demo->add_option("--r", o.r, "composite: prediction-error weight R (times identity)")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--lambda0", o.lambda0, "composite: forgetting rate lambda0 [1/s]")
-      ->check(non_negative)->capture_default_str();
-  demo->add_option("--k0", o.k0, "composite: gain bound, ||P|| <= k0 ||P0||")->check(positive)->capture_default_str();
-  demo->add_option("--cutoff", o.cutoff_hz, "composite: filter cut-off [Hz]")->check(positive)->capture_default_str();
-  demo->add_option("--period", o.period, "period of the reference trajectory [s]")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--amplitude", o.amplitude, "largest excursion of the reference from its centre [rad or m]")
-      ->check(positive)->capture_default_str();
-  demo->add_option("--q-noise", o.q_noise, "std dev of the position noise [rad]")->check(non_negative);
-  demo->add_option("--qd-noise", o.qd_noise, "std dev of the velocity noise [rad/s]")->check(non_negative);
-  demo->add_option("--tau-noise", o.tau_noise, "std dev of the torque measurement noise [N m]")
-      ->check(non_negative);
-  demo->add_option("--seed", o.seed, "seed of the noise and of the reference's phases")->capture_default_str();
-  demo->add_flag("--no-friction", o.no_friction, "switch MuJoCo's joint damping and friction loss off");
-  demo->add_flag("--learn-friction", o.learn_friction,
-                 "adapt viscous and Coulomb friction columns too (Fv, Fc per joint)");
-  demo->add_flag("!--no-plots", o.plots, "do not draw the PNG plots");
-  demo->add_flag("-q,--quiet", o.quiet, "no progress bar, no table");
-  return demo;
-}
-
 int run_demo(const DemoOptions& o) {
-  if (!(o.feedback_end > 0 && o.feedback_end < o.learning_end && o.learning_end < o.end))
-    throw InvalidArgumentError("need 0 < --feedback-end < --learning-end < --end, got " +
-                               sig(o.feedback_end) + ", " + sig(o.learning_end) + ", " + sig(o.end));
+  if (const std::string problem = demo_options_problem(o); !problem.empty()) throw InvalidArgumentError(problem);
   const Model model = io::load_urdf(o.model);
   JointParameterOptions joint;
   joint.viscous = joint.coulomb = o.learn_friction;

@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 namespace ardl::app {
 
 struct DemoOptions {
@@ -33,7 +31,6 @@ struct DemoOptions {
   bool quiet = false;
 };
 
-CLI::App* add_demo_command(CLI::App& app, DemoOptions& options);
 /// Runs the experiment; returns the process exit code (1 if a run diverged).
 int run_demo(const DemoOptions& options);
 

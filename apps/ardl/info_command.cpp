@@ -54,17 +54,6 @@ const char* unit_of(const std::string& parameter) {
 
 }  // namespace
 
-CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
-  CLI::App* info = app.add_subcommand("info", "Print a model (bodies, joints, masses, inertial "
-                                              "parameters, loading diagnostics) and M, C, g, tau at a state");
-  info->add_option("model", options.model, "URDF file")->capture_default_str();
-  info->add_option("--q", options.q, "joint positions q1,q2,... [rad or m]");
-  info->add_option("--qd", options.qd, "joint velocities [rad/s or m/s]");
-  info->add_option("--qdd", options.qdd, "joint accelerations [rad/s^2 or m/s^2]");
-  info->add_flag("--strict", options.strict, "refuse physically impossible inertias");
-  return info;
-}
-
 int run_info(const InfoOptions& o) {
   ModelCheckOptions check;
   check.strict = o.strict;

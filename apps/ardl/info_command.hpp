@@ -3,8 +3,6 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 namespace ardl::app {
 
 struct InfoOptions {
@@ -13,8 +11,6 @@ struct InfoOptions {
   bool strict = false;
 };
 
-/// Adds the `info` subcommand to `app`; its callback prints to stdout.
-CLI::App* add_info_command(CLI::App& app, InfoOptions& options);
 int run_info(const InfoOptions& options);
 
 }  // namespace ardl::app

@@ -4,13 +4,14 @@
 
 #include "../algorithms/common.hpp"
 #include "ardl/core/errors.hpp"
-#include "ardl/regressors/regressors.hpp"
+#include "../regressors/regressor_internal.hpp"
 
 namespace ardl::control {
 
 namespace {
 
-/// The state of every product, checked under the product's own name.
+/// The state of every product, checked once under the product's own name (the full-layout
+/// products are then called without their own checks).
 void check_state(const char* fn, const Model& model, const Workspace& ws,
                  const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
                  const Eigen::Ref<const Eigen::VectorXd>& qd_r,
@@ -48,7 +49,8 @@ const Eigen::VectorXd& BaseRegressorProducts::times(const Eigen::Ref<const Eigen
   detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
-  return slotine_li_regressor_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_);
+  ardl::detail::slotine_li_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_);
+  return ws_.tau;
 }
 
 const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
@@ -58,8 +60,8 @@ const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
   const char* fn = "BaseRegressorProducts::transpose_times";
   check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
   ardl::detail::check_v(fn, "s", s, model_, ws_);
-  const Eigen::VectorXd& full =
-      slotine_li_regressor_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
+  ardl::detail::slotine_li_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
+  const Eigen::VectorXd& full = ws_.regressor_product;
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
   return transpose_b_;
 }
@@ -74,7 +76,8 @@ const Eigen::VectorXd& BaseRegressorProducts::times_and_transpose_times(
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
   ardl::detail::check_v(fn, "s", s, model_, ws_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
-  slotine_li_regressor_times_and_transpose_times(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_, s);
+  ardl::detail::slotine_li_times_and_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r,
+                                                               theta_full_, s);
   const Eigen::VectorXd& full = ws_.regressor_product;
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
   return ws_.tau;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "../detail/scratch.hpp"
+#include "ardl/algorithms/dynamics.hpp"
 #include "ardl/algorithms/workspace.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 
@@ -19,5 +20,20 @@ void standard_regressor(const Model& model, Workspace& ws, const ParameterLayout
 void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                          Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
                          bool write_zeros);
+
+/// The Slotine-Li products of regressors.hpp without their argument checks, for callers that
+/// checked the same arguments already (BaseRegressorProducts): Y theta into ws.tau, Y^T s into
+/// ws.regressor_product. ws must be made for model and layout.
+void slotine_li_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                                const VectorRef& qdd_r, const VectorRef& theta);
+void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                          const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                                          const VectorRef& qdd_r, const VectorRef& s);
+void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspace& ws,
+                                                    const ParameterLayout& layout, const VectorRef& q,
+                                                    const VectorRef& qd, const VectorRef& qd_r,
+                                                    const VectorRef& qdd_r, const VectorRef& theta,
+                                                    const VectorRef& s);
 
 }  // namespace ardl::detail

@@ -259,8 +259,7 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
   const char* fn = "slotine_li_regressor_times";
   detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
-  detail::add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
+  detail::slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
   return ws.tau;
 }
 
@@ -285,9 +284,7 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
   const char* fn = "slotine_li_regressor_transpose_times";
   detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_v(fn, "s", s, model, ws);
-  detail::reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
-  detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
-  detail::add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+  detail::slotine_li_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, s);
   return ws.regressor_product;
 }
 
@@ -300,12 +297,38 @@ void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspac
   detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::check_v(fn, "s", s, model, ws);
+  detail::slotine_li_times_and_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta, s);
+}
+
+namespace detail {
+
+void slotine_li_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                                const VectorRef& qdd_r, const VectorRef& theta) {
+  slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
+  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
+}
+
+void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                          const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                                          const VectorRef& qdd_r, const VectorRef& s) {
+  reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
+  inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+}
+
+void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspace& ws,
+                                                    const ParameterLayout& layout, const VectorRef& q,
+                                                    const VectorRef& qd, const VectorRef& qd_r,
+                                                    const VectorRef& qdd_r, const VectorRef& theta,
+                                                    const VectorRef& s) {
   // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
   // transpose product reads exactly those (and writes only its own u in s.Sd).
-  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
-  detail::add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
-  detail::inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
-  detail::add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+  slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
+  inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
 }
+
+}  // namespace detail
 
 }  // namespace ardl

@@ -42,7 +42,7 @@ for args, needle in [(["demo", "--bogus"], "--bogus"), (["demo", "--rate", "-5"]
     check(r.returncode == 2, f"{args}: exit code {r.returncode}, expected 2")
     check(len(lines) == 1 and needle in r.stderr, f"{args}: stderr {r.stderr!r}")
 r = run("demo", "--feedback-end", "5", "--learning-end", "4")
-check(r.returncode == 1 and "feedback-end" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+check(r.returncode == 2 and "feedback-end" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
       f"inverted phases: {r.returncode} {r.stderr!r}")
 
 # info: figures with units and significant digits, no -0.00000.

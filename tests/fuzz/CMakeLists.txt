@@ -6,3 +6,12 @@ foreach(target fuzz_urdf)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The command line's parser (needs the apps: ARDL_BUILD_APPS).
+if(TARGET ardl_command_line)
+  add_executable(fuzz_command_line fuzz_command_line.cpp)
+  target_include_directories(fuzz_command_line PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(fuzz_command_line PRIVATE ardl_command_line)
+  target_compile_options(fuzz_command_line PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_command_line PRIVATE -fsanitize=fuzzer)
+endif()
