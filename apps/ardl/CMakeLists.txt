@@ -1,4 +1,4 @@
-# ardl: the command-line program (subcommands demo and info). Needs ardl::sim for the demo.
+# ardl: the command-line program (subcommands demo, info and check). Needs ardl::sim for the demo.
 find_path(ARDL_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
 # The options and their checks, apart from what runs them: the program, the parser's tests and
 # its fuzzer (tests/fuzz) link this.
@@ -10,7 +10,7 @@ target_compile_definitions(ardl_command_line PRIVATE
   ARDL_DEFAULT_URDF="${ARDL_MODEL_DIR}/kuka_lwr4.urdf"
   ARDL_DEFAULT_MJCF="${ARDL_MODEL_DIR}/kuka_lwr4.xml")
 
-add_executable(ardl_cli main.cpp demo_command.cpp info_command.cpp)
+add_executable(ardl_cli main.cpp demo_command.cpp info_command.cpp check_command.cpp)
 set_target_properties(ardl_cli PROPERTIES OUTPUT_NAME ardl)
 target_link_libraries(ardl_cli PRIVATE ardl_command_line ardl::ardl ardl::sim)
 target_compile_options(ardl_cli PRIVATE -Wall -Wextra)

@@ -93,6 +93,22 @@ CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
   return info;
 }
 
+CLI::App* add_check_command(CLI::App& app, CheckOptions& options) {
+  CLI::App* check = app.add_subcommand(
+      "check", "Check a robot file: load it listing every diagnostic, forward dynamics at random "
+               "states, and M and the bias forces against MuJoCo's when an MJCF of the same robot "
+               "is given or lies beside the file (FILE.xml); exit code 1 if a check fails");
+  check->add_option("model", options.model, "URDF file")->required()->check(CLI::ExistingFile);
+  check->add_option("--mjcf", options.mjcf, "MJCF of the same robot (default: FILE.xml beside the URDF)")
+      ->check(CLI::ExistingFile);
+  check->add_flag("--no-mujoco", options.no_mujoco, "skip the comparison with MuJoCo");
+  check->add_flag("--strict", options.strict, "count physically impossible inertias as problems");
+  check->add_option("--samples", options.samples, "random states per check")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  check->add_option("--seed", options.seed, "seed of the random states")->capture_default_str();
+  return check;
+}
+
 std::string demo_options_problem(const DemoOptions& o) {
   if (!(o.feedback_end > 0 && o.feedback_end < o.learning_end && o.learning_end < o.end))
     return "need 0 < --feedback-end < --learning-end < --end, got " + sig(o.feedback_end) + ", " +
@@ -110,14 +126,17 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   app.set_version_flag("--version", ARDL_VERSION_STRING);
   CLI::App* demo = add_demo_command(app, result.demo);
   CLI::App* info = add_info_command(app, result.info);
+  CLI::App* check = add_check_command(app, result.check);
   auto fail = [&](const std::string& message) {
     result.command = CommandLine::Command::None;
     result.exit_code = 2;
     result.err = message + "\n";
     return result;
   };
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "demo" && std::string(argv[1]) != "info")
-    return fail(std::string("ardl: unknown command '") + argv[1] + "' (commands: demo, info; see ardl --help)");
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "demo" && std::string(argv[1]) != "info" &&
+      std::string(argv[1]) != "check")
+    return fail(std::string("ardl: unknown command '") + argv[1] +
+                "' (commands: demo, info, check; see ardl --help)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -138,6 +157,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     result.command = CommandLine::Command::Demo;
   } else if (info->parsed()) {
     result.command = CommandLine::Command::Info;
+  } else if (check->parsed()) {
+    result.command = CommandLine::Command::Check;
   }
   return result;
 }

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "check_command.hpp"
 #include "demo_command.hpp"
 #include "info_command.hpp"
 
@@ -15,8 +16,8 @@ namespace ardl::app {
 
 /// What the command line asks for.
 struct CommandLine {
-  enum class Command { None, Demo, Info };
-  /// Demo or Info: run it with the options below. None: print `out` to stdout and `err` to
+  enum class Command { None, Demo, Info, Check };
+  /// Demo, Info or Check: run it with the options below. None: print `out` to stdout and `err` to
   /// stderr and exit with `exit_code` (0 for --help and --version, 2 for bad options, with one
   /// line naming the problem in `err`).
   Command command = Command::None;
@@ -24,11 +25,13 @@ struct CommandLine {
   std::string out, err;
   DemoOptions demo;
   InfoOptions info;
+  CheckOptions check;
 };
 
-/// The `demo` and `info` subcommands with their options, writing into `options`.
+/// The `demo`, `info` and `check` subcommands with their options, writing into `options`.
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& options);
 CLI::App* add_info_command(CLI::App& app, InfoOptions& options);
+CLI::App* add_check_command(CLI::App& app, CheckOptions& options);
 
 /// Parses argv (argv[0] is the program name) with the defaults the program uses.
 CommandLine parse_command_line(int argc, const char* const* argv);

@@ -1,10 +1,11 @@
 // ardl: the command-line program. `ardl demo` runs the adaptive-control experiment, `ardl info`
-// prints a model. One clear line and exit code 2 for bad options, 1 for a failed run.
+// prints a model, `ardl check` checks a robot file. One clear line and exit code 2 for bad options, 1 for a failed run.
 #include <ardl/ardl.hpp>
 
 #include <iostream>
 
 #include "command_line.hpp"
+#include "check_command.hpp"
 #include "demo_command.hpp"
 #include "info_command.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
     switch (command.command) {
       case ardl::app::CommandLine::Command::Demo: return ardl::app::run_demo(command.demo);
       case ardl::app::CommandLine::Command::Info: return ardl::app::run_info(command.info);
+      case ardl::app::CommandLine::Command::Check: return ardl::app::run_check(command.check);
       case ardl::app::CommandLine::Command::None: return command.exit_code;
     }
   } catch (const std::exception& e) {  // ardl::Error and the rest: one line, exit 1

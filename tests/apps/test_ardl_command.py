@@ -49,6 +49,28 @@ check(r.returncode == 2 and "feedback-end" in r.stderr and len(r.stderr.strip().
 r = run("info")
 check(r.returncode == 0 and "kg m^2" in r.stdout and "-0.00000" not in r.stdout, "ardl info output")
 
+# check: every diagnostic listed, forward dynamics, parity with the MJCF beside the file.
+root = pathlib.Path(__file__).resolve().parents[2]
+r = run("check", str(root / "models" / "kuka_lwr4.urdf"))
+check(r.returncode == 0 and "diagnostics: none" in r.stdout and "MuJoCo parity with" in r.stdout
+      and ": ok" in r.stdout and "result: ok" in r.stdout, f"check lwr4: {r.returncode} {r.stdout!r}")
+cad = root / "tests" / "data" / "corpus" / "cad_inertia_errors.urdf"
+r = run("check", str(cad))
+listed = [line for line in r.stdout.splitlines() if line.startswith("    [")]
+count = [line for line in r.stdout.splitlines() if "diagnostics:" in line][0].split()[-1]
+check(r.returncode == 0 and len(listed) == int(count) and len(listed) >= 2 and "result: ok" in r.stdout,
+      f"check cad file: {r.returncode} {r.stdout!r}")
+r = run("check", str(cad), "--strict")
+check(r.returncode == 1 and "PROBLEM" in r.stdout and "problem" in r.stdout.splitlines()[-1],
+      f"check --strict: {r.returncode} {r.stdout!r}")
+r = run("check", str(root / "tests" / "data" / "bad" / "joint_cycle.urdf"))
+check(r.returncode == 1 and "load: FAILED" in r.stdout and "cycle" in r.stdout, f"check bad file: {r.stdout!r}")
+r = run("check", str(root / "models" / "kuka_lwr4.urdf"), "--mjcf", str(root / "models" / "franka_panda.xml"))
+check(r.returncode == 1 and "MuJoCo parity with" in r.stdout and "FAILED" in r.stdout,
+      f"check against another robot's MJCF: {r.returncode} {r.stdout!r}")
+r = run("check", "/nonexistent.urdf")
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"check missing file: {r.stderr!r}")
+
 # A short demo with every controller.
 out = work / "demo"
 r = run("demo", "--feedback-end", "1", "--learning-end", "3", "--end", "4", "-o", str(out))

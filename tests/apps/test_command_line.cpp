@@ -70,6 +70,18 @@ TEST(CommandLine, InfoTakesAModelAndAState) {
   EXPECT_TRUE(c.info.strict);
 }
 
+TEST(CommandLine, CheckTakesAnExistingFile) {
+  const std::string urdf = std::string(ARDL_COMMAND_LINE_INPUTS) + "/../../data/two_link.urdf";
+  const CommandLine c = parse("check\n" + urdf + "\n--no-mujoco\n--samples\n5");
+  ASSERT_EQ(c.command, CommandLine::Command::Check) << c.err;
+  EXPECT_EQ(c.check.model, urdf);
+  EXPECT_TRUE(c.check.no_mujoco);
+  EXPECT_EQ(c.check.samples, 5);
+  expect_refused("check", "model is required");
+  expect_refused("check\n/nonexistent.urdf", "File does not exist: /nonexistent.urdf");
+  expect_refused("check\n" + urdf + "\n--samples\n0", "--samples");
+}
+
 TEST(CommandLine, BadOptionsGetOneLineAndExitCodeTwo) {
   expect_refused("", "A subcommand is required");
   expect_refused("frobnicate", "unknown command 'frobnicate'");
@@ -90,6 +102,7 @@ TEST(CommandLine, HelpAndVersionPrintAndExitZero) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.out, HasSubstr("demo"));
   EXPECT_THAT(help.out, HasSubstr("info"));
+  EXPECT_THAT(help.out, HasSubstr("check"));
   const CommandLine demo_help = parse("demo\n--help");
   EXPECT_EQ(demo_help.exit_code, 0);
   EXPECT_THAT(demo_help.out, HasSubstr("--feedback-end"));

@@ -4,6 +4,7 @@
 #include <array>
 #include <regex>
 
+#include "ardl/sim/mujoco_parity.hpp"
 #include "sim_test_support.hpp"
 
 namespace ardl::test {
@@ -174,6 +175,35 @@ TEST(Simulation, ModelMismatchesAreNamed) {
   } catch (const ModelError& e) {
     EXPECT_EQ(e.file(), dir.path() + "/missing.xml");
   }
+}
+
+TEST(MujocoParity, SameRobotAgreesToRoundingWithArmatureAddedToM) {
+  const ScratchDir dir("parity");
+  const Model model = io::load_urdf_string(kTreeUrdf, "tree3.urdf");
+  std::string mjcf = tree_mjcf();
+  const std::string ja1 = R"(<joint name="ja1" type="hinge" axis="0 1 0"/>)";
+  mjcf.replace(mjcf.find(ja1), ja1.size(), R"(<joint name="ja1" type="hinge" axis="0 1 0" armature="0.05"/>)");
+  const sim::MujocoParity p = sim::compare_with_mujoco(model, write_file(dir, "tree3.xml", mjcf), 30, 3);
+  EXPECT_EQ(p.samples, 30);
+  EXPECT_LT(p.mass_matrix_error, 1e-14);
+  EXPECT_LT(p.bias_error, 1e-14);
+  EXPECT_EQ(p.armature, Eigen::Vector3d(0.05, 0.0, 0.0));
+  // The bundled LWR IV: its URDF and MJCF agree to the digits they are written with.
+  const sim::MujocoParity lwr = sim::compare_with_mujoco(lwr4(), lwr4_mjcf());
+  EXPECT_LT(lwr.mass_matrix_error, 1e-8);
+  EXPECT_LT(lwr.bias_error, 1e-8);
+}
+
+TEST(MujocoParity, DifferentRobotsDifferAndMismatchedJointsAreErrors) {
+  const ScratchDir dir("parity_mismatch");
+  const Model model = io::load_urdf_string(kTreeUrdf, "tree3.urdf");
+  std::string heavier = tree_mjcf();
+  heavier.replace(heavier.find(R"(mass="1.5")"), 11, R"(mass="1.6")");
+  const sim::MujocoParity p = sim::compare_with_mujoco(model, write_file(dir, "heavier.xml", heavier));
+  EXPECT_GT(p.mass_matrix_error, 1e-3);
+  EXPECT_GT(p.bias_error, 1e-3);
+  EXPECT_THROW(sim::compare_with_mujoco(model, write_file(dir, "hinge.xml", tree_mjcf("hinge"))), ModelError);
+  EXPECT_THROW(sim::compare_with_mujoco(model, write_file(dir, "ok.xml", tree_mjcf()), 0), InvalidArgumentError);
 }
 
 TEST(Simulation, ControlRateAndSubsteps) {
