@@ -74,7 +74,7 @@ inline void update_joint_transforms(const Model& model, Scratch& s,
 
 /// Forward pass with a reference velocity: s.X, s.S, s.v (from qd), s.w (from qd_r; = v when
 /// qd_r is null) and s.a = X a_parent + S qdd + v x S qd_r (from the base acceleration standing
-/// in for gravity). The velocity-product term uses the actual velocity v (algorithms.md §11).
+/// in for gravity). The velocity-product term uses the actual velocity v (docs/algorithms.md §11).
 /// Used by the Slotine-Li torques and by both regressors.
 void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qd_r,

@@ -1,4 +1,4 @@
-// Coriolis matrix (Echeandia & Wensing 2021, algorithms.md §3.4), C qd and C^T qd (§4.1).
+// Coriolis matrix (Echeandia & Wensing 2021, docs/algorithms.md §3.4), C qd and C^T qd (§4.1).
 #include "../detail/axis_products.hpp"
 #include "../detail/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
@@ -36,7 +36,7 @@ void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, 
   }
   // Composites first (children have larger indices), then the entries. With S_i, v_i x S_i and
   // the three force vectors of j in base coordinates, each entry of the ancestor loop of
-  // algorithms.md §3.4 is a dot product: C(i, j) = S_i . f1, C(j, i) = Sd_i . f2 + S_i . f3.
+  // docs/algorithms.md §3.4 is a dot product: C(i, j) = S_i . f1, C(j, i) = Sd_i . f2 + S_i . f3.
   for (int j = nb - 1; j >= 0; --j) {
     const int p = bodies[j].parent;
     if (p >= 0) {

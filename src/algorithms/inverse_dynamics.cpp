@@ -1,4 +1,4 @@
-// Recursive Newton-Euler inverse dynamics and its Slotine-Li form (algorithms.md §1.2, §3.2).
+// Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
 

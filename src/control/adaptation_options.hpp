@@ -28,7 +28,7 @@ void check_positive(const char* who, const char* name, double value, const Model
 struct ParameterBox {
   Eigen::VectorXd lower, upper;
   bool active = false;  ///< some bound is finite
-  /// Clips theta into the box (the discrete projection, algorithms.md §5.1(a)).
+  /// Clips theta into the box (the discrete projection, docs/algorithms.md §5.1(a)).
   void clip(Eigen::VectorXd& theta) const {
     if (active) theta = theta.cwiseMax(lower).cwiseMin(upper);
   }

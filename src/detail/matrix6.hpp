@@ -37,7 +37,7 @@ inline void add_symmetric_congruence(const Transform& X, const Matrix6d& A, Matr
   out.bottomRightCorner<3, 3>() += A22;
 }
 
-/// B(I, v) = ((v x*) I - I (v x) + (I v) bar x*) / 2 (algorithms.md §3.2) written out: for a rigid
+/// B(I, v) = ((v x*) I - I (v x) + (I v) bar x*) / 2 (docs/algorithms.md §3.2) written out: for a rigid
 /// body its right half is zero, B = [top, 0; bottom, 0] with
 ///   top = (w x Ibar - Ibar w x - u x h x - h x u x - n x) / 2,  bottom = -(f x),  (n; f) = I v,
 /// and the composite X^T B X keeps that shape (coriolis_block_to_parent).

@@ -77,7 +77,7 @@ RegressionProblem stack_filtered_regressors(const Model& model, const ParameterL
   detail::check_positive_finite("stack_filtered_regressors", "dt", dt);
   if (base && base->full_size() != layout.size())
     throw DimensionError("stack_filtered_regressors(): the base parameters were computed for another layout");
-  // In base coordinates the filter state is nv x b (algorithms.md §4.3).
+  // In base coordinates the filter state is nv x b (docs/algorithms.md §4.3).
   FilteredRegressor filter = base ? FilteredRegressor(model, layout, *base, cutoff_hz, dt)
                                   : FilteredRegressor(model, layout, cutoff_hz, dt);
   RegressionProblem pr;

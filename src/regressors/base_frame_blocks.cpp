@@ -2,7 +2,7 @@
 // p = position of O, m, h = R h_body, Ibar = R Ibar_body R^T):
 // with the velocity v = (w, v_O), the reference velocity v_r = (w_r, .) and the reference
 // acceleration alpha = (alpha_a, alpha_l) (spatial, at O), the Christoffel-consistent body force
-// f = I (alpha - v x v_r / 2) + (v x* I v_r + v_r x* I v) / 2 (algorithms.md §3.3) is, grouped
+// f = I (alpha - v x v_r / 2) + (v x* I v_r + v_r x* I v) / 2 (docs/algorithms.md §3.3) is, grouped
 // by parameter (triple-product identities; the terms in the reference linear velocity cancel):
 //   m:    moment 0,                 force c = alpha_l + w_r x v_O
 //   h:    moment h x c,             force W h, W = [psi]x + (w w_r^T + w_r w^T) / 2 - (w . w_r) 1

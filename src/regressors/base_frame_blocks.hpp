@@ -1,4 +1,4 @@
-// The regressors' per-body data in base coordinates (algorithms.md §2, §3.3, §4.1), from one
+// The regressors' per-body data in base coordinates (docs/algorithms.md §2, §3.3, §4.1), from one
 // forward pass that never transforms a motion between frames.
 //
 // For every body i the pass writes the joint axis S_i as a spatial motion about the base origin

@@ -1,4 +1,4 @@
-// The per-body block A(x) of the regressors (algorithms.md §1.3), I(pi) x = A(x) pi, as the
+// The per-body block A(x) of the regressors (docs/algorithms.md §1.3), I(pi) x = A(x) pi, as the
 // transposed product that the O(n) Y^T s products use.
 #pragma once
 

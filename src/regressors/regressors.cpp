@@ -1,4 +1,4 @@
-// Standard and Slotine-Li regressors (algorithms.md §2, §3.3) and their O(n) products.
+// Standard and Slotine-Li regressors (docs/algorithms.md §2, §3.3) and their O(n) products.
 //
 // Assembly: with K_i the 6 x 10 block giving body i's spatial force f_i = K_i pi_i, the block of
 // body i in the row of joint j is S_j^T jX_i^* K_i. Expressing both S_j and K_i in base
@@ -162,7 +162,7 @@ void check_slotine_li_state(const char* fn, const Model& model, const Workspace&
 }  // namespace
 
 /// Inertial columns of Y1 (Y1 theta = M qd) and Y3 (Y3 theta = C^T qd) at (q, qd):
-/// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (algorithms.md §4.1).
+/// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (docs/algorithms.md §4.1).
 void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                          Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
                          bool write_zeros) {

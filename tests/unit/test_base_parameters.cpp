@@ -1,4 +1,4 @@
-// Base parameters (algorithms.md §6, §10.9).
+// Base parameters (docs/algorithms.md §6, §10.9).
 #include <Eigen/SVD>
 
 #include "support/test_helpers.hpp"

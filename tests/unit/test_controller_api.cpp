@@ -131,7 +131,7 @@ TEST(ControlApi, NamesAndParameters) {
   for (const auto& x : c) EXPECT_TRUE(x->learning());
 }
 
-/// One learning step against the information form of algorithms.md §5.2:
+/// One learning step against the information form of docs/algorithms.md §5.2:
 ///   theta_k = theta_{k-1} - dt P_{k-1} (Y_b^T s + W_b^T R e),  P_k^{-1} = alpha P_{k-1}^{-1} + dt W_b^T R W_b.
 TEST(ControlApi, CompositeStepMatchesTheInformationForm) {
   for (const Model& m : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(3))}) {

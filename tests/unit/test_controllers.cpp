@@ -1,4 +1,4 @@
-// Closed-loop behaviour of the controllers on the LWR IV (algorithms.md §5): the model integrated
+// Closed-loop behaviour of the controllers on the LWR IV (docs/algorithms.md §5): the model integrated
 // with ARDL's own forward dynamics at 1 kHz, no friction (support/closed_loop.hpp).
 #include <Eigen/Eigenvalues>
 

@@ -1,4 +1,4 @@
-// The filtered regressor (algorithms.md §4.3, §10.8) on a smooth analytic trajectory.
+// The filtered regressor (docs/algorithms.md §4.3, §10.8) on a smooth analytic trajectory.
 #include "support/test_helpers.hpp"
 
 namespace ardl::test {
@@ -99,7 +99,7 @@ TEST(FilteredRegressor, ExactDiscreteIdentityAndFirstOrderAccuracy) {
 }
 
 TEST(FilteredRegressor, StartingAtRestBothInitialisationsAgree) {
-  // From rest (qd = qdd = 0 at t = 0) ARDL's initialisation leaves no transient (algorithms.md §4.3).
+  // From rest (qd = qdd = 0 at t = 0) ARDL's initialisation leaves no transient (docs/algorithms.md §4.3).
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
   const ParameterLayout layout = ParameterLayout::inertial(m);
   Workspace ws(m, layout);

@@ -1,4 +1,4 @@
-// Regressor identities (algorithms.md §10.2, 10.3, 10.10) on the bundled robots, chains and
+// Regressor identities (docs/algorithms.md §10.2, 10.3, 10.10) on the bundled robots, chains and
 // random trees, with random (also non-physical) parameters.
 #include <limits>
 

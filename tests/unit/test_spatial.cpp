@@ -1,4 +1,4 @@
-// Spatial algebra against its 6x6 matrix definitions (algorithms.md §1.1).
+// Spatial algebra against its 6x6 matrix definitions (docs/algorithms.md §1.1).
 #include <Eigen/Geometry>
 
 #include "support/test_helpers.hpp"

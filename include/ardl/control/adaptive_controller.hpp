@@ -34,7 +34,7 @@ class AdaptiveController : public Controller {
   const Eigen::VectorXd& tracking_direction();
   /// theta_hat back to the initial estimate, outputs and cached state cleared.
   void restart();
-  /// The discrete projection after a step (algorithms.md §5.1(a)): clips theta_hat into the box.
+  /// The discrete projection after a step (docs/algorithms.md §5.1(a)): clips theta_hat into the box.
   void clip_estimate() {
     if (box_active_) theta_hat_ = theta_hat_.cwiseMax(lower_).cwiseMin(upper_);
   }

@@ -13,7 +13,7 @@
 namespace ardl::control {
 
 /// Y_b(q, qd, qd_r, qdd_r) theta_b and Y_b^T s in O(n), from the full-layout products of
-/// regressors.hpp: E_b is a column selection (algorithms.md §6), so
+/// regressors.hpp: E_b is a column selection (docs/algorithms.md §6), so
 ///   Y_b theta_b = Y (E_b theta_b)   (theta_b scattered to the kept columns, zero elsewhere),
 ///   Y_b^T s     = E_b^T (Y^T s)     (Y^T s gathered at the kept columns).
 /// Owns copies of the model, layout and base parameters and a workspace; allocates nothing after

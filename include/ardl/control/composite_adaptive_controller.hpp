@@ -1,5 +1,5 @@
 // Composite adaptive control of Slotine & Li (1989) with bounded-gain forgetting,
-// algorithms.md §5.2.
+// docs/algorithms.md §5.2.
 #pragma once
 
 #include <limits>
@@ -13,9 +13,9 @@ namespace ardl::control {
 
 /// Which adaptation and gain law CompositeAdaptiveController runs.
 enum class CompositeLaw {
-  /// The textbook law of Slotine & Li (1989), algorithms.md §5.2 (the default).
+  /// The textbook law of Slotine & Li (1989), docs/algorithms.md §5.2 (the default).
   SlotineLi,
-  /// Compatibility with the paper's Listing 1 (algorithms.md §5.2, "Deviations"): on/off forgetting
+  /// Compatibility with the paper's Listing 1 (docs/algorithms.md §5.2, last paragraph): on/off forgetting
   /// (none while the induced 1-norm of P exceeds k0, lambda0 otherwise), W_b^T W_b without R in
   /// the gain update, and the parameter step taken with the updated gain. No stability proof.
   ArdlListing1,

@@ -10,7 +10,7 @@
 
 namespace ardl::control {
 
-/// Sliding-variable tracking gains shared by every controller (algorithms.md §5):
+/// Sliding-variable tracking gains shared by every controller (docs/algorithms.md §5):
 ///   e = q - q_d,  qd_r = qd_d - Lambda e,  qdd_r = qdd_d - Lambda (qd - qd_d),  s = qd - qd_r,
 ///   feedback torque = -K_D s.
 /// Lambda and K_D are diagonal (one positive entry per joint).

@@ -1,4 +1,4 @@
-// Direct adaptive control of Slotine & Li (1987), algorithms.md §5.1.
+// Direct adaptive control of Slotine & Li (1987), docs/algorithms.md §5.1.
 #pragma once
 
 #include "ardl/control/adaptive_controller.hpp"
@@ -16,7 +16,7 @@ struct DirectAdaptiveOptions {
   /// theta_hat at construction and after reset(), size base.size(); empty: zero (as in the
   /// paper's experiments; clipped into the box if zero lies outside it).
   Eigen::VectorXd initial_estimate;
-  /// Box projection (algorithms.md §5.1(a)): each empty, or size base.size() with -inf / +inf
+  /// Box projection (docs/algorithms.md §5.1(a)): each empty, or size base.size() with -inf / +inf
   /// for an unbounded side. The estimate is clipped into [lower, upper] after every step.
   Eigen::VectorXd lower_bound, upper_bound;
 };

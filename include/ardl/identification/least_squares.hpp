@@ -1,4 +1,4 @@
-// Batch least-squares identification of base parameters (algorithms.md §7.1-7.2).
+// Batch least-squares identification of base parameters (docs/algorithms.md §7.1-7.2).
 #pragma once
 
 #include <Eigen/Core>

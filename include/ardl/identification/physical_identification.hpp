@@ -1,7 +1,7 @@
 // Physically consistent identification: least squares on the full parameters subject to every
 // body's pseudo-inertia being positive definite (Wensing, Kim & Slotine 2017) and every joint's
 // viscous friction, Coulomb friction and armature being non-negative, solved with log-det and log
-// barriers and damped Newton steps (algorithms.md §7.3); no SDP solver needed.
+// barriers and damped Newton steps (docs/algorithms.md §7.3); no SDP solver needed.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Base (identifiable) parameters: the numerical reduction of Gautier (1991), algorithms.md §6.
+// Base (identifiable) parameters: the numerical reduction of Gautier (1991), docs/algorithms.md §6.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // Filtered regressor for composite adaptation and identification without joint accelerations
-// (Slotine & Li 1989; algorithms.md §4).
+// (Slotine & Li 1989; docs/algorithms.md §4).
 #pragma once
 
 #include <vector>
@@ -13,7 +13,7 @@
 
 namespace ardl {
 
-/// How the filters start (algorithms.md §4.3).
+/// How the filters start (docs/algorithms.md §4.3).
 enum class FilterStart {
   /// W_0 = 0 and tau_f,0 = 0: W_k theta = F_k[tau~] holds exactly from the first step.
   Exact,
@@ -40,7 +40,7 @@ class FilteredRegressor {
  public:
   FilteredRegressor(const Model& model, const ParameterLayout& layout, double cutoff_hz, double dt,
                     FilterStart start = FilterStart::Exact);
-  /// Filters in base coordinates (algorithms.md §4.3): W_k is nv x base.size() and
+  /// Filters in base coordinates (docs/algorithms.md §4.3): W_k is nv x base.size() and
   /// W_k theta_b = W_k^full theta for theta_b = base.project(theta); the filter state is nv x b.
   FilteredRegressor(const Model& model, const ParameterLayout& layout, const BaseParameters& base,
                     double cutoff_hz, double dt, FilterStart start = FilterStart::Exact);

@@ -53,7 +53,7 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
                                                   const VectorRef& qdd_r, const VectorRef& theta);
 
 /// Y^T s without forming Y, O(n) (the adaptation direction). Result in ws.regressor_product.
-/// Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i (algorithms.md §2).
+/// Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i (docs/algorithms.md §2).
 const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qdd, const VectorRef& s);
