@@ -19,7 +19,7 @@ asan="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-lin
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$asan" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_FUZZERS=ON
+  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_FUZZERS=ON -DARDL_BUILD_PYTHON=OFF
 cmake --build build-sanitize -j "$jobs"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
@@ -29,6 +29,7 @@ if [ "$fuzz_seconds" -gt 0 ]; then ./scripts/run_fuzzers.sh "$fuzz_seconds"; fi
 tsan="-O1 -g1 -fno-omit-frame-pointer -fsanitize=thread"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$tsan" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
-  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_SIM=OFF -DARDL_BUILD_APPS=OFF -DARDL_BUILD_EXAMPLES=OFF
+  -DARDL_BUILD_BENCHMARKS=OFF -DARDL_BUILD_SIM=OFF -DARDL_BUILD_APPS=OFF -DARDL_BUILD_EXAMPLES=OFF \
+  -DARDL_BUILD_PYTHON=OFF
 cmake --build build-tsan -j "$jobs" --target ardl_thread_tests
 TSAN_OPTIONS="halt_on_error=1" build-tsan/tests/ardl_thread_tests

@@ -150,3 +150,17 @@ if(TARGET ardl_command_line)
     ARDL_COMMAND_LINE_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/command_line")
   gtest_discover_tests(ardl_command_line_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The Python module (python/): its tests run against the build tree's package.
+if(ARDL_BUILD_PYTHON)
+  add_test(NAME python_bindings
+           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+  set_tests_properties(python_bindings PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH};ARDL_MODEL_DIR=${ARDL_MODEL_DIR}")
+endif()
+if(ARDL_BUILD_PYTHON)
+  add_test(NAME python_example_regressor_and_base_parameters
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/regressor_and_base_parameters.py)
+  set_tests_properties(python_example_regressor_and_base_parameters PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}" PASS_REGULAR_EXPRESSION "Y_b theta_b - Y theta\\|: +[0-9.]+e-1[0-9]")
+endif()

@@ -1,0 +1,13 @@
+# The Python module `ardl` (pybind11): a package folder in the build tree, python/ardl with the
+# extension _ardl next to __init__.py. Use it with PYTHONPATH=<build>/python. NO_EXTRAS: no link-time
+# optimisation (it tripled the build time; the bindings only forward to libardl).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(ardl_python MODULE NO_EXTRAS
+  src/module.cpp src/bind_model.cpp src/bind_dynamics.cpp src/bind_regressors.cpp)
+set_target_properties(ardl_python PROPERTIES OUTPUT_NAME _ardl
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ardl)
+target_link_libraries(ardl_python PRIVATE ardl::ardl)
+target_compile_options(ardl_python PRIVATE -Wall -Wextra)
+configure_file(ardl/__init__.py ${CMAKE_BINARY_DIR}/python/ardl/__init__.py COPYONLY)
+set(ARDL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

@@ -1,0 +1,131 @@
+// Kinematics, Jacobians, M, C, g, inverse and forward dynamics, energies. Every function returns a
+// new array (a copy of the workspace's result): later calls do not change it.
+#include <optional>
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "ardl/algorithms/dynamics.hpp"
+#include "ardl/algorithms/jacobian.hpp"
+#include "ardl/algorithms/kinematics.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+
+namespace ardl::python {
+
+namespace {
+
+using Theta = std::optional<VectorArg>;
+
+/// theta, or the model's own parameters when None.
+Eigen::VectorXd parameters_or_model(const Model& model, const Theta& theta, const char* fn) {
+  return theta ? Eigen::VectorXd(vector_view(*theta, fn, "theta")) : Eigen::VectorXd(model.parameters());
+}
+
+}  // namespace
+
+void bind_dynamics(py::module_& m) {
+  py::enum_<ReferenceFrame>(m, "ReferenceFrame")
+      .value("Local", ReferenceFrame::Local, "the frame's own axes, about its origin")
+      .value("LocalWorldAligned", ReferenceFrame::LocalWorldAligned, "base axes, about the frame origin");
+
+  m.def(
+      "inverse_dynamics",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qdd,
+         const Theta& theta) {
+        const char* fn = "inverse_dynamics";
+        return Eigen::VectorXd(inverse_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                                vector_view(qdd, fn, "qdd"), parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("theta") = py::none(),
+      "tau = M(q) qdd + C(q, qd) qd + g(q) (nv,), by RNEA, O(n); theta: parameters (default the model's).");
+  m.def(
+      "mass_matrix",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
+        return Eigen::MatrixXd(mass_matrix(model, ws, vector_view(q, "mass_matrix", "q"),
+                                           parameters_or_model(model, theta, "mass_matrix")));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("theta") = py::none(),
+      "M(q) (nv, nv), symmetric positive definite for physical parameters; CRBA, O(n d).");
+  m.def(
+      "coriolis_matrix",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
+        const char* fn = "coriolis_matrix";
+        return Eigen::MatrixXd(coriolis_matrix(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                               parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
+      "The Christoffel C(q, qd) (nv, nv): C qd the velocity-product torques, Mdot = C + C^T.");
+  m.def(
+      "coriolis_times_velocity",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
+        const char* fn = "coriolis_times_velocity";
+        return Eigen::VectorXd(coriolis_times_velocity(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                                       parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
+      "C(q, qd) qd (nv,), O(n).");
+  m.def(
+      "gravity_torques",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
+        return Eigen::VectorXd(gravity_torques(model, ws, vector_view(q, "gravity_torques", "q"),
+                                               parameters_or_model(model, theta, "gravity_torques")));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("theta") = py::none(), "g(q) (nv,), O(n).");
+  m.def(
+      "forward_dynamics",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& tau,
+         const Theta& theta) {
+        const char* fn = "forward_dynamics";
+        return Eigen::VectorXd(forward_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                                vector_view(tau, fn, "tau"), parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("theta") = py::none(),
+      "qdd = M^-1 (tau - C qd - g) (nv,), articulated-body algorithm, O(n). Raises "
+      "PhysicalConsistencyError when M is singular to working precision.");
+  m.def(
+      "kinetic_energy",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
+        const char* fn = "kinetic_energy";
+        return kinetic_energy(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                              parameters_or_model(model, theta, fn));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
+      "0.5 qd^T M qd.");
+  m.def(
+      "potential_energy",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
+        return potential_energy(model, ws, vector_view(q, "potential_energy", "q"),
+                                parameters_or_model(model, theta, "potential_energy"));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("theta") = py::none(),
+      "Potential energy in the gravity field, with grad = g(q).");
+  m.def(
+      "frame_pose",
+      [](const Model& model, Workspace& ws, const VectorArg& q, int frame) {
+        const Pose p = frame_pose(model, ws, vector_view(q, "frame_pose", "q"), frame);
+        return py::make_tuple(Eigen::Matrix3d(p.rotation), Eigen::Vector3d(p.translation));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("frame"),
+      "(R (3, 3), p (3,)): the frame's orientation and position in the base frame.");
+  m.def(
+      "frame_jacobian",
+      [](const Model& model, Workspace& ws, const VectorArg& q, int frame, ReferenceFrame reference) {
+        return Eigen::MatrixXd(frame_jacobian(model, ws, vector_view(q, "frame_jacobian", "q"), frame, reference));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("frame"), py::arg("reference") = ReferenceFrame::Local,
+      "J (6, nv), rows [angular; linear]: the frame's spatial velocity is J qd.");
+  m.def(
+      "frame_jacobian_time_derivative",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, int frame,
+         ReferenceFrame reference) {
+        const char* fn = "frame_jacobian_time_derivative";
+        return Eigen::MatrixXd(frame_jacobian_time_derivative(model, ws, vector_view(q, fn, "q"),
+                                                              vector_view(qd, fn, "qd"), frame, reference));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("frame"),
+      py::arg("reference") = ReferenceFrame::Local,
+      "dJ/dt along (q, qd) (6, nv): the frame's acceleration is J qdd + Jdot qd.");
+}
+
+}  // namespace ardl::python

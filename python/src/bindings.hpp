@@ -1,0 +1,12 @@
+// One function per part of the library that the Python module exposes.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace ardl::python {
+
+void bind_model(pybind11::module_& m);     ///< Model, loading, Workspace
+void bind_dynamics(pybind11::module_& m);  ///< kinematics, Jacobians, M, C, g, inverse and forward dynamics
+void bind_regressors(pybind11::module_& m);  ///< layouts, regressors, products, base parameters
+
+}  // namespace ardl::python

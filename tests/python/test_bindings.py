@@ -1,0 +1,191 @@
+"""The Python module against identities of the dynamics and the library's documented errors.
+
+Run by CTest (python_bindings) with PYTHONPATH at the build tree's python/ folder.
+"""
+import os
+import pathlib
+import unittest
+
+import numpy as np
+
+import ardl
+
+MODELS = pathlib.Path(os.environ.get("ARDL_MODEL_DIR", pathlib.Path(__file__).resolve().parents[2] / "models"))
+TWO_LINK = pathlib.Path(__file__).resolve().parents[1] / "data" / "two_link.urdf"
+
+
+def lwr():
+    return ardl.load_urdf(str(MODELS / "kuka_lwr4.urdf"))
+
+
+def random_state(model, rng):
+    lo = np.where(np.isfinite(model.lower_position_limits()), model.lower_position_limits(), -np.pi)
+    hi = np.where(np.isfinite(model.upper_position_limits()), model.upper_position_limits(), np.pi)
+    return lo + (hi - lo) * rng.random(model.nq), rng.uniform(-1, 1, model.nv), rng.uniform(-1, 1, model.nv)
+
+
+class Dynamics(unittest.TestCase):
+    def setUp(self):
+        self.model = lwr()
+        self.ws = ardl.Workspace(self.model)
+        self.rng = np.random.default_rng(1)
+
+    def test_model_properties(self):
+        m = self.model
+        self.assertEqual((m.nq, m.nv, m.num_parameters), (7, 7, 70))
+        self.assertEqual(m.joint_names()[0], "lwr_joint_1")
+        self.assertEqual(m.parameter_names()[:2], ["lwr_link_1.m", "lwr_link_1.mcx"])
+        self.assertEqual(m.parameters.shape, (70,))
+        self.assertEqual(m.joint_index("lwr_joint_3"), 2)
+        self.assertEqual(m.diagnostics, [])
+        self.assertIn("kuka_lwr4", repr(m))
+
+    def test_inverse_dynamics_is_m_qdd_plus_c_qd_plus_g(self):
+        q, qd, qdd = random_state(self.model, self.rng)
+        tau = ardl.inverse_dynamics(self.model, self.ws, q, qd, qdd)
+        M = ardl.mass_matrix(self.model, self.ws, q)
+        C = ardl.coriolis_matrix(self.model, self.ws, q, qd)
+        g = ardl.gravity_torques(self.model, self.ws, q)
+        np.testing.assert_allclose(M, M.T, atol=1e-14)
+        self.assertTrue(np.all(np.linalg.eigvalsh(M) > 0))
+        np.testing.assert_allclose(M @ qdd + C @ qd + g, tau, atol=1e-12)
+        np.testing.assert_allclose(ardl.coriolis_times_velocity(self.model, self.ws, q, qd), C @ qd, atol=1e-12)
+
+    def test_forward_dynamics_inverts_inverse_dynamics(self):
+        q, qd, qdd = random_state(self.model, self.rng)
+        tau = ardl.inverse_dynamics(self.model, self.ws, q, qd, qdd)
+        np.testing.assert_allclose(ardl.forward_dynamics(self.model, self.ws, q, qd, tau), qdd, atol=1e-10)
+
+    def test_mdot_is_c_plus_c_transpose(self):
+        q, qd, _ = random_state(self.model, self.rng)
+        h = 1e-6
+        Mdot = (ardl.mass_matrix(self.model, self.ws, q + h * qd) - ardl.mass_matrix(self.model, self.ws, q - h * qd)) / (2 * h)
+        C = ardl.coriolis_matrix(self.model, self.ws, q, qd)
+        np.testing.assert_allclose(C + C.T, Mdot, atol=1e-7)
+
+    def test_energies_and_parameters_argument(self):
+        q, qd, _ = random_state(self.model, self.rng)
+        M = ardl.mass_matrix(self.model, self.ws, q)
+        self.assertAlmostEqual(ardl.kinetic_energy(self.model, self.ws, q, qd), 0.5 * qd @ M @ qd, places=12)
+        theta = 2.0 * self.model.parameters
+        np.testing.assert_allclose(ardl.mass_matrix(self.model, self.ws, q, theta), 2.0 * M, atol=1e-13)
+
+    def test_jacobian_gives_the_frame_velocity_by_finite_differences(self):
+        q, qd, _ = random_state(self.model, self.rng)
+        frame = self.model.frame_index("lwr_link_7")
+        J = ardl.frame_jacobian(self.model, self.ws, q, frame, ardl.ReferenceFrame.LocalWorldAligned)
+        self.assertEqual(J.shape, (6, 7))
+        h = 1e-6
+        _, p_plus = ardl.frame_pose(self.model, self.ws, q + h * qd, frame)
+        _, p_minus = ardl.frame_pose(self.model, self.ws, q - h * qd, frame)
+        np.testing.assert_allclose(J[3:] @ qd, (p_plus - p_minus) / (2 * h), atol=1e-8)
+
+    def test_results_are_new_arrays(self):
+        q, qd, qdd = random_state(self.model, self.rng)
+        tau = ardl.inverse_dynamics(self.model, self.ws, q, qd, qdd)
+        kept = tau.copy()
+        ardl.inverse_dynamics(self.model, self.ws, q, 2 * qd, qdd)
+        np.testing.assert_array_equal(tau, kept)
+
+    def test_lists_and_integer_arrays_are_accepted(self):
+        tau = ardl.gravity_torques(self.model, self.ws, [0, 0, 0, 0, 0, 0, 0])
+        np.testing.assert_allclose(tau, ardl.gravity_torques(self.model, self.ws, np.zeros(7)))
+
+
+class Regressors(unittest.TestCase):
+    def test_regressor_times_parameters_is_inverse_dynamics(self):
+        model = lwr()
+        layout = ardl.ParameterLayout.with_joint_parameters(model, viscous=True, coulomb=True)
+        self.assertEqual(layout.size, 70 + 14)
+        self.assertEqual(layout.names[70], "lwr_joint_1.Fv")
+        ws = ardl.Workspace(model, layout)
+        rng = np.random.default_rng(2)
+        q, qd, qdd = random_state(model, rng)
+        Y = ardl.inverse_dynamics_regressor(model, ws, layout, q, qd, qdd)
+        theta = layout.parameters(model)
+        theta[70:] = 0.0  # no friction: the rigid-body torque
+        np.testing.assert_allclose(Y @ theta, ardl.inverse_dynamics(model, ws, q, qd, qdd), atol=1e-12)
+        # Slotine-Li products equal the products with the formed matrix.
+        qd_r, qdd_r, s = rng.uniform(-1, 1, (3, 7))
+        Y_sl = ardl.slotine_li_regressor(model, ws, layout, q, qd, qd_r, qdd_r)
+        np.testing.assert_allclose(ardl.slotine_li_regressor_times(model, ws, layout, q, qd, qd_r, qdd_r, theta),
+                                   Y_sl @ theta, atol=1e-12)
+        np.testing.assert_allclose(ardl.slotine_li_regressor_transpose_times(model, ws, layout, q, qd, qd_r, qdd_r, s),
+                                   Y_sl.T @ s, atol=1e-12)
+
+    def test_base_parameters_keep_the_torque(self):
+        model = lwr()
+        layout = ardl.ParameterLayout.inertial(model)
+        base = ardl.compute_base_parameters(model, layout)
+        self.assertEqual((base.size, base.full_size), (43, 70))
+        self.assertEqual(len(base.names), 43)
+        ws = ardl.Workspace(model, layout)
+        rng = np.random.default_rng(3)
+        theta = layout.parameters(model)
+        for _ in range(3):
+            q, qd, qdd = random_state(model, rng)
+            Y = ardl.inverse_dynamics_regressor(model, ws, layout, q, qd, qdd)
+            np.testing.assert_allclose(base.reduce(Y) @ base.project(theta), Y @ theta, atol=1e-10)
+        theta_b = base.project(theta)
+        full = base.full_parameters(theta_b, np.zeros(70))
+        np.testing.assert_allclose(base.project(full), theta_b, atol=1e-12)
+        self.assertEqual(base.regrouping_matrix.shape, (43, 70))
+
+
+class Errors(unittest.TestCase):
+    def setUp(self):
+        self.model = lwr()
+        self.ws = ardl.Workspace(self.model)
+
+    def test_wrong_length_is_a_dimension_error_naming_the_argument(self):
+        with self.assertRaises(ardl.DimensionError) as c:
+            ardl.mass_matrix(self.model, self.ws, np.zeros(6))
+        self.assertIn("q", str(c.exception))
+        self.assertIn("model.nq() = 7", str(c.exception))
+        self.assertIsInstance(c.exception, ardl.Error)
+        self.assertIsInstance(c.exception, RuntimeError)
+
+    def test_wrong_number_of_dimensions_is_a_dimension_error(self):
+        with self.assertRaises(ardl.DimensionError) as c:
+            ardl.gravity_torques(self.model, self.ws, np.zeros((7, 1)))
+        self.assertIn("q must be a 1-D array, got shape (7, 1)", str(c.exception))
+
+    def test_nan_is_a_non_finite_error(self):
+        q = np.zeros(7)
+        q[3] = np.nan
+        with self.assertRaises(ardl.NonFiniteError) as c:
+            ardl.inverse_dynamics(self.model, self.ws, q, np.zeros(7), np.zeros(7))
+        self.assertIn("q[3]", str(c.exception))
+
+    def test_non_numeric_input_is_a_type_error(self):
+        with self.assertRaises(TypeError):
+            ardl.gravity_torques(self.model, self.ws, ["a"] * 7)
+
+    def test_bad_files_are_model_errors_with_the_line(self):
+        with self.assertRaises(ardl.ModelError) as c:
+            ardl.load_urdf_string("<robot name='r'><link name='a'/><joint name='j' type='revolute'>"
+                                  "<parent link='a'/><child link='missing'/></joint></robot>", "bad.urdf")
+        self.assertIn("bad.urdf", str(c.exception))
+        with self.assertRaises(ardl.ModelError):
+            ardl.load_urdf("/nonexistent/robot.urdf")
+
+    def test_singular_mass_matrix_is_a_physical_consistency_error(self):
+        theta = self.model.parameters
+        theta[60:] = 0.0  # a massless wrist
+        with self.assertRaises(ardl.PhysicalConsistencyError) as c:
+            ardl.forward_dynamics(self.model, self.ws, np.zeros(7), np.zeros(7), np.zeros(7), theta)
+        self.assertIn("lwr_joint_7", str(c.exception))
+        self.assertIsInstance(c.exception, ardl.ModelError)
+
+    def test_unknown_names_are_invalid_argument_errors(self):
+        with self.assertRaises(ardl.InvalidArgumentError):
+            self.model.joint_index("no_such_joint")
+
+    def test_workspace_of_another_model_is_refused(self):
+        other = ardl.load_urdf(str(TWO_LINK))
+        with self.assertRaises(ardl.Error):
+            ardl.mass_matrix(self.model, ardl.Workspace(other), np.zeros(7))
+
+
+if __name__ == "__main__":
+    unittest.main()
