@@ -4,10 +4,15 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(ardl_python MODULE NO_EXTRAS
-  src/module.cpp src/bind_model.cpp src/bind_dynamics.cpp src/bind_regressors.cpp)
+  src/module.cpp src/bind_model.cpp src/bind_dynamics.cpp src/bind_regressors.cpp src/bind_control.cpp)
 set_target_properties(ardl_python PROPERTIES OUTPUT_NAME _ardl
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ardl)
 target_link_libraries(ardl_python PRIVATE ardl::ardl)
+if(TARGET ardl::sim)
+  target_sources(ardl_python PRIVATE src/bind_sim.cpp)
+  target_link_libraries(ardl_python PRIVATE ardl::sim)
+  target_compile_definitions(ardl_python PRIVATE ARDL_PYTHON_SIM)
+endif()
 target_compile_options(ardl_python PRIVATE -Wall -Wextra)
 configure_file(ardl/__init__.py ${CMAKE_BINARY_DIR}/python/ardl/__init__.py COPYONLY)
 set(ARDL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

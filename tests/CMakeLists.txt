@@ -164,3 +164,10 @@ if(ARDL_BUILD_PYTHON)
   set_tests_properties(python_example_regressor_and_base_parameters PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}" PASS_REGULAR_EXPRESSION "Y_b theta_b - Y theta\\|: +[0-9.]+e-1[0-9]")
 endif()
+if(ARDL_BUILD_PYTHON AND TARGET ardl::sim)
+  add_test(NAME python_example_adaptive_control_in_mujoco
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/adaptive_control_in_mujoco.py
+                   --phases 2 10 12 --plot ${CMAKE_BINARY_DIR}/python_example_joint1.png)
+  set_tests_properties(python_example_adaptive_control_in_mujoco PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}" PASS_REGULAR_EXPRESSION "plot: ")
+endif()

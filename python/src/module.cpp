@@ -61,4 +61,8 @@ PYBIND11_MODULE(_ardl, m) {
   ardl::python::bind_model(m);
   ardl::python::bind_dynamics(m);
   ardl::python::bind_regressors(m);
+  ardl::python::bind_control(m);
+#ifdef ARDL_PYTHON_SIM
+  ardl::python::bind_sim(m);
+#endif
 }

@@ -132,6 +132,63 @@ class Regressors(unittest.TestCase):
         self.assertEqual(base.regrouping_matrix.shape, (43, 70))
 
 
+@unittest.skipUnless(hasattr(ardl, "Simulation"), "built without ardl::sim")
+class Control(unittest.TestCase):
+    """Direct adaptive control of the LWR IV in MuJoCo (no friction), from Python."""
+
+    def setUp(self):
+        self.model = lwr()
+        self.layout = ardl.ParameterLayout.inertial(self.model)
+        self.base = ardl.compute_base_parameters(self.model, self.layout)
+        options = ardl.SimulationOptions()
+        options.joint_damping = options.joint_friction = False
+        self.sim = ardl.Simulation(self.model, str(MODELS / "kuka_lwr4.xml"), options)
+        self.reference = ardl.FourierTrajectory(self.model)
+        samples = [self.reference.evaluate(t) for t in np.linspace(0, 10, 100, endpoint=False)]
+        self.q_s, self.qd_s, self.qdd_s = (np.column_stack([x[k] for x in samples]) for k in range(3))
+        self.gains = ardl.TrackingGains.uniform(self.model.nv, 10.0, 1.0)
+        self.gains.kd = ardl.inertia_scaled_feedback_gains(self.model, self.q_s, 20.0, self.sim.period)
+
+    def test_direct_adaptation_lowers_the_feedback_torque(self):
+        options = ardl.DirectAdaptiveOptions()
+        options.dt = self.sim.period
+        options.gamma_diagonal = ardl.mass_normalized_adaptation_gains(
+            self.model, self.layout, self.base, self.q_s, self.qd_s, self.qdd_s, 1.0)
+        controller = ardl.DirectAdaptiveController(self.model, self.layout, self.base, self.gains, options)
+        self.assertEqual(controller.name, "direct_adaptive")
+        self.assertEqual(controller.parameter_names, self.base.names)
+        q_d, qd_d, _ = self.reference.evaluate(0.0)
+        self.sim.reset(q_d, qd_d)
+        feedback = []
+        for k in range(4000):
+            t = k * self.sim.period
+            q_d, qd_d, qdd_d = self.reference.evaluate(t)
+            tau = controller.compute(t, self.sim.q, self.sim.qd, q_d, qd_d, qdd_d)
+            controller.learn(self.sim.tau if k else tau)
+            self.sim.step(tau)
+            feedback.append(np.linalg.norm(controller.feedback))
+        first, last = np.sqrt(np.mean(np.square(feedback[:1000]))), np.sqrt(np.mean(np.square(feedback[-1000:])))
+        self.assertLess(last, 0.5 * first)
+        self.assertTrue(np.any(controller.parameters != 0.0))
+
+    def test_non_finite_measurements_raise_and_change_nothing(self):
+        controller = ardl.CompositeAdaptiveController(self.model, self.layout, self.base, self.gains)
+        zero = np.zeros(7)
+        controller.compute(0.0, zero, zero, zero, zero, zero)
+        before = controller.parameters
+        with self.assertRaises(ardl.NonFiniteError):
+            controller.learn(np.full(7, np.nan))
+        np.testing.assert_array_equal(controller.parameters, before)
+        controller.learn(zero)
+        with self.assertRaises(ardl.InvalidArgumentError):
+            controller.learn(zero)  # a learn() needs a compute() before it
+
+    def test_mujoco_parity_of_the_bundled_model(self):
+        p = ardl.compare_with_mujoco(self.model, str(MODELS / "kuka_lwr4.xml"), 5)
+        self.assertLess(p.mass_matrix_error, 1e-8)
+        self.assertLess(p.bias_error, 1e-8)
+
+
 class Errors(unittest.TestCase):
     def setUp(self):
         self.model = lwr()
