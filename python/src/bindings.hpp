@@ -8,6 +8,7 @@ namespace ardl::python {
 void bind_model(pybind11::module_& m);     ///< Model, loading, Workspace
 void bind_dynamics(pybind11::module_& m);  ///< kinematics, Jacobians, M, C, g, inverse and forward dynamics
 void bind_regressors(pybind11::module_& m);  ///< layouts, regressors, products, base parameters
+void bind_identification(pybind11::module_& m);  ///< least squares, physical consistency, filtered regressor
 void bind_control(pybind11::module_& m);   ///< controllers, gains, gain design
 void bind_sim(pybind11::module_& m);       ///< MuJoCo simulation, reference trajectory (ARDL_PYTHON_SIM)
 

@@ -61,6 +61,7 @@ PYBIND11_MODULE(_ardl, m) {
   ardl::python::bind_model(m);
   ardl::python::bind_dynamics(m);
   ardl::python::bind_regressors(m);
+  ardl::python::bind_identification(m);
   ardl::python::bind_control(m);
 #ifdef ARDL_PYTHON_SIM
   ardl::python::bind_sim(m);

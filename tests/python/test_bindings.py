@@ -132,6 +132,59 @@ class Regressors(unittest.TestCase):
         self.assertEqual(base.regrouping_matrix.shape, (43, 70))
 
 
+class Identification(unittest.TestCase):
+    def setUp(self):
+        self.model = lwr()
+        self.layout = ardl.ParameterLayout.inertial(self.model)
+        self.base = ardl.compute_base_parameters(self.model, self.layout)
+        self.theta = self.layout.parameters(self.model)
+        ws = ardl.Workspace(self.model)
+        rng = np.random.default_rng(4)
+        states = [random_state(self.model, rng) for _ in range(200)]
+        self.q, self.qd, self.qdd = (np.column_stack([s[k] for s in states]) for k in range(3))
+        self.tau = np.column_stack([ardl.inverse_dynamics(self.model, ws, *s) for s in states])
+
+    def test_least_squares_recovers_the_base_parameters(self):
+        problem = ardl.stack_regressors(self.model, self.layout, self.q, self.qd, self.qdd, self.tau, self.base)
+        self.assertEqual(problem.W.shape, (200 * 7, 43))
+        result = ardl.least_squares(problem)
+        truth = self.base.project(self.theta)
+        np.testing.assert_allclose(result.estimate, truth, atol=1e-8 * np.abs(truth).max())
+        self.assertLess(result.residual_rms, 1e-10)
+        self.assertEqual(result.standard_deviation.shape, (43,))
+
+    def test_physically_consistent_identification_keeps_pseudo_inertias_positive(self):
+        noisy = self.tau + 0.01 * np.random.default_rng(5).standard_normal(self.tau.shape)
+        problem = ardl.stack_regressors(self.model, self.layout, self.q, self.qd, self.qdd, noisy)
+        options = ardl.PhysicalIdentificationOptions()
+        options.prior = self.theta
+        result = ardl.identify_physically_consistent(self.model, self.layout, problem, options)
+        self.assertEqual(result.theta.shape, (70,))
+        self.assertTrue(np.all(result.min_pseudo_inertia_eigenvalue > 0))
+        self.assertLess(result.residual_rms, 0.011)  # the noise level: 0.01 N m
+        self.assertGreater(result.newton_iterations, 0)
+
+    def test_transposed_data_is_a_dimension_error(self):
+        with self.assertRaises(ardl.DimensionError):
+            ardl.stack_regressors(self.model, self.layout, self.q.T, self.qd.T, self.qdd.T, self.tau.T)
+
+    def test_filtered_regressor_predicts_the_filtered_torque(self):
+        reference = ardl.FourierTrajectory(self.model) if hasattr(ardl, "FourierTrajectory") else None
+        if reference is None:
+            self.skipTest("built without ardl::sim")
+        dt, ws = 1e-3, ardl.Workspace(self.model)
+        filtered = ardl.FilteredRegressor(self.model, self.layout, self.base, 5.0, dt)
+        truth = self.base.project(self.theta)
+        gap, scale = 0.0, 0.0
+        for k in range(2000):
+            q, qd, qdd = reference.evaluate(k * dt)
+            W = filtered.update(q, qd)
+            tau_f = filtered.filter_torque(ardl.inverse_dynamics(self.model, ws, q, qd, qdd))
+            if k > 500:
+                gap, scale = max(gap, np.abs(W @ truth - tau_f).max()), max(scale, np.abs(tau_f).max())
+        self.assertLess(gap / scale, 1e-2)  # O(dt): the backward-difference torque
+
+
 @unittest.skipUnless(hasattr(ardl, "Simulation"), "built without ardl::sim")
 class Control(unittest.TestCase):
     """Direct adaptive control of the LWR IV in MuJoCo (no friction), from Python."""
