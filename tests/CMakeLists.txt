@@ -112,8 +112,9 @@ if(ARDL_BUILD_SIM)
   gtest_discover_tests(ardl_sim_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Every C++ block of the README and docs/ is a whole program: built here and run from the source
-# folder (its paths are the ones a user has in a clone), as a user would copy it.
+# Every C++ block of the README and docs/ is a whole program, every Python block a whole script:
+# built (C++) and run from the source folder (its paths are the ones a user has in a clone), as a
+# user would copy them.
 file(GLOB ARDL_DOC_PAGES ${CMAKE_SOURCE_DIR}/docs/*.md)
 list(APPEND ARDL_DOC_PAGES ${CMAKE_SOURCE_DIR}/README.md)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ARDL_DOC_PAGES}
@@ -126,13 +127,23 @@ if(NOT snippets_result EQUAL 0)
   message(FATAL_ERROR "docs: ${snippets_error}")
 endif()
 string(REPLACE "\n" ";" ARDL_DOC_SNIPPETS "${ARDL_DOC_SNIPPETS}")
-foreach(snippet ${ARDL_DOC_SNIPPETS})
-  if(snippet STREQUAL "")
+foreach(line ${ARDL_DOC_SNIPPETS})
+  if(line STREQUAL "")
     continue()
   endif()
-  add_executable(doc_${snippet} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.cpp)
-  target_link_libraries(doc_${snippet} PRIVATE ardl::ardl)
-  add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  string(REPLACE " " ";" parts "${line}")
+  list(GET parts 0 language)
+  list(GET parts 1 snippet)
+  if(language STREQUAL "cpp")
+    add_executable(doc_${snippet} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.cpp)
+    target_link_libraries(doc_${snippet} PRIVATE ardl::ardl)
+    add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  elseif(ARDL_BUILD_PYTHON)
+    add_test(NAME doc_snippet_${snippet}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.py
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(doc_snippet_${snippet} PROPERTIES ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}")
+  endif()
 endforeach()
 
 # Fuzzing (Clang's libFuzzer); the crashes it found are replayed by ardl_tests (FuzzRegressions).

@@ -4,6 +4,9 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -91,6 +94,43 @@ void check_tree(const Elements& e, const std::string& file) {
   }
 }
 
+/// Offset of the first byte of `text` that does not belong to a well-formed UTF-8 sequence (a
+/// lead byte followed by the continuation bytes it announces), or npos. urdfdom parses with
+/// TinyXML, which skips the bytes a lead byte announces whatever they are: on such input it
+/// reads another element tree than the one checked here (a '<' or a '"' swallowed).
+std::size_t invalid_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2
+                               : lead >= 0xE0 && lead <= 0xEF               ? 3
+                               : lead >= 0xF0 && lead <= 0xF4               ? 4
+                                                                            : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    i += length;
+  }
+  return std::string::npos;
+}
+
+/// True unless the XML declaration names an encoding other than UTF-8 (TinyXML then reads
+/// byte by byte, as tinyxml2 does).
+bool read_as_utf8(const std::string& xml) {
+  if (xml.rfind("<?xml", 0) != 0) return true;
+  const std::string declaration = xml.substr(0, xml.find("?>"));
+  const std::size_t at = declaration.find("encoding");
+  if (at == std::string::npos) return true;
+  const std::size_t quote = declaration.find_first_of("\"'", at);
+  if (quote == std::string::npos) return true;
+  std::string value;
+  for (std::size_t i = quote + 1; i < declaration.size(); ++i) {
+    const char c = declaration[i];
+    if (c == '"' || c == '\'') break;
+    value += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return value == "utf-8" || value == "utf8";
+}
+
 Elements scan(const tinyxml2::XMLDocument& doc) {
   Elements e;
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
@@ -126,6 +166,14 @@ Model load_urdf_string(const std::string& xml, const std::string& file,
                        const ModelCheckOptions& options) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ModelError("the file is empty: no <robot> element", file);
+  if (read_as_utf8(xml))
+    if (const std::size_t bad = invalid_utf8(xml); bad != std::string::npos) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(xml[bad]));
+      throw ModelError(std::string("malformed XML: byte ") + byte +
+                           " is not valid UTF-8 (declare another encoding in <?xml ... ?> if the file uses one)",
+                       file, "", 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(bad), '\n')));
+    }
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
     throw ModelError(std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : "parse error"),

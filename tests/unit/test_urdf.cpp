@@ -142,6 +142,25 @@ INSTANTIATE_TEST_SUITE_P(
       return n.substr(0, n.find('.'));
     });
 
+TEST(Urdf, InvalidUtf8IsRefusedWithItsLineUnlessAnotherEncodingIsDeclared) {
+  // urdfdom's TinyXML skips the bytes a UTF-8 lead byte announces: 0xf3 here swallows the '<' of
+  // the next element, so it would read another tree than the one checked (the fuzzer's finding
+  // tests/fuzz/regressions/invalid_utf8_reads_another_tree.urdf, which leaked in urdfdom).
+  const std::string body = "<link name=\"base\"/>\n<link name=\"a\"/>\n"
+                           "<joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/></joint>";
+  try {
+    io::load_urdf_string("<robot name=\"r\">\n<!-- first -->\n<!-- \xf3<x> -->\n" + body + "</robot>", "bytes.urdf");
+    ADD_FAILURE() << "invalid UTF-8 accepted";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("bytes.urdf:3: malformed XML: byte 0xf3 is not valid UTF-8"));
+    EXPECT_EQ(e.line(), 3);
+  }
+  // Valid UTF-8 (a comment in German) and a declared single-byte encoding both load.
+  EXPECT_EQ(io::load_urdf_string("<robot name=\"r\">\n<!-- Gelenk f\xc3\xbcr die Basis -->\n" + body + "</robot>").nv(), 1);
+  EXPECT_EQ(io::load_urdf_string("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<robot name=\"r\">\n"
+                                 "<!-- Gelenk f\xfcr die Basis -->\n" + body + "</robot>").nv(), 1);
+}
+
 TEST(Urdf, ErrorsCarryTheLineOfTheElement) {
   try {
     io::load_urdf(bad("negative_mass.urdf"));
