@@ -16,4 +16,15 @@ if(TARGET ardl::sim)
 endif()
 target_compile_options(ardl_python PRIVATE -Wall -Wextra)
 configure_file(ardl/__init__.py ${CMAKE_BINARY_DIR}/python/ardl/__init__.py COPYONLY)
+configure_file(ardl/plot.py ${CMAKE_BINARY_DIR}/python/ardl/plot.py COPYONLY)
+
+# Installed as Debian lays out Python packages (<prefix>/lib/python3/dist-packages/ardl: on the
+# path of /usr/bin/python3 for the prefix /usr, else through PYTHONPATH); the extension finds
+# libardl relative to itself.
+set(ARDL_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where the Python package ardl is installed, relative to the prefix")
+file(RELATIVE_PATH ARDL_PYTHON_TO_LIB /${ARDL_PYTHON_INSTALL_DIR}/ardl /${CMAKE_INSTALL_LIBDIR})
+set_target_properties(ardl_python PROPERTIES INSTALL_RPATH "$ORIGIN/${ARDL_PYTHON_TO_LIB}")
+install(TARGETS ardl_python LIBRARY DESTINATION ${ARDL_PYTHON_INSTALL_DIR}/ardl)
+install(FILES ardl/__init__.py ardl/plot.py DESTINATION ${ARDL_PYTHON_INSTALL_DIR}/ardl)
 set(ARDL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

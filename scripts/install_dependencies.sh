@@ -7,7 +7,8 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml2-dev
   libmujoco-dev liborocos-kdl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev python3-matplotlib python3-numpy python3-dev pybind11-dev
+  libcli11-dev libcsv-dev nlohmann-json3-dev
+  python3-matplotlib python3-numpy python3-dev pybind11-dev
   clang libclang-rt-14-dev time
 )
 sudo=""

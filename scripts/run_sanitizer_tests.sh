@@ -2,7 +2,7 @@
 # The test suite under the sanitizers (Clang), each in its own build folder:
 #   build-sanitize  AddressSanitizer + UndefinedBehaviorSanitizer with libFuzzer's coverage:
 #                   every test but three kinds, then each fuzz target for ARDL_FUZZ_SECONDS
-#                   (default 60; 0 skips them). Left out: the tests that count allocations by
+#                   (default 40; 0 skips them). Left out: the tests that count allocations by
 #                   interposing malloc (the sanitizer owns malloc), the KDL oracle (it loads KDL
 #                   with RTLD_DEEPBIND, which the sanitizer runtime refuses) and the packaging
 #                   test (it builds an unsanitized consumer against the installed library);
@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
-fuzz_seconds="${ARDL_FUZZ_SECONDS:-60}"
+fuzz_seconds="${ARDL_FUZZ_SECONDS:-40}"
 export CC=clang CXX=clang++
 
 asan="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all"

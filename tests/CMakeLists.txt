@@ -85,6 +85,10 @@ add_test(NAME packaging_consumer
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer
     -DWORK_DIR=${CMAKE_BINARY_DIR}/packaging
     -DMODEL_FILE=${ARDL_MODEL_DIR}/kuka_lwr4.urdf
+    -DVERSION=${PROJECT_VERSION}
+    -DWITH_PROGRAM=$<TARGET_EXISTS:ardl_cli>
+    -DWITH_PYTHON=$<TARGET_EXISTS:ardl_python>
+    -DPYTHON=/usr/bin/python3
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging_consumer PROPERTIES TIMEOUT 600)
 
@@ -161,6 +165,16 @@ if(TARGET ardl_command_line)
     ARDL_COMMAND_LINE_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/command_line")
   gtest_discover_tests(ardl_command_line_tests DISCOVERY_TIMEOUT 60)
 endif()
+# `ardl identify`: its CSV reader and the command on synthesised data.
+if(TARGET ardl_identify_command)
+  add_executable(ardl_identify_tests apps/test_identify.cpp)
+  target_include_directories(ardl_identify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(ardl_identify_tests PRIVATE ardl_identify_command nlohmann_json::nlohmann_json
+    GTest::gmock GTest::gtest_main)
+  target_compile_definitions(ardl_identify_tests PRIVATE ARDL_MODEL_DIR="${ARDL_MODEL_DIR}")
+  gtest_discover_tests(ardl_identify_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # The Python module (python/): its tests run against the build tree's package.
 if(ARDL_BUILD_PYTHON)
@@ -181,4 +195,19 @@ if(ARDL_BUILD_PYTHON AND TARGET ardl::sim)
                    --phases 2 10 12 --plot ${CMAKE_BINARY_DIR}/python_example_joint1.png)
   set_tests_properties(python_example_adaptive_control_in_mujoco PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}" PASS_REGULAR_EXPRESSION "plot: ")
+  # Identification from a simulated run (inertial base parameters within 1 %), and `ardl identify`
+  # on the run it writes: the program end to end, plot included.
+  add_test(NAME python_example_identify_lwr_in_mujoco
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/identify_lwr_in_mujoco.py
+                   --seconds 12 --output ${CMAKE_BINARY_DIR}/python_example_identify)
+  set_tests_properties(python_example_identify_lwr_in_mujoco PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}" FIXTURES_SETUP identify_run
+    PASS_REGULAR_EXPRESSION "inertial base parameters: relative error 0\\.00[0-9]+\n.*plot: ")
+  if(TARGET ardl_cli)
+    add_test(NAME ardl_identify_on_simulated_run
+             COMMAND $<TARGET_FILE:ardl_cli> identify ${CMAKE_BINARY_DIR}/python_example_identify/run.csv
+                     --friction --coulomb-width 0.02 --weighted -o ${CMAKE_BINARY_DIR}/ardl_identify_run)
+    set_tests_properties(ardl_identify_on_simulated_run PROPERTIES FIXTURES_REQUIRED identify_run
+      PASS_REGULAR_EXPRESSION "57 base parameters of 84.*converged.*identified.urdf.*fit.png")
+  endif()
 endif()

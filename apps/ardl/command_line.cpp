@@ -8,6 +8,7 @@
 
 #include "ardl/version.hpp"
 #include "format.hpp"
+#include "installed_files.hpp"
 
 namespace ardl::app {
 
@@ -109,6 +110,33 @@ CLI::App* add_check_command(CLI::App& app, CheckOptions& options) {
   return check;
 }
 
+CLI::App* add_identify_command(CLI::App& app, IdentifyOptions& o) {
+  const CLI::Validator positive = number_check(false);
+  CLI::App* identify = app.add_subcommand(
+      "identify", "Identify base parameters (with standard deviations) and physically consistent "
+                  "full parameters from a CSV of joint trajectories: columns q_J, qd_J, tau_J and "
+                  "optionally qdd_J for each joint J (its name or index 0..n-1), and t [s] (needed "
+                  "without qdd: the filtered regressor, where tau in a row is the torque applied "
+                  "since the previous row); writes identification.json, fit.csv, identified.urdf "
+                  "and fit.png");
+  identify->add_option("data", o.data, "CSV file")->required()->check(CLI::ExistingFile);
+  identify->add_option("--model", o.model, "URDF of the robot (kinematics, and the prior of what the data "
+                                           "leave open)")->check(CLI::ExistingFile)->capture_default_str();
+  identify->add_option("-o,--output", o.output, "output folder")->capture_default_str();
+  identify->add_flag("--friction", o.friction, "identify viscous and Coulomb friction per joint (Fv, Fc)");
+  identify->add_flag("--armature", o.armature, "identify the rotor inertia per joint (Ia)");
+  identify->add_flag("--offset", o.offset, "identify a torque offset per joint (Fo)");
+  identify->add_option("--coulomb-width", o.coulomb_width, "Coulomb column tanh(qd / width) [rad/s]")
+      ->check(positive)->capture_default_str();
+  identify->add_option("--cutoff", o.cutoff_hz, "without qdd columns: low-pass cut-off of the filtered regressor [Hz]")
+      ->check(positive)->capture_default_str();
+  identify->add_flag("--weighted", o.weighted, "weighted least squares (each joint's rows scaled by 1 / its noise)");
+  identify->add_flag("!--no-physical", o.physical, "skip the physically consistent fit and identified.urdf");
+  identify->add_flag("!--no-plots", o.plots, "do not draw fit.png");
+  identify->add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  return identify;
+}
+
 std::string demo_options_problem(const DemoOptions& o) {
   if (!(o.feedback_end > 0 && o.feedback_end < o.learning_end && o.learning_end < o.end))
     return "need 0 < --feedback-end < --learning-end < --end, got " + sig(o.feedback_end) + ", " +
@@ -118,15 +146,15 @@ std::string demo_options_problem(const DemoOptions& o) {
 
 CommandLine parse_command_line(int argc, const char* const* argv) {
   CommandLine result;
-  result.demo.model = ARDL_DEFAULT_URDF;
-  result.demo.mjcf = ARDL_DEFAULT_MJCF;
-  result.info.model = ARDL_DEFAULT_URDF;
+  result.demo.model = result.info.model = result.identify.model = default_urdf();
+  result.demo.mjcf = default_mjcf();
   CLI::App app{"ARDL " ARDL_VERSION_STRING ": adaptive robot dynamics learning", "ardl"};
   app.require_subcommand(1);
   app.set_version_flag("--version", ARDL_VERSION_STRING);
   CLI::App* demo = add_demo_command(app, result.demo);
   CLI::App* info = add_info_command(app, result.info);
   CLI::App* check = add_check_command(app, result.check);
+  CLI::App* identify = add_identify_command(app, result.identify);
   auto fail = [&](const std::string& message) {
     result.command = CommandLine::Command::None;
     result.exit_code = 2;
@@ -134,9 +162,9 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     return result;
   };
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "demo" && std::string(argv[1]) != "info" &&
-      std::string(argv[1]) != "check")
+      std::string(argv[1]) != "check" && std::string(argv[1]) != "identify")
     return fail(std::string("ardl: unknown command '") + argv[1] +
-                "' (commands: demo, info, check; see ardl --help)");
+                "' (commands: demo, info, check, identify; see ardl --help)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -159,6 +187,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     result.command = CommandLine::Command::Info;
   } else if (check->parsed()) {
     result.command = CommandLine::Command::Check;
+  } else if (identify->parsed()) {
+    result.command = CommandLine::Command::Identify;
   }
   return result;
 }

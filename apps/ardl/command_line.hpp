@@ -10,14 +10,15 @@
 
 #include "check_command.hpp"
 #include "demo_command.hpp"
+#include "identify_command.hpp"
 #include "info_command.hpp"
 
 namespace ardl::app {
 
 /// What the command line asks for.
 struct CommandLine {
-  enum class Command { None, Demo, Info, Check };
-  /// Demo, Info or Check: run it with the options below. None: print `out` to stdout and `err` to
+  enum class Command { None, Demo, Info, Check, Identify };
+  /// Demo, Info, Check or Identify: run it with the options below. None: print `out` to stdout and `err` to
   /// stderr and exit with `exit_code` (0 for --help and --version, 2 for bad options, with one
   /// line naming the problem in `err`).
   Command command = Command::None;
@@ -26,12 +27,14 @@ struct CommandLine {
   DemoOptions demo;
   InfoOptions info;
   CheckOptions check;
+  IdentifyOptions identify;
 };
 
-/// The `demo`, `info` and `check` subcommands with their options, writing into `options`.
+/// The `demo`, `info`, `check` and `identify` subcommands with their options, writing into `options`.
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& options);
 CLI::App* add_info_command(CLI::App& app, InfoOptions& options);
 CLI::App* add_check_command(CLI::App& app, CheckOptions& options);
+CLI::App* add_identify_command(CLI::App& app, IdentifyOptions& options);
 
 /// Parses argv (argv[0] is the program name) with the defaults the program uses.
 CommandLine parse_command_line(int argc, const char* const* argv);

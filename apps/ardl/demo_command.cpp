@@ -11,6 +11,7 @@
 
 #include "command_line.hpp"
 #include "format.hpp"
+#include "installed_files.hpp"
 #include "progress_bar.hpp"
 
 namespace ardl::app {
@@ -166,7 +167,7 @@ int run_demo(const DemoOptions& o) {
 
   std::string plots_note;
   if (o.plots) {
-    const std::string command = std::string("/usr/bin/python3 '") + ARDL_PLOT_SCRIPT + "' '" + o.output + "'";
+    const std::string command = std::string("/usr/bin/python3 '") + plot_script() + "' experiment '" + o.output + "'";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "ardl demo: the plots could not be drawn (" << command
                 << "; needs Debian's python3-matplotlib)\n";

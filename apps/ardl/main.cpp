@@ -1,5 +1,5 @@
 // ardl: the command-line program. `ardl demo` runs the adaptive-control experiment, `ardl info`
-// prints a model, `ardl check` checks a robot file. One clear line and exit code 2 for bad options, 1 for a failed run.
+// prints a model, `ardl check` checks a robot file, `ardl identify` identifies its parameters from data. One clear line and exit code 2 for bad options, 1 for a failed run.
 #include <ardl/ardl.hpp>
 
 #include <iostream>
@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "check_command.hpp"
 #include "demo_command.hpp"
+#include "identify_command.hpp"
 #include "info_command.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       case ardl::app::CommandLine::Command::Demo: return ardl::app::run_demo(command.demo);
       case ardl::app::CommandLine::Command::Info: return ardl::app::run_info(command.info);
       case ardl::app::CommandLine::Command::Check: return ardl::app::run_check(command.check);
+      case ardl::app::CommandLine::Command::Identify: return ardl::app::run_identify(command.identify);
       case ardl::app::CommandLine::Command::None: return command.exit_code;
     }
   } catch (const std::exception& e) {  // ardl::Error and the rest: one line, exit 1

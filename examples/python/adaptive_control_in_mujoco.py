@@ -70,20 +70,10 @@ error = np.linalg.norm(controller.parameters - theta_true) / np.linalg.norm(thet
 print(f"base-parameter error (relative): {error:.3g}")
 
 if args.plot:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(8, 5))
-    top.plot(log["t"], log["e1"], lw=0.8)
-    top.set_ylabel("joint 1 error [rad]")
-    bottom.plot(log["t"], log["ff1"], lw=0.8, label="feed-forward")
-    bottom.plot(log["t"], log["fb1"], lw=0.8, label="feedback")
-    bottom.set_ylabel("joint 1 torque [N m]")
-    bottom.set_xlabel("time [s]")
-    bottom.legend()
-    for axis in (top, bottom):
-        axis.axvspan(0.0, feedback_end, color="0.9")
-        axis.axvspan(learning_end, end, color="0.9")
-    fig.tight_layout()
-    fig.savefig(args.plot, dpi=120)
+    import ardl.plot  # the plots of `ardl demo` (Debian's python3-matplotlib)
+
+    ardl.plot.tracking_figure(log["t"], {"joint 1 position error [rad]": log["e1"]},
+                              {"feed-forward [N m]": log["ff1"], "feedback [N m]": log["fb1"]},
+                              "composite adaptive control: learning between the shaded windows", args.plot,
+                              shaded=[(0.0, feedback_end), (learning_end, end)])
     print(f"plot: {args.plot}")

@@ -15,3 +15,12 @@ if(TARGET ardl_command_line)
   target_compile_options(fuzz_command_line PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_command_line PRIVATE -fsanitize=fuzzer)
 endif()
+
+# The CSV reader of `ardl identify` (needs the apps).
+if(TARGET ardl_trajectory_csv)
+  add_executable(fuzz_trajectory_csv fuzz_trajectory_csv.cpp)
+  target_link_libraries(fuzz_trajectory_csv PRIVATE ardl_trajectory_csv)
+  target_compile_definitions(fuzz_trajectory_csv PRIVATE ARDL_FUZZ_URDF="${ARDL_MODEL_DIR}/kuka_lwr4.urdf")
+  target_compile_options(fuzz_trajectory_csv PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_trajectory_csv PRIVATE -fsanitize=fuzzer)
+endif()
