@@ -46,7 +46,11 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
       out = value;
       return;
     }
-    for (int lane = first_lane; lane < 8; ++lane) C[row + lane + c * ldc] = value[lane];
+    // The lanes below first_lane are rows this pass has stored already: they keep their value.
+    // A fixed trip count with a condition (a copy of lanes first_lane..7 compiles to a call of
+    // memcpy per column).
+    for (int lane = 0; lane < 8; ++lane)
+      if (lane >= first_lane) C[row + lane + c * ldc] = value[lane];
   };
   int i = 0;
   for (; i + 8 * RP <= m; i += 8 * RP) {
