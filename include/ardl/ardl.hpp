@@ -1,6 +1,14 @@
 // Umbrella header of ARDL.
 #pragma once
 
+/// @namespace ardl
+/// Rigid-body dynamics of fixed-base robots for learning and adaptive control: the Model
+/// (built in code or loaded by ardl::io) with its Workspace, kinematics and Jacobians, inverse
+/// and forward dynamics, M, C and g, the regressors, base parameters and identification. The
+/// controllers are in ardl::control, the MuJoCo simulation in ardl::sim. Conventions (frames,
+/// spatial vectors, parameter order, units) are in docs/conventions.md, the equations in
+/// docs/algorithms.md; every entry point reports bad input with an ardl::Error subclass.
+
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/algorithms/jacobian.hpp"
 #include "ardl/algorithms/kinematics.hpp"

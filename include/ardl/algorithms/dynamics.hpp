@@ -15,9 +15,21 @@
 
 namespace ardl {
 
+/// A read-only view of a double column vector: binds an Eigen::VectorXd, a segment or a matrix
+/// column without a copy (other expressions are evaluated into a temporary, which allocates).
 using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
-/// tau = M qdd + C qd + g by the recursive Newton-Euler algorithm, O(n). Result in ws.tau.
+///@{
+/// Inverse dynamics tau = M(q) qdd + C(q, qd) qd + g(q) by the recursive Newton-Euler algorithm
+/// (docs/algorithms.md §1.2, §2): equal to Y(q, qd, qdd) theta for the inertial columns of the
+/// regressor. O(n), no allocation.
+///
+/// Shapes: q: model.nq(); qd, qdd: model.nv(); theta (model.parameters() in the first form):
+/// 10 * model.num_bodies(). The first two forms return ws.tau (size nv); inverse_dynamics_into
+/// writes tau (size nv) instead and leaves ws.tau as it was.
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd, qdd or a caller's theta
+///         (unless ws.set_check_finite(false)).
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& qdd);
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
@@ -26,18 +38,37 @@ const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const
 void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
                            const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
                            Eigen::Ref<Eigen::VectorXd> tau);
+///@}
 
-/// Joint-space mass matrix M(q) (symmetric positive definite), composite rigid-body algorithm,
-/// O(n d) for depth d. Result in ws.M.
+///@{
+/// Joint-space mass matrix M(q), composite rigid-body algorithm, O(n d) for depth d (O(n^2) on
+/// a chain), no allocation. M is symmetric; it is positive definite for physical parameters
+/// except where a joint moves no inertia about itself (a massless subtree: its row and column
+/// are zero; two coaxial joints around a massless body; docs/numerical_behaviour.md). Every
+/// entry is written (zero for bodies on different branches).
+///
+/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.M
+/// (nv x nv); mass_matrix_into writes M (nv x nv) instead.
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
+///         ws.set_check_finite(false)).
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q);
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                    const VectorRef& theta);
 void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& theta,
                       Eigen::Ref<Eigen::MatrixXd> M);
+///@}
 
+///@{
 /// The Christoffel-consistent Coriolis matrix C(q, qd): C_ij = sum_k Gamma_ijk qd_k, so that
 /// dM/dt - 2C is skew-symmetric and C(q, u) w = C(q, w) u. Recursive algorithm of Echeandia &
-/// Wensing (2021), O(n d). Result in ws.C.
+/// Wensing (2021, docs/algorithms.md §3.4), O(n d) for depth d, no allocation.
+///
+/// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies(). The first two forms
+/// return ws.C (nv x nv); coriolis_matrix_into writes C (nv x nv) instead.
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
+///         (unless ws.set_check_finite(false)).
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& qd);
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
@@ -45,42 +76,85 @@ const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const 
 void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
                           const VectorRef& qd, const VectorRef& theta,
                           Eigen::Ref<Eigen::MatrixXd> C);
+///@}
 
-/// C(q, qd) qd (Coriolis and centrifugal torques), O(n). Result in ws.tau.
+///@{
+/// C(q, qd) qd (Coriolis and centrifugal torques: Newton-Euler without gravity and with
+/// qdd = 0), O(n), no allocation. Result in ws.tau (size nv).
+///
+/// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
+///         (unless ws.set_check_finite(false)).
 const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
                                                const VectorRef& q, const VectorRef& qd);
 const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
                                                const VectorRef& q, const VectorRef& qd,
                                                const VectorRef& theta);
+///@}
 
-/// C(q, qd)^T qd = d/dq (qd^T M qd / 2), O(n); the same for every C with dM/dt = C + C^T.
-/// Result in ws.ctqd.
+///@{
+/// C(q, qd)^T qd = d/dq (qd^T M qd / 2), O(n), no allocation; the same for every C with
+/// dM/dt = C + C^T. Result in ws.ctqd (size nv).
+///
+/// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
+///         (unless ws.set_check_finite(false)).
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,
                                                          const VectorRef& q, const VectorRef& qd);
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,
                                                          const VectorRef& q, const VectorRef& qd,
                                                          const VectorRef& theta);
+///@}
 
-/// Gravity torques g(q), O(n). Result in ws.g.
+///@{
+/// Gravity torques g(q) = inverse dynamics at qd = qdd = 0, O(n), no allocation.
+///
+/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.g
+/// (size nv); gravity_torques_into writes g (size nv) instead.
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
+///         ws.set_check_finite(false)).
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q);
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& theta);
 void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
                           const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g);
+///@}
 
-/// M qdd_r + C(q, qd) qd_r + g with the Christoffel C, O(n) (recursive Slotine-Li form;
-/// equals inverse_dynamics when qd_r = qd, qdd_r = qdd). Result in ws.tau.
+///@{
+/// M qdd_r + C(q, qd) qd_r + g with the Christoffel C, O(n) (recursive Slotine-Li form,
+/// docs/algorithms.md §3.2; equals inverse_dynamics when qd_r = qd, qdd_r = qdd, and
+/// Y_SL(q, qd, qd_r, qdd_r) theta for the inertial columns). No allocation. Result in ws.tau
+/// (size nv).
+///
+/// Shapes: q: model.nq(); qd, qd_r, qdd_r: model.nv(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd, qd_r, qdd_r or a caller's
+///         theta (unless ws.set_check_finite(false)).
 const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                           const VectorRef& qd, const VectorRef& qd_r,
                                           const VectorRef& qdd_r);
 const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                           const VectorRef& qd, const VectorRef& qd_r,
                                           const VectorRef& qdd_r, const VectorRef& theta);
+///@}
 
-/// qdd = M^{-1} (tau - C qd - g) by the articulated-body algorithm, O(n). Result in ws.qdd.
+///@{
+/// qdd = M^{-1} (tau - C qd - g) by the articulated-body algorithm, O(n), no allocation (the
+/// error path builds its message). The first two forms return ws.qdd (size nv);
+/// forward_dynamics_into writes qdd (size nv) instead.
+///
+/// Shapes: q: model.nq(); qd, tau: model.nv(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd, tau or a caller's theta
+///         (unless ws.set_check_finite(false)).
 /// @throws PhysicalConsistencyError if M is singular to working precision (a joint that moves no
 ///         mass, two joints that move the same bodies about one line: an articulated inertia
-///         at or below 1e-12 of its value before projection) or theta is not physical.
+///         at or below 1e-12 of its value before projection) or an articulated inertia is
+///         clearly negative (theta is not physical; a non-physical theta that keeps every
+///         articulated inertia positive is not detected).
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau);
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
@@ -89,14 +163,32 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const
 void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
                            const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
                            Eigen::Ref<Eigen::VectorXd> qdd);
+///@}
 
-/// Kinetic energy qd^T M qd / 2 and potential energy -sum_i m_i gravity . c_i (zero at the base
-/// origin), O(n).
+///@{
+/// Kinetic energy qd^T M(q) qd / 2 = sum_i v_i^T I_i v_i / 2, O(n), no allocation; no
+/// workspace result member is written.
+///
+/// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
+///         (unless ws.set_check_finite(false)).
 double kinetic_energy(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& qd);
 double kinetic_energy(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& theta);
+///@}
+///@{
+/// Potential energy -sum_i m_i gravity . c_i (c_i the centre of mass of body i in the base
+/// frame; zero at the base origin), so that its gradient is g(q). O(n), no allocation; no
+/// workspace result member is written.
+///
+/// Shapes: q: model.nq(); theta: 10 * model.num_bodies().
+/// @throws DimensionError if an argument has the wrong size or ws was made for a model of
+///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
+///         ws.set_check_finite(false)).
 double potential_energy(const Model& model, Workspace& ws, const VectorRef& q);
 double potential_energy(const Model& model, Workspace& ws, const VectorRef& q,
                         const VectorRef& theta);
+///@}
 
 }  // namespace ardl

@@ -15,40 +15,53 @@ namespace ardl::control {
 enum class CompositeLaw {
   /// The textbook law of Slotine & Li (1989), docs/algorithms.md §5.2 (the default).
   SlotineLi,
-  /// Compatibility with the paper's Listing 1 (docs/algorithms.md §5.2, last paragraph): on/off forgetting
-  /// (none while the induced 1-norm of P exceeds k0, lambda0 otherwise), W_b^T W_b without R in
-  /// the gain update, and the parameter step taken with the updated gain. No stability proof.
+  /// Compatibility with the paper's Listing 1 (docs/algorithms.md §5.2, last paragraph): on/off
+  /// forgetting (none while the induced 1-norm of P exceeds k0, lambda0 otherwise), W_b^T W_b
+  /// without R in the gain update, and the parameter step taken with the updated gain. No
+  /// stability proof.
   ArdlListing1,
 };
 
+/// Settings of CompositeAdaptiveController.
 struct CompositeAdaptiveOptions {
   /// Control period in s: the Euler step of both laws and the sample time of the filters.
   double dt = 1e-3;
   /// Cut-off of the first-order filters of the regressor and the torque, in Hz (FilteredRegressor).
   double cutoff_hz = 5.0;
-  FilterStart filter_start = FilterStart::Exact;
-  /// Initial gain P0 = p0 1 when p0_diagonal is empty, else diag(p0_diagonal) (size base.size()).
+  FilterStart filter_start = FilterStart::Exact;  ///< how the filters start (FilterStart)
+  /// Initial gain P0 = p0 1 when p0_diagonal is empty (p0 positive and finite).
   double p0 = 1.0;
+  /// P0 = diag(p0_diagonal) instead (size base.size(), every entry positive and finite).
   Eigen::VectorXd p0_diagonal;
-  /// Prediction-error weight R = r 1 when r_diagonal is empty, else diag(r_diagonal) (size nv).
+  /// Prediction-error weight R = r 1 when r_diagonal is empty (r positive and finite).
   double r = 1.0;
+  /// R = diag(r_diagonal) instead (size nv, every entry positive and finite).
   Eigen::VectorXd r_diagonal;
-  /// Bounded-gain forgetting lambda = lambda0 max(0, 1 - ||P|| / k0), in 1/s. The defaults
-  /// (lambda0 = 0) forget nothing: P only shrinks. Needs ||P0|| < k0 and lambda0 dt < 1.
+  /// Bounded-gain forgetting lambda = lambda0 max(0, 1 - ||P|| / k0), in 1/s (non-negative and
+  /// finite). The defaults (lambda0 = 0) forget nothing: P only shrinks. Needs ||P0|| < k0 and
+  /// lambda0 dt < 1.
   double lambda0 = 0.0;
+  /// The bound on ||P|| of the forgetting, positive (+infinity: no bound); the SlotineLi law
+  /// needs ||P0|| = max(P0) < k0.
   double k0 = std::numeric_limits<double>::infinity();
   /// As DirectAdaptiveOptions: empty initial estimate = zero; box bounds empty or size base.size().
   Eigen::VectorXd initial_estimate;
+  ///@{
+  /// Box projection as DirectAdaptiveOptions::lower_bound: each empty or of size base.size()
+  /// (-inf / +inf for an unbounded side); the estimate is clipped after every step.
   Eigen::VectorXd lower_bound, upper_bound;
-  CompositeLaw law = CompositeLaw::SlotineLi;
+  ///@}
+  CompositeLaw law = CompositeLaw::SlotineLi;  ///< the adaptation and gain law
 };
 
 /// tau = Y_b(q, qd, qd_r, qdd_r) theta_hat - K_D s, and per learn(tau_measured):
+/// @code{.unparsed}
 ///   W_b, tau_f   <- FilteredRegressor::update(q, qd), filter_torque(tau_measured)
 ///   e            =  W_b theta_hat - tau_f                       (prediction error)
 ///   lambda       =  lambda0 max(0, 1 - ||P|| / k0)
 ///   theta_hat    <- clip(theta_hat - dt P (Y_b^T s + W_b^T R e))
 ///   P^{-1}       <- alpha P^{-1} + dt W_b^T R W_b,  alpha = 1 - lambda dt
+/// @endcode
 /// (estimate and gain only with learning on; the filters and e always). The gain is updated
 /// through Woodbury, P <- [P - P W_b^T ((c R)^{-1} + W_b P W_b^T)^{-1} W_b P] / alpha with
 /// c = dt / alpha: one nv x nv Cholesky factorisation, no b x b inverse, and P is exactly
@@ -70,26 +83,42 @@ struct CompositeAdaptiveOptions {
 /// consistency of the estimate is not enforced (see DirectAdaptiveController).
 class CompositeAdaptiveController : public AdaptiveController {
  public:
-  /// @throws DimensionError if layout or base does not fit the model or an option vector has the
-  ///         wrong size; InvalidArgumentError for a non-positive dt, cut-off, p0 or r, a negative
-  ///         lambda0, lambda0 dt >= 1, ||P0|| >= k0 (SlotineLi law), a bad box or initial
-  ///         estimate outside it; NonFiniteError for a non-finite initial estimate.
+  /// Copies the model, layout and base parameters and sizes every buffer of a learning step
+  /// (O(b^2 + nv^2 + nv b)); then as after reset(): theta_hat = the initial estimate, P = P0.
+  /// @throws DimensionError if layout or base does not fit the model or an option vector (or
+  ///         the gains) has the wrong size; InvalidArgumentError for gains, dt, cut-off, p0 or r
+  ///         (or an entry of their diagonals) not positive and finite, a negative or non-finite
+  ///         lambda0, a k0 not positive, lambda0 dt >= 1, ||P0|| >= k0 (SlotineLi law), a bad
+  ///         box or initial estimate outside it; NonFiniteError for a non-finite initial
+  ///         estimate.
   CompositeAdaptiveController(const Model& model, const ParameterLayout& layout,
                               const BaseParameters& base, const TrackingGains& gains,
                               const CompositeAdaptiveOptions& options = {});
 
+  /// "composite_adaptive".
   std::string name() const override { return "composite_adaptive"; }
+  /// theta_hat back to the initial estimate, P = P0, the filters emptied, outputs and the
+  /// prediction error zero, ||P|| estimate = max(P0), lambda = 0. No allocation.
   void reset() override;
+  /// One step of the law above with the torque measured over the interval that ended at the
+  /// last compute()'s state (size nv): the filters always, the estimate and P only while
+  /// learning. O(nv b^2), no allocation.
+  /// @throws DimensionError for a wrong size, NonFiniteError for NaN or infinity,
+  ///         InvalidArgumentError if there was no compute() since the last learn() or reset().
   void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
 
   /// The gain P (b x b, symmetric positive definite).
   const Eigen::MatrixXd& gain() const { return P_; }
-  /// The estimate of ||P|| and the forgetting rate lambda used by the last learning step.
+  /// The estimate of ||P|| used by the last learning step (the spectral-norm estimate for
+  /// SlotineLi, the induced 1-norm for ArdlListing1; max(P0) after reset()).
   double gain_norm() const { return gain_norm_; }
+  /// The forgetting rate lambda (1/s) used by the last learning step (0 after reset()).
   double forgetting_rate() const { return lambda_; }
-  /// e = W_b theta_hat - tau_f of the last learn() (with the estimate before its step).
+  /// e = W_b theta_hat - tau_f of the last learn() (with the estimate before its step; size nv).
   const Eigen::VectorXd& prediction_error() const { return prediction_error_; }
+  /// The filters of W_b and tau_f (in base coordinates).
   const FilteredRegressor& filtered_regressor() const { return filter_; }
+  /// The options as given at construction.
   const CompositeAdaptiveOptions& options() const { return options_; }
 
  private:

@@ -5,10 +5,11 @@
 
 namespace ardl::control {
 
+/// Settings of DirectAdaptiveController.
 struct DirectAdaptiveOptions {
-  /// Control period in s (the Euler step of the adaptation law).
+  /// Control period in s (the Euler step of the adaptation law); positive and finite.
   double dt = 1e-3;
-  /// Adaptation gain Gamma = gamma 1 when gamma_diagonal is empty.
+  /// Adaptation gain Gamma = gamma 1 when gamma_diagonal is empty (positive and finite).
   double gamma = 1.0;
   /// Gamma = diag(gamma_diagonal), size base.size(), every entry positive. Base parameters have
   /// mixed units (kg m, kg m^2, ...): per-parameter gains balance their convergence rates.
@@ -16,13 +17,18 @@ struct DirectAdaptiveOptions {
   /// theta_hat at construction and after reset(), size base.size(); empty: zero (as in the
   /// paper's experiments; clipped into the box if zero lies outside it).
   Eigen::VectorXd initial_estimate;
+  ///@{
   /// Box projection (docs/algorithms.md §5.1(a)): each empty, or size base.size() with -inf / +inf
-  /// for an unbounded side. The estimate is clipped into [lower, upper] after every step.
+  /// for an unbounded side (lower <= upper, no NaN). The estimate is clipped into [lower, upper]
+  /// after every step.
   Eigen::VectorXd lower_bound, upper_bound;
+  ///@}
 };
 
 /// tau = Y_b(q, qd, qd_r, qdd_r) theta_hat - K_D s, and per learn() with learning on
+/// @code{.unparsed}
 ///   theta_hat <- clip(theta_hat - dt Gamma Y_b^T s),
+/// @endcode
 /// with Y_b^T s at the state and reference of the last compute() (O(n), no Y_b formed). The
 /// estimate of compute() k is the one before learn() k: control first, then learning.
 ///
@@ -40,23 +46,33 @@ struct DirectAdaptiveOptions {
 /// problem, not provided here.
 class DirectAdaptiveController : public AdaptiveController {
  public:
-  /// @throws DimensionError if layout or base does not fit the model or an option vector has the
-  ///         wrong size; InvalidArgumentError for a non-positive dt or gain, a box with
-  ///         lower > upper, an initial estimate outside its box; NonFiniteError for a non-finite
-  ///         initial estimate.
+  /// Copies the model, layout and base parameters and sizes every buffer; theta_hat starts at
+  /// the initial estimate.
+  /// @throws DimensionError if layout or base does not fit the model or an option vector (or
+  ///         the gains) has the wrong size; InvalidArgumentError for a dt, adaptation gain or
+  ///         tracking gain not positive and finite, a box with lower > upper or NaN, an initial
+  ///         estimate outside its box; NonFiniteError for a non-finite initial estimate.
   DirectAdaptiveController(const Model& model, const ParameterLayout& layout,
                            const BaseParameters& base, const TrackingGains& gains,
                            const DirectAdaptiveOptions& options = {});
 
+  /// "direct_adaptive".
   std::string name() const override { return "direct_adaptive"; }
+  /// theta_hat back to the initial estimate, outputs and adaptation_direction() zero. No
+  /// allocation.
   void reset() override;
   /// The adaptation step; tau_measured is checked but not used (the direct law needs no torque).
+  /// With learning off only the checks run. O(n) (O(b) when compute() ran with learning on and
+  /// left Y_b^T s), no allocation.
+  /// @throws DimensionError for a wrong size, NonFiniteError for NaN or infinity,
+  ///         InvalidArgumentError if there was no compute() since the last learn() or reset().
   void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
 
   /// diag(Gamma), size base.size().
   const Eigen::VectorXd& adaptation_gain() const { return gamma_; }
   /// Y_b^T s of the last learning step (zero before the first).
   const Eigen::VectorXd& adaptation_direction() const { return direction_; }
+  /// The options as given at construction.
   const DirectAdaptiveOptions& options() const { return options_; }
 
  private:

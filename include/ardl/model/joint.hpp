@@ -13,24 +13,35 @@ namespace ardl {
 /// Joint kinds. Continuous is a revolute joint without position limits (one coordinate, the
 /// angle, as for Revolute). Fixed joints exist only while building: the builder merges the child
 /// into its parent body and keeps the child's frame as a named frame.
-enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+enum class JointType {
+  Revolute,    ///< rotation by q (rad) about the axis, with position limits (data, not enforced)
+  Continuous,  ///< rotation by q (rad) about the axis, without position limits
+  Prismatic,   ///< translation along the axis by q (m)
+  Fixed        ///< no motion: merged into the parent body by ModelBuilder::build()
+};
 
-/// "revolute", "continuous", "prismatic", "fixed".
+/// "revolute", "continuous", "prismatic", "fixed" ("unknown" for a value outside the enum).
 const char* to_string(JointType type);
 
-/// True for the joint kinds that turn about their axis.
+/// True for the joint kinds that turn about their axis (Revolute, Continuous).
 inline bool is_rotational(JointType type) {
   return type == JointType::Revolute || type == JointType::Continuous;
 }
 
+/// Limits of one joint in its coordinate (rad or m); infinite where the model gives none.
 struct JointLimits {
+  ///@{
+  /// Position window [lower, upper]; +-infinity for continuous joints (ModelBuilder::build()
+  /// sets them) and where none is given. lower = upper (an exporter's placeholder) reads as no
+  /// limits where base parameters and excitation trajectories sample states.
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
-  double velocity = std::numeric_limits<double>::infinity();  ///< |qd| bound
-  double effort = std::numeric_limits<double>::infinity();    ///< |tau| bound
+  ///@}
+  double velocity = std::numeric_limits<double>::infinity();  ///< |qd| bound; +infinity when none
+  double effort = std::numeric_limits<double>::infinity();    ///< |tau| bound; +infinity when none
 };
 
-/// Joint friction as the model file gives it (URDF <dynamics>, MJCF damping/frictionloss).
+/// Joint friction as the model file gives it (URDF `<dynamics>`, MJCF damping/frictionloss).
 /// The rigid-body algorithms ignore these; friction regressors and simulators use them.
 struct JointDynamics {
   double damping = 0.0;   ///< viscous, N m s / rad (N s / m)

@@ -17,33 +17,37 @@ namespace ardl {
 /// depth-first order, so parent < child; parent -1 is the fixed base.
 struct Body {
   std::string name;          ///< the link name (of the URDF link that carries the joint)
-  std::string joint_name;
+  std::string joint_name;    ///< name of the joint from the parent body to this one
+  /// Revolute, Continuous or Prismatic (fixed joints are merged away by the builder).
   JointType joint_type = JointType::Revolute;
-  int parent = -1;
+  int parent = -1;           ///< index of the parent body (< this body's index); -1: the base
   /// Constant transform from the parent body frame to the joint frame at q = 0 (URDF joint
   /// origin, composed with any fixed joints merged on the way). The body frame is the joint
   /// frame moved by q.
   Transform joint_placement;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit joint axis in the body frame
-  int q_index = 0;
-  int v_index = 0;
-  JointLimits limits;
+  int q_index = 0;           ///< index of the joint's coordinate in q (= the body index)
+  int v_index = 0;           ///< index in qd, qdd and tau (= the body index)
+  JointLimits limits;        ///< the file's limits (positions +-infinity for continuous joints)
+  /// The file's damping and friction; not part of the rigid-body torques (see JointDynamics).
   JointDynamics dynamics;
-  std::vector<int> children;
+  std::vector<int> children;  ///< indices of the child bodies, in the order they were declared
   /// One past the last body of this body's subtree: the subtree is [index, subtree_end).
   int subtree_end = 0;
-  /// Derived from axis and joint_placement (set by ModelBuilder) for the algorithms' fast
-  /// paths: k when axis = axis_sign e_k, else -1; whether joint_placement rotates (URDF rpy != 0).
+  /// Derived from axis (set by ModelBuilder) for the algorithms' fast paths: k when
+  /// axis = axis_sign e_k, else -1.
   int axis_index = -1;
-  double axis_sign = 1.0;
+  double axis_sign = 1.0;  ///< +1 or -1 when axis_index >= 0 (axis = axis_sign e_k), else 1
+  /// Whether joint_placement rotates (its rotation is not exactly the identity: URDF rpy != 0,
+  /// or a rotating fixed joint merged on the way); set by ModelBuilder.
   bool placement_rotates = true;
 };
 
 /// A named frame fixed to a body (body -1: the base). Every link has one: moving links with an
 /// identity placement, links merged through fixed joints with their placement in the body.
 struct Frame {
-  std::string name;
-  int body = -1;
+  std::string name;  ///< the link name
+  int body = -1;     ///< index of the body the frame is fixed to; -1: the base
   Pose placement;  ///< the frame's pose in the body frame
 };
 
@@ -53,75 +57,111 @@ struct Frame {
 /// normalised. Never silent: kept on the model, passed to ModelCheckOptions::on_diagnostic and
 /// printed by `ardl info`.
 struct ModelDiagnostic {
+  /// What was remarked.
   enum class Kind {
-    ImpossibleInertia,  ///< triangle inequality violated, negative principal moment, or inertia without mass
+    /// triangle inequality violated, negative principal moment, or inertia without mass
+    ImpossibleInertia,
     MasslessSubtree,    ///< a moving body that carries no mass at all: M is singular
     NormalizedAxis,     ///< a joint axis that was not of unit length (normalised)
     ZeroWidthLimits,    ///< lower = upper: read as "no position limits" where a range is sampled
   };
-  Kind kind = Kind::ImpossibleInertia;
-  std::string file;
+  Kind kind = Kind::ImpossibleInertia;  ///< what was remarked
+  std::string file;     ///< the model file (the builder's source_file); may be empty
   std::string element;  ///< "link 'name'" or "joint 'name'"
   int line = -1;        ///< -1 when unknown
-  std::string message;
+  std::string message;  ///< what was found and how it was loaded, without the location
   /// "file:line: element: message" (the parts that are known).
   std::string to_string() const;
 };
 
-/// "impossible inertia", "massless subtree", "normalized axis", "zero-width limits".
+/// "impossible inertia", "massless subtree", "normalized axis", "zero-width limits" ("unknown"
+/// for a value outside the enum).
 const char* to_string(ModelDiagnostic::Kind kind);
 
 class ModelBuilder;
 
+/// The immutable kinematic tree of a robot with fixed base: moving bodies in depth-first order
+/// (Body), named frames (Frame), nominal inertial parameters (10 per body), limits, gravity and
+/// the loading diagnostics. Made by ModelBuilder::build() or the URDF loader; a
+/// default-constructed Model has no bodies. Safe to read from any number of threads at once
+/// (docs/conventions.md, "Threads"); copying copies everything (it allocates).
 class Model {
  public:
+  /// The model name (URDF robot name, or ModelBuilder's model_name).
   const std::string& name() const { return name_; }
+  ///@{
   /// Number of position coordinates (nq) and of velocity coordinates (nv). Equal for the joint
-  /// kinds supported today; kept apart for the floating base to come.
+  /// kinds supported today (one per body); kept apart for the floating base to come.
   int nq() const { return static_cast<int>(bodies_.size()); }
   int nv() const { return static_cast<int>(bodies_.size()); }
+  ///@}
+  /// Number of moving bodies nb (fixed-joint children merged).
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
   /// Number of inertial parameters, 10 per body.
   int num_parameters() const { return 10 * num_bodies(); }
 
+  /// The bodies, index = body index (depth-first, parents first).
   const std::vector<Body>& bodies() const { return bodies_; }
+  /// Body i. @throws InvalidArgumentError for i outside [0, num_bodies()).
   const Body& body(int i) const;
+  /// Every named frame: one per link of the file, in depth-first order.
   const std::vector<Frame>& frames() const { return frames_; }
+  /// Frame i. @throws InvalidArgumentError for i outside [0, frames().size()).
   const Frame& frame(int i) const;
   /// The link fixed to the world (URDF root link).
   const std::string& base_name() const { return base_name_; }
 
-  /// Index lookups. The *_index versions throw InvalidArgumentError naming the valid names.
+  ///@{
+  /// Index lookups by name, O(number of bodies or frames), no allocation on success. The
+  /// *_index versions throw InvalidArgumentError naming the valid names; the find_* versions
+  /// return std::nullopt instead. Only moving bodies and joints have a body index (a link merged
+  /// through a fixed joint is a frame); a joint's index is its body's index and its velocity
+  /// index.
   int body_index(const std::string& link_name) const;
-  int joint_index(const std::string& joint_name) const;  ///< = body index = velocity index
+  int joint_index(const std::string& joint_name) const;
   int frame_index(const std::string& frame_name) const;
   std::optional<int> find_body(const std::string& link_name) const;
   std::optional<int> find_joint(const std::string& joint_name) const;
   std::optional<int> find_frame(const std::string& frame_name) const;
+  ///@}
+  /// Body::joint_name of every body (size nv, joint order); allocates.
   std::vector<std::string> joint_names() const;
 
-  /// Nominal inertial parameters theta (10 per body, ARDL order, body frame, about its origin;
+  /// Nominal inertial parameters theta (size 10 nb: ARDL order, body frame, about its origin;
   /// fixed-joint children merged). Every dynamics function also accepts a caller's theta.
   const Eigen::VectorXd& parameters() const { return parameters_; }
+  /// The 10 parameters of one body: `parameters().segment<10>(10 * body)`.
   /// @throws InvalidArgumentError for a body outside [0, num_bodies()).
   Vector10d body_parameters(int body) const;
-  /// "link.m", "link.mcx", ... for each entry of parameters().
+  /// "link.m", "link.mcx", ... for each entry of parameters() (size 10 nb); allocates.
   std::vector<std::string> parameter_names() const;
   /// A copy of this model with other nominal parameters (size 10 nb, finite; not required to be
-  /// physical).
+  /// physical). The diagnostics are copied unchanged. Allocates (a whole copy).
+  /// @throws DimensionError if theta does not have 10 * num_bodies() entries, NonFiniteError
+  ///         for NaN or infinity in theta.
   Model with_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
   /// Gravity acceleration in the base frame (default (0, 0, -9.81)).
   const Eigen::Vector3d& gravity() const { return gravity_; }
 
+  ///@{
+  /// One entry per joint (size nv, joint order), read from Body::limits: position limits
+  /// (+-infinity where there are none, and for continuous joints), velocity and effort limits
+  /// (+infinity where there are none). Each call allocates the returned vector.
   Eigen::VectorXd lower_position_limits() const;
   Eigen::VectorXd upper_position_limits() const;
   Eigen::VectorXd velocity_limits() const;
   Eigen::VectorXd effort_limits() const;
+  ///@}
+  ///@{
+  /// The file's joint damping and Coulomb friction per joint (size nv, from Body::dynamics; zero
+  /// where none is given). Each call allocates the returned vector.
   Eigen::VectorXd damping() const;
   Eigen::VectorXd friction() const;
+  ///@}
 
-  /// Total mass of the moving bodies.
+  /// Total mass of the moving bodies (the sum of the nominal masses; links welded to the base
+  /// do not count). O(nb).
   double total_mass() const;
 
   /// What the builder accepted with a remark (see ModelDiagnostic), in the order found.

@@ -9,24 +9,31 @@
 
 namespace ardl {
 
+/// One link as the builder receives it (URDF `<link>`).
 struct LinkSpec {
-  std::string name;
-  bool has_inertia = false;       ///< false: a massless link (URDF link without <inertial>)
+  std::string name;               ///< unique, non-empty
+  bool has_inertia = false;       ///< false: a massless link (URDF link without `<inertial>`)
   RigidBodyInertia inertia;       ///< about the COM, in the axes given by inertia_rotation
-  Eigen::Matrix3d inertia_rotation = Eigen::Matrix3d::Identity();  ///< URDF <inertial><origin rpy>
+  /// Rotation of the axes of `inertia` relative to the link frame (URDF
+  /// `<inertial><origin rpy>`); the COM itself is in link axes.
+  Eigen::Matrix3d inertia_rotation = Eigen::Matrix3d::Identity();
   int line = -1;                  ///< source line, for error messages
 };
 
+/// One joint as the builder receives it (URDF `<joint>`).
 struct JointSpec {
-  std::string name;
-  JointType type = JointType::Revolute;
-  std::string parent;
-  std::string child;
+  std::string name;                      ///< unique, non-empty
+  JointType type = JointType::Revolute;  ///< Fixed merges the child into the parent's body
+  std::string parent;                    ///< name of the parent link
+  std::string child;                     ///< name of the child link (the child of one joint only)
   Pose origin;                    ///< joint frame in the parent link frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the joint frame; normalised by build()
+  /// Position, velocity and effort limits (checked for moving joints: no NaN, lower <= upper,
+  /// velocity and effort >= 0); build() replaces the position limits of a continuous joint by
+  /// +-infinity.
   JointLimits limits;
-  JointDynamics dynamics;
-  int line = -1;
+  JointDynamics dynamics;         ///< damping and friction (moving joints: finite and >= 0)
+  int line = -1;                  ///< source line, for error messages
 };
 
 /// How strictly build() (and the loaders) treat inertial data no real body can have.
@@ -47,15 +54,36 @@ struct ModelCheckOptions {
 /// docs/loading_models.md.
 class ModelBuilder {
  public:
+  /// An empty builder. `model_name` becomes Model::name(); `source_file` names the file in the
+  /// messages of ModelError and in ModelDiagnostic::file (empty: a model built in code).
   explicit ModelBuilder(std::string model_name = "model", std::string source_file = {});
 
+  /// Appends a link (checked only by build()). Links may be added in any order.
   ModelBuilder& add_link(const LinkSpec& link);
   /// Convenience: a link with mass, COM and inertia about the COM in link axes.
   ModelBuilder& add_link(const std::string& name, double mass, const Eigen::Vector3d& com,
                          const Eigen::Matrix3d& inertia_com);
+  /// Appends a joint (checked only by build()); children are visited in the order their joints
+  /// were added, which decides the body numbering.
   ModelBuilder& add_joint(const JointSpec& joint);
+  /// Gravity acceleration in the base frame (default (0, 0, -9.81)); must be finite.
   ModelBuilder& set_gravity(const Eigen::Vector3d& gravity);
 
+  /// Validates everything and builds the model: exactly one root link, every link reachable,
+  /// fixed joints merged (the child's inertia added to its body, its link kept as a Frame),
+  /// bodies numbered depth-first, joint axes normalised. Diagnostics (ModelDiagnostic) are
+  /// passed to options.on_diagnostic as they are found and kept in Model::diagnostics(). The
+  /// builder is left unchanged, so build() may be called again. O((links + joints) log links),
+  /// allocates.
+  /// @throws ModelError for non-finite gravity, no links, empty or duplicate names, a joint
+  ///         naming a missing link, a link that is the child of two joints, links not forming
+  ///         one tree (two roots, cycles), a non-finite origin or one whose rotation is not a
+  ///         rotation, and on a moving joint a non-finite axis or one of norm below 1e-6, NaN
+  ///         limits, lower > upper, negative velocity or effort limits, negative or non-finite
+  ///         damping or friction.
+  /// @throws PhysicalConsistencyError for non-finite inertial values, a negative mass or an
+  ///         asymmetric inertia matrix, and with options.strict for a physically impossible
+  ///         inertia on a moving body.
   Model build(const ModelCheckOptions& options = {}) const;
 
  private:

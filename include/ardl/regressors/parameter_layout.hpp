@@ -14,35 +14,51 @@ namespace ardl {
 /// for each joint: viscous Fv (tau = Fv qd), Coulomb Fc (tau = Fc tanh(qd / coulomb_width)),
 /// offset Fo (tau = Fo), armature Ia (tau = Ia qdd).
 struct JointParameterOptions {
-  bool viscous = false;
-  bool coulomb = false;
-  bool offset = false;
-  bool armature = false;
-  /// Width of the smooth sign tanh(qd / width) of the Coulomb column, in rad/s (m/s).
+  bool viscous = false;   ///< a column Fv per joint: tau = Fv qd ("joint.Fv")
+  bool coulomb = false;   ///< a column Fc per joint: tau = Fc tanh(qd / width) ("joint.Fc")
+  bool offset = false;    ///< a column Fo per joint: tau = Fo ("joint.Fo")
+  bool armature = false;  ///< a column Ia per joint: tau = Ia qdd ("joint.Ia")
+  /// Width of the smooth sign tanh(qd / width) of the Coulomb column, in rad/s (m/s); positive
+  /// and finite when `coulomb` is set.
   double coulomb_width = 0.01;
-  /// One width per joint instead (size model.nv(), joint order): the best-fit width of real
-  /// joints differs several times between joints. Empty: coulomb_width for every joint.
+  /// One width per joint instead (size model.nv(), joint order, each positive and finite): the
+  /// best-fit width of real joints differs several times between joints. Empty: coulomb_width
+  /// for every joint.
   std::vector<double> coulomb_widths;
 };
 
 /// The columns of a regressor: [10 per body (Model::parameters() order)] then the selected
 /// per-joint parameters, joint by joint. Every column has a name ("lwr_link_3.Ixz",
 /// "lwr_joint_2.Fv"); Y has exactly these columns and Y * parameters(model) is the torque.
+///
+/// Immutable after construction (any number of threads may read one); it keeps the model's
+/// shape and names, not the model. A default-constructed layout has no columns and fits only a
+/// model without bodies.
 class ParameterLayout {
  public:
-  /// Inertial parameters only (10 per body).
+  /// Inertial parameters only (10 per body): size() = 10 nb. Allocates the names.
   static ParameterLayout inertial(const Model& model);
-  /// Inertial parameters and the chosen per-joint friction/armature columns.
+  /// Inertial parameters and the chosen per-joint friction/armature columns:
+  /// size() = 10 nb + per_joint() nv. Allocates the names.
+  /// @throws InvalidArgumentError if options.coulomb is set and options.coulomb_width is not
+  ///         positive and finite, or an entry of options.coulomb_widths is not; DimensionError if
+  ///         options.coulomb_widths is neither empty nor of size model.nv().
   static ParameterLayout with_joint_parameters(const Model& model, const JointParameterOptions& options);
 
+  /// Number of columns p (the size of theta).
   int size() const { return static_cast<int>(names_.size()); }
+  /// Number of inertial columns, 10 nb (the first ones).
   int num_inertial() const { return 10 * nb_; }
+  /// Number of per-joint columns per joint (0 to 4).
   int per_joint() const { return per_joint_; }
+  /// The options the layout was made with (default options for inertial()).
   const JointParameterOptions& options() const { return options_; }
+  /// Name of each column (size()): Model::parameter_names(), then "joint.Fv", ... per joint.
   const std::vector<std::string>& names() const { return names_; }
-  /// Column of a name; throws InvalidArgumentError if it is not a column.
+  /// Column of a name, O(size()); throws InvalidArgumentError if it is not a column.
   int column(const std::string& name) const;
-  /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of joint j, or -1 if not in the layout.
+  /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of joint j, or -1 if not in the
+  /// layout: 10 nb + per_joint() j + the parameter's place among the selected ones. O(1).
   /// @throws InvalidArgumentError for j outside [0, nv()) or an unknown parameter.
   int joint_column(int joint, const char* which) const;
   /// Width of joint j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
@@ -52,12 +68,14 @@ class ParameterLayout {
     return widths_[static_cast<std::size_t>(joint)];
   }
 
-  /// theta for this layout: the model's inertial parameters, Fv = damping and Fc = friction from
-  /// the model file, Fo = 0, Ia = 0.
+  /// theta for this layout (size()): the model's inertial parameters, Fv = damping and
+  /// Fc = friction from the model file, Fo = 0, Ia = 0. Allocates the result.
+  /// @throws DimensionError if the layout does not fit the model.
   Eigen::VectorXd parameters(const Model& model) const;
 
-  /// True if this layout was made for a model of this shape.
+  /// True if this layout was made for a model of this shape (same nb and nv).
   bool fits(const Model& model) const { return model.num_bodies() == nb_ && model.nv() == nv_; }
+  /// nv of the model the layout was made for.
   int nv() const { return nv_; }
 
  private:

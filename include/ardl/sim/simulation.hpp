@@ -14,36 +14,46 @@
 struct mjModel_;
 struct mjData_;
 
+/// MuJoCo simulation of ARDL models and the tracking experiments of the ARDL paper (library
+/// ardl::sim, needs libmujoco; umbrella header ardl/sim/sim.hpp).
 namespace ardl::sim {
 
-/// MuJoCo reported an error (mju_error: e.g. its stack ran out). The simulation is in an
-/// undefined state afterwards: call Simulation::reset() before stepping again.
+/// MuJoCo reported an error (mju_error, for example when its stack ran out). The simulation is
+/// in an undefined state afterwards: call Simulation::reset() before stepping again.
 class SimulationError : public Error {
  public:
+  /// what() is "ardl::SimulationError: " followed by `what`.
   explicit SimulationError(const std::string& what) : Error("ardl::SimulationError: " + what) {}
 };
 
+/// Settings of a Simulation.
 struct SimulationOptions {
   /// Rate at which step() is called; one control period = 1 / control_rate_hz must be a whole
-  /// number of MuJoCo timesteps (the substeps).
+  /// number of MuJoCo timesteps (the substeps). Positive and finite.
   double control_rate_hz = 1000.0;
-  /// MuJoCo's integration timestep in s; 0 keeps the file's (<option timestep>).
+  /// MuJoCo's integration timestep in s, >= 0 and finite; 0 keeps the file's
+  /// (`<option timestep>`).
   double timestep = 0.0;
+  ///@{
   /// Joint damping (dof_damping) and friction loss (dof_frictionloss) of the file on, or zeroed.
   /// Armature is always the file's.
   bool joint_damping = true;
   bool joint_friction = true;
+  ///@}
   /// Contacts as in the file, or switched off (mjDSBL_CONTACT).
   bool contacts = true;
   /// Clip each commanded torque to the joint's effort limit of the ARDL model (joints without
   /// a limit are not clipped). The clipped torque is what acts and what applied_torque() and
   /// tau() report.
   bool clip_torque = false;
+  ///@{
   /// Standard deviations of the zero-mean Gaussian noise added to the measured q, qd and tau
-  /// (rad or m, rad/s or m/s, N m or N; the same on every joint; 0 = exact).
+  /// (rad or m, rad/s or m/s, N m or N; the same on every joint; 0 = exact). Each >= 0 and
+  /// finite.
   double q_noise_std = 0.0;
   double qd_noise_std = 0.0;
   double tau_noise_std = 0.0;
+  ///@}
   /// Seed of the noise: q, qd and tau each have their own stream (so switching one signal's
   /// noise on or off leaves the others'), restarted by reset(), so runs are reproducible.
   std::uint64_t seed = 0;
@@ -62,52 +72,72 @@ struct SimulationOptions {
 /// warnings(). step() does not allocate.
 class Simulation {
  public:
+  /// Loads the MuJoCo file, matches its joints to the model's, applies the options and resets
+  /// to the file's qpos0 at rest. Copies the model; allocates (MuJoCo's model and data).
   /// @throws ModelError (file not loadable, a joint of `model` missing or of another kind,
-  ///         extra MuJoCo DOFs), InvalidArgumentError (rate, timestep, noise).
+  ///         extra MuJoCo DOFs), InvalidArgumentError (rate, timestep, noise, a control period
+  ///         that is not a whole number of timesteps), SimulationError (MuJoCo's own errors).
   Simulation(const Model& model, const std::string& mujoco_file, const SimulationOptions& options = {});
+  /// Frees MuJoCo's model and data.
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
+  /// The simulation's copy of the ARDL model.
   const Model& model() const { return model_; }
+  /// The options as given at construction.
   const SimulationOptions& options() const { return options_; }
+  /// Number of joints (the ARDL model's nv, = MuJoCo's nv).
   int nv() const { return model_.nv(); }
-  /// Control period (1 / control_rate_hz), MuJoCo's timestep, and substeps per control period.
+  ///@{
+  /// Control period (1 / control_rate_hz), MuJoCo's timestep, and substeps per control period,
+  /// all in s except the count.
   double period() const { return period_; }
   double timestep() const;
   int substeps() const { return substeps_; }
+  ///@}
 
-  /// Back to time 0 at (q0, qd0), no torque applied; restarts the noise stream.
+  /// Back to time 0 at (q0, qd0) (each of size nv, ARDL joint order), no torque applied;
+  /// restarts the noise streams and runs mj_forward.
   /// @throws DimensionError, NonFiniteError
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& qd0);
-  /// Applies tau (clipped if options().clip_torque) for one control period.
+  /// Applies tau (size nv, ARDL joint order; clipped if options().clip_torque) for one control
+  /// period: substeps() MuJoCo steps, then new measurements. No allocation.
   /// @throws DimensionError, NonFiniteError (non-finite tau; or MuJoCo met a NaN, Inf or huge
   ///         value in the state, at the time named in the message: MuJoCo has then reset its
   ///         state, so call reset()), SimulationError.
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau);
+  /// MuJoCo's simulated time in s (0 after reset()).
   double time() const;
 
+  ///@{
   /// Measured signals (with noise, drawn once per reset() and step()): q, qd at time(), and
-  /// the torque that acted over the last control period (zero plus noise after reset()).
+  /// the torque that acted over the last control period (zero plus noise after reset()). Each
+  /// of size nv, ARDL joint order.
   const Eigen::VectorXd& q() const { return q_measured_; }
   const Eigen::VectorXd& qd() const { return qd_measured_; }
   const Eigen::VectorXd& tau() const { return tau_measured_; }
-  /// The same without noise.
+  ///@}
+  ///@{
+  /// The same without noise: q and qd at time(), and the torque that acted (after clipping).
   const Eigen::VectorXd& true_q() const { return q_; }
   const Eigen::VectorXd& true_qd() const { return qd_; }
   const Eigen::VectorXd& applied_torque() const { return applied_; }
+  ///@}
   /// MuJoCo's qacc of the last substep: the acceleration at the state before that substep's
   /// integration (explicit damping, constraint forces included).
   const Eigen::VectorXd& acceleration() const { return qacc_; }
 
   /// MuJoCo DOF (qvel index) of each ARDL joint.
   const std::vector<int>& mujoco_dofs() const { return dof_; }
-  /// MuJoCo's warnings since construction, one per line.
+  /// MuJoCo's warnings since construction, one per line (at most 64 KiB are kept).
   const std::string& warnings() const { return warnings_; }
+  ///@{
   /// The MuJoCo objects, for what this class does not cover. Changing them is at the caller's
   /// risk (after changing armature or friction loss call mj_setConst).
   mjModel_* mujoco_model() { return m_; }
   mjData_* mujoco_data() { return d_; }
+  ///@}
 
  private:
   void measure();
