@@ -136,6 +136,8 @@ endif()
 if(ARDL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# API reference (target api_docs) and its completeness test, when doxygen is installed.
+include(cmake/ApiDocs.cmake)
 if(ARDL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libcsv-dev nlohmann-json3-dev
   python3-matplotlib python3-numpy python3-dev pybind11-dev
-  clang libclang-rt-14-dev time
+  clang libclang-rt-14-dev time doxygen
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
