@@ -152,6 +152,8 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
   Eigen::VectorXd grad(p);
   for (int outer = 0; outer < 60 && r.newton_iterations < o.max_newton_iterations; ++outer) {
     double previous_decrement = std::numeric_limits<double>::infinity();
+    // Centred: Newton stopped because nothing was left to gain at this t, not at a step limit.
+    bool centred = false;
     for (int it = 0; it < 100 && r.newton_iterations < o.max_newton_iterations; ++it) {
       ++r.newton_iterations;
       H = t * G;
@@ -186,24 +188,37 @@ PhysicalIdentificationResult identify_physically_consistent(const Model& model,
       // residual units). Near the centre Newton shrinks it by orders of magnitude per step; when
       // it stops shrinking it sits on the rounding floor of t * residual at large t (the
       // ill-conditioned H along poorly observed directions), and further steps only creep.
-      if (!step.allFinite() || !(decrement > 1e-8)) break;
-      if (decrement < 1e-3 && decrement > 0.5 * previous_decrement) break;
-      previous_decrement = decrement;
+      // A Newton system singular to working precision (t G dwarfs the barrier's curvature at
+      // large t): no step this t can resolve, as centred as it gets.
+      if (!step.allFinite()) {
+        centred = true;
+        break;
+      }
       const double f0 = t * residual(theta) + barrier(theta, nb, o.epsilon, positive).value;
-      double s = 1.0;
+      // Also centred when the decrease left is below what f resolves (1e-12 of it: the line
+      // search's slack accepts steps of that size, which would only creep).
+      centred = !(decrement > 1e-8) || decrement < 1e-12 * std::abs(f0) ||
+                (decrement < 1e-3 && decrement > 0.5 * previous_decrement);
+      if (centred) break;
+      previous_decrement = decrement;
+      double s = 1.0, f = f0;
       bool accepted = false;
       for (int ls = 0; ls < 60 && !accepted; ++ls, s *= 0.5) {
         const Eigen::VectorXd trial = theta + s * step;
         const Barrier bt = barrier(trial, nb, o.epsilon, positive);
         // The slack absorbs rounding of f at large t.
-        accepted = bt.feasible &&
-                   t * residual(trial) + bt.value <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0);
+        f = bt.feasible ? t * residual(trial) + bt.value : f0;
+        accepted = bt.feasible && f <= f0 - 0.25 * s * decrement + 1e-13 * std::abs(f0);
         if (accepted) theta = trial;
       }
-      // No decrease left that rounding can resolve: this t is centred as well as it can be.
-      if (!accepted) break;
+      // No decrease left that rounding can resolve (no step accepted, or one accepted by the
+      // slack alone): this t is centred as well as it can be.
+      if (!accepted || f0 - f <= 1e-12 * std::abs(f0)) {
+        centred = true;
+        break;
+      }
     }
-    if (m / t < o.relative_gap * std::max(residual(theta), 1e-300)) {
+    if (centred && m / t < o.relative_gap * std::max(residual(theta), 1e-300)) {
       r.converged = true;
       break;
     }

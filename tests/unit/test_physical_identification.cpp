@@ -95,7 +95,7 @@ TEST(PhysicalIdentification, JointParametersStayNonNegativeWhereTheUnconstrained
   for (int k : columns_of(s, "Ia")) most_negative = std::min(most_negative, free_fit[k]);
   ASSERT_LT(most_negative, 0.0) << "the case the bound is for";
 
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged) << r.newton_iterations << " Newton iterations";
   for (const char* kind : {"Fv", "Fc", "Ia"})
     for (int k : columns_of(s, kind)) EXPECT_GE(r.theta[k], 0.0) << s.layout.names()[k];
   for (int i = 0; i < s.model.num_bodies(); ++i)
@@ -105,6 +105,21 @@ TEST(PhysicalIdentification, JointParametersStayNonNegativeWhereTheUnconstrained
   for (int k : columns_of(s, "Fc")) EXPECT_NEAR(r.theta[k], 0.2, 0.02) << s.layout.names()[k];
   // The bounds cost little fit: the noise level is 0.05.
   EXPECT_LT(r.residual_rms, 0.06);
+}
+
+TEST(PhysicalIdentification, StoppedByTheIterationLimitIsNotConverged) {
+  const IdentificationData& s = setup();
+  const PhysicalIdentificationResult full = identify_physically_consistent(s.model, s.layout, s.problem);
+  ASSERT_TRUE(full.converged);
+  ASSERT_GT(full.newton_iterations, 12);
+  // Every limit below what the solution took ends unconverged, whichever centring it cuts.
+  for (int limit : {1, 5, full.newton_iterations / 2, full.newton_iterations - 1}) {
+    PhysicalIdentificationOptions o;
+    o.max_newton_iterations = limit;
+    const PhysicalIdentificationResult r = identify_physically_consistent(s.model, s.layout, s.problem, o);
+    EXPECT_EQ(r.newton_iterations, limit);
+    EXPECT_FALSE(r.converged) << "stopped after " << limit << " of " << full.newton_iterations;
+  }
 }
 
 TEST(PhysicalIdentification, HeldParametersKeepTheirValue) {

@@ -44,8 +44,8 @@ struct PhysicalIdentificationOptions {
   /// residual; positive and finite.
   double relative_gap = 1e-10;
   /// Limit on the Newton steps over all barrier stages, >= 0 (0: the starting point is
-  /// returned).
-  int max_newton_iterations = 400;
+  /// returned). A run that reaches it is not converged.
+  int max_newton_iterations = 2000;
 };
 
 /// What identify_physically_consistent() returns.
@@ -55,8 +55,9 @@ struct PhysicalIdentificationResult {
   /// Smallest eigenvalue of each body's pseudo-inertia J_i at theta (size nb), > epsilon.
   Eigen::VectorXd min_pseudo_inertia_eigenvalue;
   int newton_iterations = 0;  ///< Newton steps taken, over all barrier stages
-  /// True if the duality-gap criterion (options.relative_gap) was met; false if the iteration
-  /// limit (options.max_newton_iterations, or 60 barrier stages) ended the search first.
+  /// True if the last barrier stage was centred (no decrease left that the objective resolves)
+  /// and the duality-gap bound was below options.relative_gap; false if the iteration limit
+  /// (options.max_newton_iterations, 100 steps in a stage, or 60 stages) ended the search first.
   bool converged = false;
 };
 
