@@ -69,6 +69,9 @@ double excitation_condition_number(const Model& model, const ParameterLayout& la
   detail::check_size(fn, "trajectory.q0", tr.q0.size(), n, "model.nv()", model);
   check_trajectory(fn, tr, false);
   if (samples < 1) detail::throw_invalid_value(fn, "samples", samples, ">= 1");
+  if (base.size() == 0)
+    throw InvalidArgumentError(std::string(fn) + "(): the model has no base parameters (model \"" +
+                               model.name() + "\"): nothing to excite");
   Workspace ws(model, layout);
   Eigen::MatrixXd W(static_cast<Eigen::Index>(samples) * n, base.size());
   Eigen::VectorXd q(n), qd(n), qdd(n);

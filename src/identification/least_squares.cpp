@@ -144,10 +144,11 @@ Eigen::VectorXd joint_variances(const Eigen::VectorXd& e, int n, Eigen::Index pa
 /// The estimate and (W^T W)^-1 (`inverse_information`); standard_deviation = sqrt(diag) of it.
 LeastSquaresResult solve(const Eigen::MatrixXd& W, const Eigen::VectorXd& T, const char* fn,
                          Eigen::MatrixXd* inverse_information = nullptr) {
-  if (W.rows() < W.cols() || W.rows() != T.size())
+  // More rows than columns: the residual's variance (sum e^2 / (rows - columns)) needs one at least.
+  if (W.cols() == 0 || W.rows() <= W.cols() || W.rows() != T.size())
     throw InvalidArgumentError(std::string(fn) + "(): W is " + std::to_string(W.rows()) + " x " +
                                std::to_string(W.cols()) + " with " + std::to_string(T.size()) +
-                               " targets: need at least as many rows as columns");
+                               " targets: need at least one column and more rows than columns");
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
   if (qr.rank() < W.cols()) {
     // Columns that are zero in every row (a Coulomb or viscous column of data at rest, a

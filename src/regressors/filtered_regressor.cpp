@@ -19,6 +19,11 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
     throw InvalidArgumentError("FilteredRegressor: cutoff_hz (" + std::to_string(cutoff_hz) +
                                ") and dt (" + std::to_string(dt) + ") must be positive and finite");
   a_ = std::exp(-2.0 * M_PI * cutoff_hz * dt);
+  // The filter divides by its pole: one that underflows would make W infinite.
+  if (!(a_ > 1e-300))
+    throw InvalidArgumentError("FilteredRegressor: cutoff_hz * dt = " + std::to_string(cutoff_hz * dt) +
+                               " is too large (the pole exp(-2 pi cutoff_hz dt) underflows); the "
+                               "cut-off belongs well below the sampling rate 1 / dt");
   beta_ = (1.0 - a_) / (a_ * dt);
   const int n = model.nv(), p = layout.size();
   Y1_ = Y2_ = Y3_ = state_ = W_ = Eigen::MatrixXd::Zero(n, p);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <system_error>
 
 #include "csv_writer.hpp"
 #include "phase_statistics.hpp"
@@ -125,7 +126,10 @@ RunSummary run_experiment(Simulation& sim, control::Controller& controller, cons
   detail::CsvWriter csv;
   std::string summary_path;
   if (!o.output_dir.empty()) {
-    std::filesystem::create_directories(o.output_dir);
+    std::error_code error;
+    std::filesystem::create_directories(o.output_dir, error);
+    if (error)
+      throw Error("run_experiment: cannot create the output folder '" + o.output_dir + "': " + error.message());
     const std::string stem = (std::filesystem::path(o.output_dir) / run.name).string();
     run.csv_path = stem + ".csv";
     run.parameters_path = stem + "_parameters.csv";

@@ -73,6 +73,7 @@ void FourierTrajectory::evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen:
   const int n = size();
   if (q.size() != n || qd.size() != n || qdd.size() != n)
     throw DimensionError("FourierTrajectory::evaluate: outputs must have size " + std::to_string(n));
+  if (!std::isfinite(t)) throw NonFiniteError("FourierTrajectory::evaluate: t is " + std::to_string(t));
   for (int i = 0; i < n; ++i) {
     double p = center_[i], v = 0.0, a = 0.0;
     for (int k = 0; k < amplitude_.cols(); ++k) {

@@ -305,6 +305,14 @@ TEST(Experiment, BadOptions) {
   const sim::FourierTrajectory other(Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Zero(2, 1),
                                      Eigen::MatrixXd::Zero(2, 1), 1.0);
   EXPECT_THROW(sim::run_experiment(s.simulation, s.controller, other, o), DimensionError);
+  // An output folder that cannot be made: an ardl::Error naming it, not std::filesystem's.
+  o = short_protocol("/proc/ardl_cannot_write_here");
+  try {
+    sim::run_experiment(s.simulation, s.controller, s.reference, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("cannot create the output folder '/proc/ardl_cannot_write_here'"));
+  }
 }
 
 TEST(Experiment, LibraryControllersRunTheProtocol) {

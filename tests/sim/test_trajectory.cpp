@@ -111,6 +111,7 @@ TEST(FourierTrajectory, OptionsAndCentre) {
   EXPECT_THROW(FourierTrajectory(model, o), InvalidArgumentError);
   Eigen::VectorXd wrong(6);
   EXPECT_THROW(capped.evaluate(0.0, wrong, qd, qdd), DimensionError);
+  EXPECT_THROW(capped.evaluate(std::nan(""), q, qd, qdd), NonFiniteError);
 }
 
 TEST(FourierTrajectory, UnlimitedJointNeedsMaxAmplitude) {

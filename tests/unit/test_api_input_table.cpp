@@ -693,7 +693,7 @@ void add_identification_rows(std::vector<Row>& rows, Setup& s) {
     rows.push_back(
         {f, [solve, nan_t] { solve(nan_t); }, Expect::NonFinite, f + "(): problem.T[3] is nan"});
     rows.push_back({f, [solve, few_rows] { solve(few_rows); }, Expect::InvalidArgument,
-                    f + "(): W is 7 x 43 with 7 targets: need at least as many rows as columns"});
+                    f + "(): W is 7 x 43 with 7 targets: need at least one column and more rows than columns"});
   }
   RegressionProblem no_nv = s.base_problem;
   no_nv.nv = 0;

@@ -101,6 +101,24 @@ TEST_F(BadInput, NonPhysicalParametersInForwardDynamicsRaisePhysicalConsistencyE
   EXPECT_THROW(forward_dynamics(m, ws, q, q, q, theta), PhysicalConsistencyError);
 }
 
+TEST_F(BadInput, EdgeSizesAreRefusedRatherThanComputedIntoInfOrNaN) {
+  // As many rows as columns: no residual left to estimate the noise (and so sigma) from.
+  RegressionProblem square;
+  square.W = Eigen::MatrixXd::Identity(3, 3);
+  square.T = Eigen::VectorXd::Ones(3);
+  square.nv = 3;
+  EXPECT_THAT(message_of([&] { least_squares(square); }), HasSubstr("more rows than columns"));
+  RegressionProblem none;
+  none.W.resize(4, 0);
+  none.T = Eigen::VectorXd::Zero(4);
+  none.nv = 1;
+  EXPECT_THAT(message_of([&] { least_squares(none); }), HasSubstr("at least one column"));
+  // A cut-off so far above the sampling rate that the filter's pole underflows to 0.
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  EXPECT_THAT(message_of([&] { FilteredRegressor(m, layout, 1e4, 1.0); }), HasSubstr("underflows"));
+  EXPECT_NO_THROW(FilteredRegressor(m, layout, 5.0, 1e-3));
+}
+
 TEST_F(BadInput, RecordedDataErrorsAreTheSameForBothStackingFunctions) {
   const ParameterLayout layout = ParameterLayout::inertial(m);
   JointTrajectoryData d;
