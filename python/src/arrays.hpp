@@ -40,4 +40,24 @@ inline Eigen::Map<const Eigen::MatrixXd> matrix_view(const MatrixArg& a, const c
   return {a.data(), static_cast<Eigen::Index>(a.shape(0)), static_cast<Eigen::Index>(a.shape(1))};
 }
 
+/// A 1-D array of exactly `size` entries (a fixed-size argument such as a body's 10 parameters).
+inline Eigen::Map<const Eigen::VectorXd> sized_vector(const VectorArg& a, Eigen::Index size, const char* fn,
+                                                      const char* name) {
+  const auto v = vector_view(a, fn, name);
+  if (v.size() != size)
+    throw DimensionError(std::string(fn) + "(): " + name + " has shape " + shape_text(a) + ", expected (" +
+                         std::to_string(size) + ",)");
+  return v;
+}
+
+/// A 2-D array of exactly rows x cols entries.
+inline Eigen::Map<const Eigen::MatrixXd> sized_matrix(const MatrixArg& a, Eigen::Index rows, Eigen::Index cols,
+                                                      const char* fn, const char* name) {
+  const auto m = matrix_view(a, fn, name);
+  if (m.rows() != rows || m.cols() != cols)
+    throw DimensionError(std::string(fn) + "(): " + name + " has shape " + shape_text(a) + ", expected (" +
+                         std::to_string(rows) + ", " + std::to_string(cols) + ")");
+  return m;
+}
+
 }  // namespace ardl::python

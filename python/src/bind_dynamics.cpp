@@ -66,6 +66,29 @@ void bind_dynamics(py::module_& m) {
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
       "C(q, qd) qd (nv,), O(n).");
   m.def(
+      "coriolis_transpose_times_velocity",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
+        const char* fn = "coriolis_transpose_times_velocity";
+        return Eigen::VectorXd(coriolis_transpose_times_velocity(model, ws, vector_view(q, fn, "q"),
+                                                                 vector_view(qd, fn, "qd"),
+                                                                 parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
+      "C(q, qd)^T qd (nv,) = Mdot qd - C qd, O(n) (the filtered regressor's momentum term).");
+  m.def(
+      "slotine_li_torques",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qd_r,
+         const VectorArg& qdd_r, const Theta& theta) {
+        const char* fn = "slotine_li_torques";
+        return Eigen::VectorXd(slotine_li_torques(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                                  vector_view(qd_r, fn, "qd_r"), vector_view(qdd_r, fn, "qdd_r"),
+                                                  parameters_or_model(model, theta, fn)));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("qd_r"), py::arg("qdd_r"),
+      py::arg("theta") = py::none(),
+      "M(q) qdd_r + C(q, qd) qd_r + g(q) (nv,), O(n): the Slotine-Li feed-forward (= inverse_dynamics "
+      "for qd_r = qd).");
+  m.def(
       "gravity_torques",
       [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
         return Eigen::VectorXd(gravity_torques(model, ws, vector_view(q, "gravity_torques", "q"),
@@ -108,6 +131,41 @@ void bind_dynamics(py::module_& m) {
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("frame"),
       "(R (3, 3), p (3,)): the frame's orientation and position in the base frame.");
+  m.def(
+      "forward_kinematics",
+      [](const Model& model, Workspace& ws, const VectorArg& q) {
+        py::list poses;
+        for (const Pose& p : forward_kinematics(model, ws, vector_view(q, "forward_kinematics", "q")))
+          poses.append(py::make_tuple(Eigen::Matrix3d(p.rotation), Eigen::Vector3d(p.translation)));
+        return poses;
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"),
+      "[(R (3, 3), p (3,)) per body]: every body frame's pose in the base frame, O(n).");
+  m.def(
+      "body_velocities",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd) {
+        const char* fn = "body_velocities";
+        const std::vector<Motion>& v = body_velocities(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"));
+        Eigen::MatrixXd out(static_cast<Eigen::Index>(v.size()), 6);
+        for (std::size_t i = 0; i < v.size(); ++i)
+          out.row(static_cast<Eigen::Index>(i)) << v[i].angular.transpose(), v[i].linear.transpose();
+        return out;
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"),
+      "(num_bodies, 6): each body's spatial velocity [angular; linear] in its own coordinates, O(n).");
+  m.def(
+      "frame_velocity",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, int frame,
+         ReferenceFrame reference) {
+        const char* fn = "frame_velocity";
+        const Motion v = frame_velocity(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), frame, reference);
+        Eigen::Matrix<double, 6, 1> out;
+        out << v.angular, v.linear;
+        return out;
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("frame"),
+      py::arg("reference") = ReferenceFrame::Local,
+      "(6,) [angular; linear]: the frame's spatial velocity (= frame_jacobian(...) @ qd).");
   m.def(
       "frame_jacobian",
       [](const Model& model, Workspace& ws, const VectorArg& q, int frame, ReferenceFrame reference) {

@@ -1,10 +1,13 @@
 // Identification: stacked (or filtered) regressors of recorded data, least squares with standard
-// deviations, physically consistent full parameters, and the filtered regressor itself.
+// deviations, physically consistent full parameters, the filtered regressor itself, and
+// excitation trajectories. ardl::FourierTrajectory (excitation) is ExcitationTrajectory here: the
+// flat Python module has ardl::sim::FourierTrajectory (the experiment's reference) under that name.
 #include <optional>
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "ardl/identification/excitation.hpp"
 #include "ardl/identification/least_squares.hpp"
 #include "ardl/identification/physical_identification.hpp"
 #include "ardl/regressors/filtered_regressor.hpp"
@@ -113,6 +116,43 @@ void bind_identification(py::module_& m) {
           py::arg("tau"), "tau_f,k (nv,)")
       .def_property_readonly("pole", &FilteredRegressor::pole)
       .def_property_readonly("cutoff_hz", &FilteredRegressor::cutoff_hz);
+
+  py::class_<FourierTrajectory>(m, "ExcitationTrajectory",
+                                "C++ ardl::FourierTrajectory: q_i(t) = q0_i + sum_k a_ik sin(2 pi k f t) / (2 pi k f) "
+                                "- b_ik cos(2 pi k f t) / (2 pi k f) (Swevers et al. 1997), a finite Fourier series "
+                                "per joint.")
+      .def(py::init<>())
+      .def_readwrite("base_frequency_hz", &FourierTrajectory::base_frequency_hz)
+      .def_readwrite("q0", &FourierTrajectory::q0, "(nv,): the centre of each joint's motion")
+      .def_readwrite("a", &FourierTrajectory::a, "(nv, harmonics)")
+      .def_readwrite("b", &FourierTrajectory::b, "(nv, harmonics)")
+      .def_property_readonly("harmonics", &FourierTrajectory::harmonics)
+      .def_property_readonly("period", &FourierTrajectory::period, "1 / base_frequency_hz [s]")
+      .def(
+          "evaluate",
+          [](const FourierTrajectory& tr, double t) {
+            const Eigen::Index n = tr.q0.size();
+            Eigen::VectorXd q(n), qd(n), qdd(n);
+            tr.evaluate(t, q, qd, qdd);
+            return py::make_tuple(q, qd, qdd);
+          },
+          py::arg("t"), "(q, qd, qdd) at time t, each (nv,)");
+  py::class_<ExcitationOptions>(m, "ExcitationOptions")
+      .def(py::init<>())
+      .def_readwrite("base_frequency_hz", &ExcitationOptions::base_frequency_hz)
+      .def_readwrite("harmonics", &ExcitationOptions::harmonics)
+      .def_readwrite("margin", &ExcitationOptions::margin)
+      .def_readwrite("default_velocity_limit", &ExcitationOptions::default_velocity_limit)
+      .def_readwrite("condition_samples", &ExcitationOptions::condition_samples)
+      .def_readwrite("iterations", &ExcitationOptions::iterations)
+      .def_readwrite("seed", &ExcitationOptions::seed);
+  m.def("excitation_condition_number", &excitation_condition_number, py::arg("model"), py::arg("layout"),
+        py::arg("base"), py::arg("trajectory"), py::arg("samples"),
+        "cond(W_b) of the base regressor stacked at `samples` states over one period of the trajectory.");
+  m.def("optimize_excitation", &optimize_excitation, py::arg("model"), py::arg("layout"), py::arg("base"),
+        py::arg("options") = ExcitationOptions{},
+        "An ExcitationTrajectory within the position and velocity limits with a small cond(W_b) "
+        "(seeded random search).");
 }
 
 }  // namespace ardl::python

@@ -1,9 +1,15 @@
-// Model, loading from URDF, Workspace.
+// Model, loading from URDF, building in code (ModelBuilder), the inertial-parameter converters,
+// Workspace.
+#include <limits>
+#include <optional>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "ardl/algorithms/workspace.hpp"
 #include "ardl/io/urdf.hpp"
+#include "ardl/model/inertial_parameters.hpp"
+#include "ardl/model/model_builder.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -85,6 +91,122 @@ void bind_model(py::module_& m) {
       .def(py::init<const Model&, const ParameterLayout&>(), py::arg("model"), py::arg("layout"))
       .def_property("check_finite", &Workspace::check_finite, &Workspace::set_check_finite,
                     "check inputs for NaN and infinity (default True)");
+
+  py::enum_<JointType>(m, "JointType")
+      .value("Revolute", JointType::Revolute)
+      .value("Continuous", JointType::Continuous, "revolute without position limits")
+      .value("Prismatic", JointType::Prismatic)
+      .value("Fixed", JointType::Fixed, "merges the child link into its parent's body");
+  py::class_<ModelBuilder>(m, "ModelBuilder",
+                           "Builds a Model in code, validated like a URDF file (the loader uses it).")
+      .def(py::init<std::string, std::string>(), py::arg("model_name") = "model", py::arg("source_file") = "")
+      .def(
+          "add_link",
+          [](ModelBuilder& b, const std::string& name, double mass, const VectorArg& com,
+             const MatrixArg& inertia_com) -> ModelBuilder& {
+            const char* fn = "ModelBuilder::add_link";
+            return b.add_link(name, mass, sized_vector(com, 3, fn, "com"), sized_matrix(inertia_com, 3, 3, fn, "inertia_com"));
+          },
+          py::arg("name"), py::arg("mass"), py::arg("com"), py::arg("inertia_com"), py::return_value_policy::reference,
+          "A link with mass [kg], centre of mass (3,) [m] and inertia about it (3, 3) [kg m^2], in link axes.")
+      .def(
+          "add_massless_link",
+          [](ModelBuilder& b, const std::string& name) -> ModelBuilder& {
+            LinkSpec link;
+            link.name = name;
+            return b.add_link(link);
+          },
+          py::arg("name"), py::return_value_policy::reference, "A link without inertia (a URDF link without <inertial>).")
+      .def(
+          "add_joint",
+          [](ModelBuilder& b, const std::string& name, JointType type, const std::string& parent,
+             const std::string& child, const std::optional<MatrixArg>& origin_rotation,
+             const std::optional<VectorArg>& origin_translation, const std::optional<VectorArg>& axis, double lower, double upper, double velocity, double effort, double damping,
+             double friction) -> ModelBuilder& {
+            const char* fn = "ModelBuilder::add_joint";
+            JointSpec j;
+            j.name = name;
+            j.type = type;
+            j.parent = parent;
+            j.child = child;
+            if (origin_rotation) j.origin.rotation = sized_matrix(*origin_rotation, 3, 3, fn, "origin_rotation");
+            if (origin_translation) j.origin.translation = sized_vector(*origin_translation, 3, fn, "origin_translation");
+            if (axis) j.axis = sized_vector(*axis, 3, fn, "axis");
+            j.limits = {lower, upper, velocity, effort};
+            j.dynamics = {damping, friction};
+            return b.add_joint(j);
+          },
+          py::arg("name"), py::arg("type"), py::arg("parent"), py::arg("child"), py::kw_only(),
+          py::arg("origin_rotation") = py::none(), py::arg("origin_translation") = py::none(),
+          py::arg("axis") = py::none(), py::arg("lower") = -std::numeric_limits<double>::infinity(),
+          py::arg("upper") = std::numeric_limits<double>::infinity(),
+          py::arg("velocity") = std::numeric_limits<double>::infinity(),
+          py::arg("effort") = std::numeric_limits<double>::infinity(), py::arg("damping") = 0.0,
+          py::arg("friction") = 0.0, py::return_value_policy::reference,
+          "A joint from parent to child; origin: the joint frame in the parent link frame (default identity); "
+          "axis (3,) in the joint frame (default z); limits in rad, rad/s, N m (m, m/s, N).")
+      .def(
+          "set_gravity",
+          [](ModelBuilder& b, const VectorArg& g) -> ModelBuilder& {
+            return b.set_gravity(sized_vector(g, 3, "ModelBuilder::set_gravity", "gravity"));
+          },
+          py::arg("gravity"), py::return_value_policy::reference, "(3,) in the base frame, m/s^2 (default (0, 0, -9.81))")
+      .def(
+          "build",
+          [](const ModelBuilder& b, bool strict) {
+            ModelCheckOptions o;
+            o.strict = strict;
+            return b.build(o);
+          },
+          py::kw_only(), py::arg("strict") = false,
+          "The Model; raises ModelError (PhysicalConsistencyError with strict) naming what is wrong.");
+
+  // The 10 inertial parameters of a body [m, mcx, mcy, mcz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] (about
+  // the body origin, docs/conventions.md) and their converters.
+  m.def("inertial_parameter_suffixes", &inertial_parameter_suffixes, "the 10 names: m, mcx, ..., Izz");
+  m.def(
+      "parameters_from_inertia",
+      [](double mass, const VectorArg& com, const MatrixArg& inertia_com, const std::optional<MatrixArg>& rotation) {
+        const char* fn = "parameters_from_inertia";
+        const Eigen::Matrix3d R = rotation ? Eigen::Matrix3d(sized_matrix(*rotation, 3, 3, fn, "rotation"))
+                                           : Eigen::Matrix3d::Identity();
+        return Eigen::VectorXd(parameters_from_inertia(
+            {mass, sized_vector(com, 3, fn, "com"), sized_matrix(inertia_com, 3, 3, fn, "inertia_com")}, R));
+      },
+      py::arg("mass"), py::arg("com"), py::arg("inertia_com"), py::arg("rotation") = py::none(),
+      "(10,) from mass, centre of mass (3,) and inertia about it (3, 3) given in axes rotated by `rotation` "
+      "from the body's (URDF <inertial><origin rpy>; default identity).");
+  m.def(
+      "inertia_from_parameters",
+      [](const VectorArg& pi) {
+        const RigidBodyInertia b = inertia_from_parameters(sized_vector(pi, 10, "inertia_from_parameters", "pi"));
+        return py::make_tuple(b.mass, Eigen::Vector3d(b.com), Eigen::Matrix3d(b.inertia_com));
+      },
+      py::arg("pi"), "(mass, com (3,), inertia about the com (3, 3)) from the 10 parameters; mass must not be 0.");
+  m.def(
+      "pseudo_inertia",
+      [](const VectorArg& pi) { return Eigen::Matrix4d(pseudo_inertia(sized_vector(pi, 10, "pseudo_inertia", "pi"))); },
+      py::arg("pi"), "J (4, 4) = [Sigma, h; h^T, m]: pi is physically consistent iff J is positive definite.");
+  m.def(
+      "from_pseudo_inertia",
+      [](const MatrixArg& J) {
+        return Eigen::VectorXd(from_pseudo_inertia(sized_matrix(J, 4, 4, "from_pseudo_inertia", "J")));
+      },
+      py::arg("J"), "The 10 parameters (10,) of a pseudo-inertia (4, 4).");
+  m.def(
+      "is_physically_consistent",
+      [](const VectorArg& pi, double tolerance) {
+        return is_physically_consistent(sized_vector(pi, 10, "is_physically_consistent", "pi"), tolerance);
+      },
+      py::arg("pi"), py::arg("tolerance") = 1e-12,
+      "m > 0 and the pseudo-inertia positive (semi-)definite up to the relative tolerance.");
+  m.def(
+      "to_urdf_order", [](const VectorArg& pi) { return Eigen::VectorXd(to_urdf_order(sized_vector(pi, 10, "to_urdf_order", "pi"))); },
+      py::arg("pi"), "[m, mcx, mcy, mcz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz] (RBDyn/URDF order) from ARDL's (10,)");
+  m.def(
+      "from_urdf_order",
+      [](const VectorArg& u) { return Eigen::VectorXd(from_urdf_order(sized_vector(u, 10, "from_urdf_order", "urdf"))); },
+      py::arg("urdf"), "ARDL's order (10,) from [m, mcx, mcy, mcz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]");
 }
 
 }  // namespace ardl::python

@@ -67,6 +67,41 @@ void bind_regressors(py::module_& m) {
       py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qd_r"),
       py::arg("qdd_r"), "Y_SL (nv, layout.size) with Y_SL theta = M qdd_r + C(q, qd) qd_r + g + joint terms.");
   m.def(
+      "inverse_dynamics_regressor_times",
+      [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
+         const VectorArg& qdd, const VectorArg& theta) {
+        const char* fn = "inverse_dynamics_regressor_times";
+        return Eigen::VectorXd(inverse_dynamics_regressor_times(model, ws, layout, vector_view(q, fn, "q"),
+                                                                vector_view(qd, fn, "qd"), vector_view(qdd, fn, "qdd"),
+                                                                vector_view(theta, fn, "theta")));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qdd"),
+      py::arg("theta"), "Y theta (nv,) without forming Y, O(n).");
+  m.def(
+      "inverse_dynamics_regressor_transpose_times",
+      [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
+         const VectorArg& qdd, const VectorArg& s) {
+        const char* fn = "inverse_dynamics_regressor_transpose_times";
+        return Eigen::VectorXd(inverse_dynamics_regressor_transpose_times(
+            model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qdd, fn, "qdd"),
+            vector_view(s, fn, "s")));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("s"),
+      "Y^T s (layout.size,) without forming Y, O(n).");
+  m.def(
+      "slotine_li_regressor_times_and_transpose_times",
+      [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
+         const VectorArg& qd_r, const VectorArg& qdd_r, const VectorArg& theta, const VectorArg& s) {
+        const char* fn = "slotine_li_regressor_times_and_transpose_times";
+        slotine_li_regressor_times_and_transpose_times(
+            model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qd_r, fn, "qd_r"),
+            vector_view(qdd_r, fn, "qdd_r"), vector_view(theta, fn, "theta"), vector_view(s, fn, "s"));
+        return py::make_tuple(Eigen::VectorXd(ws.tau), Eigen::VectorXd(ws.regressor_product));
+      },
+      py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qd_r"),
+      py::arg("qdd_r"), py::arg("theta"), py::arg("s"),
+      "(Y_SL theta (nv,), Y_SL^T s (layout.size,)) from one forward pass, O(n): an adaptive controller's step.");
+  m.def(
       "slotine_li_regressor_times",
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qd_r, const VectorArg& qdd_r, const VectorArg& theta) {
@@ -96,7 +131,18 @@ void bind_regressors(py::module_& m) {
       .def_property_readonly("full_size", &BaseParameters::full_size, "p, the layout's size")
       .def_property_readonly("names", &BaseParameters::names,
                              "the kept column's name with the columns regrouped into it")
-      .def_property_readonly("independent_columns", &BaseParameters::independent_columns)
+      .def_property_readonly("independent_columns", &BaseParameters::independent_columns,
+                             "the layout columns kept as base parameters, in base-parameter order")
+      .def_property_readonly("dependent_columns", &BaseParameters::dependent_columns,
+                             "the layout columns regrouped into the kept ones")
+      .def_property_readonly("dependency_matrix",
+                             [](const BaseParameters& b) { return Eigen::MatrixXd(b.dependency_matrix()); },
+                             "beta (b, p - b): Y E_d = Y E_b beta (the dependent columns from the kept ones)")
+      .def_property_readonly("relative_pivots",
+                             [](const BaseParameters& b) { return Eigen::VectorXd(b.relative_pivots()); },
+                             "|R_kk| / |R_11| of the column-scaled pivoted QR (pivoting order): the rank decision")
+      .def_property_readonly("threshold", &BaseParameters::threshold, "the relative pivot below which a column "
+                             "counts as dependent")
       .def_property_readonly("regrouping_matrix",
                              [](const BaseParameters& b) { return Eigen::MatrixXd(b.regrouping_matrix()); },
                              "K (b, p)")

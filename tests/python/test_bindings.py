@@ -132,6 +132,125 @@ class Regressors(unittest.TestCase):
         self.assertEqual(base.regrouping_matrix.shape, (43, 70))
 
 
+    def test_more_kinematics_and_dynamics(self):
+        model = lwr()
+        ws = ardl.Workspace(model)
+        rng = np.random.default_rng(5)
+        q, qd, qdd = random_state(model, rng)
+        C = ardl.coriolis_matrix(model, ws, q, qd)
+        np.testing.assert_allclose(ardl.coriolis_transpose_times_velocity(model, ws, q, qd), C.T @ qd, atol=1e-12)
+        np.testing.assert_allclose(ardl.slotine_li_torques(model, ws, q, qd, qd, qdd),
+                                   ardl.inverse_dynamics(model, ws, q, qd, qdd), atol=1e-12)
+        poses = ardl.forward_kinematics(model, ws, q)
+        self.assertEqual(len(poses), 7)
+        R, p = ardl.frame_pose(model, ws, q, model.frame_index("lwr_link_7"))
+        np.testing.assert_allclose(poses[6][0], R, atol=1e-14)
+        np.testing.assert_allclose(poses[6][1], p, atol=1e-14)
+        frame = model.frame_index("lwr_link_7")
+        v = ardl.frame_velocity(model, ws, q, qd, frame)
+        np.testing.assert_allclose(v, ardl.frame_jacobian(model, ws, q, frame) @ qd, atol=1e-12)
+        velocities = ardl.body_velocities(model, ws, q, qd)
+        self.assertEqual(velocities.shape, (7, 6))
+        np.testing.assert_allclose(velocities[6], v, atol=1e-12)
+
+    def test_standard_regressor_products_and_the_fused_slotine_li_step(self):
+        model = lwr()
+        layout = ardl.ParameterLayout.with_joint_parameters(model, viscous=True, coulomb=True)
+        ws = ardl.Workspace(model, layout)
+        rng = np.random.default_rng(6)
+        q, qd, qdd = random_state(model, rng)
+        theta, s = rng.uniform(-1, 1, layout.size), rng.uniform(-1, 1, 7)
+        Y = ardl.inverse_dynamics_regressor(model, ws, layout, q, qd, qdd)
+        np.testing.assert_allclose(ardl.inverse_dynamics_regressor_times(model, ws, layout, q, qd, qdd, theta),
+                                   Y @ theta, atol=1e-12)
+        np.testing.assert_allclose(ardl.inverse_dynamics_regressor_transpose_times(model, ws, layout, q, qd, qdd, s),
+                                   Y.T @ s, atol=1e-12)
+        qd_r, qdd_r = rng.uniform(-1, 1, (2, 7))
+        times, transpose_times = ardl.slotine_li_regressor_times_and_transpose_times(
+            model, ws, layout, q, qd, qd_r, qdd_r, theta, s)
+        Y_sl = ardl.slotine_li_regressor(model, ws, layout, q, qd, qd_r, qdd_r)
+        np.testing.assert_allclose(times, Y_sl @ theta, atol=1e-12)
+        np.testing.assert_allclose(transpose_times, Y_sl.T @ s, atol=1e-12)
+
+    def test_base_parameter_structure(self):
+        model = lwr()
+        layout = ardl.ParameterLayout.inertial(model)
+        base = ardl.compute_base_parameters(model, layout)
+        ws = ardl.Workspace(model, layout)
+        q, qd, qdd = random_state(model, np.random.default_rng(7))
+        Y = ardl.inverse_dynamics_regressor(model, ws, layout, q, qd, qdd)
+        kept, dependent = base.independent_columns, base.dependent_columns
+        self.assertEqual(len(kept) + len(dependent), 70)
+        np.testing.assert_allclose(Y[:, dependent], Y[:, kept] @ base.dependency_matrix, atol=1e-10)
+        pivots = base.relative_pivots
+        self.assertTrue(np.all(pivots[:43] > base.threshold))
+        self.assertTrue(np.all(pivots[43:] <= base.threshold))
+
+    def test_excitation_trajectory(self):
+        model = lwr()
+        layout = ardl.ParameterLayout.inertial(model)
+        base = ardl.compute_base_parameters(model, layout)
+        options = ardl.ExcitationOptions()
+        options.iterations, options.condition_samples = 10, 40
+        trajectory = ardl.optimize_excitation(model, layout, base, options)
+        self.assertEqual(trajectory.a.shape, (7, options.harmonics))
+        self.assertAlmostEqual(trajectory.period, 1.0 / options.base_frequency_hz)
+        cond = ardl.excitation_condition_number(model, layout, base, trajectory, 40)
+        self.assertTrue(np.isfinite(cond) and cond > 1.0)
+        # qd and qdd are the derivatives of q.
+        h, t = 1e-5, 1.3
+        q1, _, _ = trajectory.evaluate(t - h)
+        q2, qd, qdd = trajectory.evaluate(t)
+        q3, qd3, _ = trajectory.evaluate(t + h)
+        np.testing.assert_allclose((q3 - q1) / (2 * h), qd, atol=1e-7)
+        np.testing.assert_allclose((qd3 - trajectory.evaluate(t - h)[1]) / (2 * h), qdd, atol=1e-6)
+        within = model.lower_position_limits() <= q2
+        self.assertTrue(np.all(within))
+
+    def test_model_builder_pendulum_against_its_closed_form(self):
+        mass, length, inertia = 2.0, 0.5, 0.01
+        builder = ardl.ModelBuilder("pendulum")
+        builder.add_massless_link("base")
+        builder.add_link("arm", mass, [length, 0.0, 0.0], np.diag([inertia, inertia, inertia]))
+        builder.add_joint("hinge", ardl.JointType.Revolute, "base", "arm", axis=[0.0, 1.0, 0.0],
+                          lower=-2.0, upper=2.0, damping=0.1)
+        model = builder.build()
+        self.assertEqual((model.nv, model.joint_names()), (1, ["hinge"]))
+        ws = ardl.Workspace(model)
+        q = np.array([0.4])
+        np.testing.assert_allclose(ardl.mass_matrix(model, ws, q), [[inertia + mass * length ** 2]], rtol=1e-14)
+        # Turning about y, the centre of mass is at x = l cos q, z = -l sin q: V = -m g0 l sin q, g = dV/dq.
+        np.testing.assert_allclose(ardl.gravity_torques(model, ws, q), [-mass * 9.81 * length * np.cos(0.4)],
+                                   rtol=1e-13)
+        with self.assertRaises(ardl.DimensionError):
+            builder.add_link("bad", 1.0, [0.0, 0.0], np.eye(3))
+        bad = ardl.ModelBuilder("bad")
+        bad.add_massless_link("base")
+        bad.add_joint("j", ardl.JointType.Revolute, "base", "missing")
+        with self.assertRaises(ardl.ModelError):
+            bad.build()
+
+    def test_inertial_parameter_converters(self):
+        R = np.linalg.qr(np.random.default_rng(8).normal(size=(3, 3)))[0]
+        inertia_com = np.diag([0.02, 0.03, 0.04])
+        pi = ardl.parameters_from_inertia(1.5, [0.1, -0.2, 0.3], inertia_com)
+        self.assertEqual(ardl.inertial_parameter_suffixes()[4], "Ixx")
+        mass, com, inertia = ardl.inertia_from_parameters(pi)
+        self.assertAlmostEqual(mass, 1.5)
+        np.testing.assert_allclose(com, [0.1, -0.2, 0.3], atol=1e-15)
+        np.testing.assert_allclose(inertia, inertia_com, atol=1e-15)
+        np.testing.assert_allclose(ardl.from_pseudo_inertia(ardl.pseudo_inertia(pi)), pi, atol=1e-15)
+        np.testing.assert_allclose(ardl.from_urdf_order(ardl.to_urdf_order(pi)), pi, atol=0)
+        self.assertTrue(ardl.is_physically_consistent(pi))
+        rotated = ardl.parameters_from_inertia(1.5, [0.0, 0.0, 0.0], inertia_com, R)
+        np.testing.assert_allclose(ardl.inertia_from_parameters(rotated)[2], R @ inertia_com @ R.T, atol=1e-15)
+        bad = pi.copy()
+        bad[4] = -1.0
+        self.assertFalse(ardl.is_physically_consistent(bad))
+        with self.assertRaises(ardl.DimensionError) as c:
+            ardl.pseudo_inertia(pi[:9])
+        self.assertIn("expected (10,)", str(c.exception))
+
 class Identification(unittest.TestCase):
     def setUp(self):
         self.model = lwr()
