@@ -35,7 +35,7 @@ add_library(ardl SHARED
   src/algorithms/jacobian.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/mass_matrix.cpp
-  src/algorithms/workspace.cpp
+  src/core/workspace.cpp
   src/control/adaptation_options.cpp
   src/control/adaptive_controller.cpp
   src/control/base_regressor_products.cpp

@@ -27,7 +27,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ardl/algorithms/dynamics.hpp"
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"

@@ -2,7 +2,7 @@
 // (7 to 203 DOF), one state per call, cycling.
 //
 // Benchmarks are named LIB/FUNCTION/DOF:
-//   ARDL/inverse_dynamics_regressor     Y(q, qd, qdd) into ws.Y (structural zeros kept from
+//   ARDL/inverse_dynamics_regressor     Y(q, qd, qdd) into ws.Y() (structural zeros kept from
 //                                       construction: only the subtree blocks are written)
 //   ARDL/inverse_dynamics_regressor_into Y(q, qd, qdd) into a caller's matrix, every entry written
 //   ARDL/slotine_li_regressor           Y(q, qd, qd_r, qdd_r)
@@ -124,7 +124,7 @@ void register_all(Problem* p) {
     benchmark::DoNotOptimize(r.filter.update(r.q[k], r.qd[k]).data());
   });
   add("ARDL/base_reduction", p, [](Problem& r, int) {
-    r.base.reduce_into(r.ws.Y, r.Yb);
+    r.base.reduce_into(r.ws.Y(), r.Yb);
     benchmark::DoNotOptimize(r.Yb.data());
   });
   add("ref/inverse_dynamics", p, [](Problem& r, int k) {

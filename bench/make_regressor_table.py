@@ -15,7 +15,7 @@ import sys
 from bench_results import fmt, parse_args_and_load
 
 FUNCS = [
-    ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd), into ws.Y"),
+    ("ARDL", "inverse_dynamics_regressor", "standard regressor Y(q, qd, qdd), into ws.Y()"),
     ("ARDL", "inverse_dynamics_regressor_into", "standard regressor, into a caller's matrix"),
     ("ARDL", "slotine_li_regressor", "Slotine-Li regressor Y(q, qd, qd_r, qdd_r)"),
     ("ARDL", "regressor_times", "Y theta (O(n), no Y)"),

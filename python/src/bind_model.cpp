@@ -6,7 +6,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/model_builder.hpp"

@@ -96,7 +96,7 @@ void bind_regressors(py::module_& m) {
         slotine_li_regressor_times_and_transpose_times(
             model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qd_r, fn, "qd_r"),
             vector_view(qdd_r, fn, "qdd_r"), vector_view(theta, fn, "theta"), vector_view(s, fn, "s"));
-        return py::make_tuple(Eigen::VectorXd(ws.tau), Eigen::VectorXd(ws.regressor_product));
+        return py::make_tuple(Eigen::VectorXd(ws.tau()), Eigen::VectorXd(ws.regressor_product()));
       },
       py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qd_r"),
       py::arg("qdd_r"), py::arg("theta"), py::arg("s"),

@@ -7,7 +7,7 @@
 #include "../detail/body_inertia.hpp"
 #include "../detail/scratch.hpp"
 #include "../model/check_inputs.hpp"
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/model/model.hpp"
 
 namespace ardl::detail {

@@ -3,6 +3,7 @@
 #include "../detail/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -93,8 +94,8 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
 
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& qd, const VectorRef& theta) {
-  checked_coriolis_matrix("coriolis_matrix", model, ws, q, qd, theta, ws.C);
-  return ws.C;
+  checked_coriolis_matrix("coriolis_matrix", model, ws, q, qd, theta, detail::results(ws).C);
+  return ws.C();
 }
 
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
@@ -110,8 +111,8 @@ const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
-  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, ws.tau);
-  return ws.tau;
+  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, detail::results(ws).tau);
+  return ws.tau();
 }
 
 const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
@@ -135,11 +136,11 @@ const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Wor
   detail::velocities(model, s, qd);
   for (int i = 0; i < nb; ++i) s.f[i] = detail::inertia_times(theta.data() + 10 * i, s.v[i]);
   for (int i = nb - 1; i >= 0; --i) {
-    ws.ctqd[bodies[i].v_index] = dot(cross(s.v[i], s.S[i]), s.f[i]);
+    detail::results(ws).ctqd[bodies[i].v_index] = dot(cross(s.v[i], s.S[i]), s.f[i]);
     const int p = bodies[i].parent;
     if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
   }
-  return ws.ctqd;
+  return ws.ctqd();
 }
 
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,

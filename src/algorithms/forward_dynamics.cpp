@@ -6,6 +6,7 @@
 #include "../detail/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -128,8 +129,8 @@ void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau,
                                         const VectorRef& theta) {
-  checked_forward_dynamics("forward_dynamics", model, ws, q, qd, tau, theta, ws.qdd);
-  return ws.qdd;
+  checked_forward_dynamics("forward_dynamics", model, ws, q, qd, tau, theta, detail::results(ws).qdd);
+  return ws.qdd();
 }
 
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,

@@ -1,6 +1,7 @@
 // Gravity torques: RNEA with qd = qdd = 0, where only the linear accelerations are non-zero.
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -42,8 +43,8 @@ void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
 
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& theta) {
-  checked_gravity_torques("gravity_torques", model, ws, q, theta, ws.g);
-  return ws.g;
+  checked_gravity_torques("gravity_torques", model, ws, q, theta, detail::results(ws).g);
+  return ws.g();
 }
 
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q) {

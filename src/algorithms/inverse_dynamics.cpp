@@ -1,6 +1,7 @@
 // Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -86,8 +87,8 @@ void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& qdd,
                                         const VectorRef& theta) {
-  checked_inverse_dynamics("inverse_dynamics", model, ws, q, qd, qdd, theta, ws.tau);
-  return ws.tau;
+  checked_inverse_dynamics("inverse_dynamics", model, ws, q, qd, qdd, theta, detail::results(ws).tau);
+  return ws.tau();
 }
 
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
@@ -105,8 +106,8 @@ const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, con
   detail::check_v(fn, "qd_r", qd_r, model, ws);
   detail::check_v(fn, "qdd_r", qdd_r, model, ws);
   detail::check_theta(fn, theta, model, ws);
-  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
-  return ws.tau;
+  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), detail::results(ws).tau);
+  return ws.tau();
 }
 
 const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,

@@ -1,6 +1,7 @@
 #include "ardl/algorithms/jacobian.hpp"
 
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -68,8 +69,8 @@ void frame_jacobian_into(const Model& model, Workspace& ws,
 const Eigen::MatrixXd& frame_jacobian(const Model& model, Workspace& ws,
                                       const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
                                       ReferenceFrame reference) {
-  checked_frame_jacobian("frame_jacobian", model, ws, q, frame, reference, ws.jacobian);
-  return ws.jacobian;
+  checked_frame_jacobian("frame_jacobian", model, ws, q, frame, reference, detail::results(ws).jacobian);
+  return ws.jacobian();
 }
 
 namespace {
@@ -115,7 +116,7 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
   }
   if (reference == ReferenceFrame::Local) {
     // J_L = R^T J_W, so Jdot_L = R^T (Jdot_W - [w_f]x J_W) per 3-row block.
-    Eigen::MatrixXd& J = ws.jacobian;
+    Eigen::MatrixXd& J = detail::results(ws).jacobian;
     J.setZero();
     for (int j = f.body; j >= 0; j = model.bodies()[j].parent)
       world_column(model, s, j, Xf.translation, J);
@@ -144,8 +145,8 @@ const Eigen::MatrixXd& frame_jacobian_time_derivative(const Model& model, Worksp
                                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
                                                       int frame, ReferenceFrame reference) {
   checked_frame_jacobian_time_derivative("frame_jacobian_time_derivative", model, ws, q, qd, frame,
-                                         reference, ws.jacobian_dot);
-  return ws.jacobian_dot;
+                                         reference, detail::results(ws).jacobian_dot);
+  return ws.jacobian_dot();
 }
 
 }  // namespace ardl

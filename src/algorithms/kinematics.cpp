@@ -1,6 +1,7 @@
 #include "ardl/algorithms/kinematics.hpp"
 
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -45,8 +46,8 @@ const std::vector<Pose>& forward_kinematics(const Model& model, Workspace& ws,
   detail::check_workspace("forward_kinematics", model, ws);
   detail::check_q("forward_kinematics", q, model, ws);
   detail::world_poses(model, ws.scratch(), q);
-  ws.body_poses = ws.scratch().world;
-  return ws.body_poses;
+  detail::results(ws).body_poses = ws.scratch().world;
+  return ws.body_poses();
 }
 
 Pose frame_pose(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -66,8 +67,8 @@ const std::vector<Motion>& body_velocities(const Model& model, Workspace& ws,
   detail::check_v("body_velocities", "qd", qd, model, ws);
   detail::update_joint_transforms(model, ws.scratch(), q);
   detail::velocities(model, ws.scratch(), qd);
-  ws.body_velocities = ws.scratch().v;
-  return ws.body_velocities;
+  detail::results(ws).body_velocities = ws.scratch().v;
+  return ws.body_velocities();
 }
 
 Motion frame_velocity(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -2,6 +2,7 @@
 #include "ardl/algorithms/dynamics.hpp"
 #include "../detail/axis_products.hpp"
 #include "common.hpp"
+#include "../detail/workspace_results.hpp"
 
 namespace ardl {
 
@@ -58,8 +59,8 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
 
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                    const VectorRef& theta) {
-  checked_mass_matrix("mass_matrix", model, ws, q, theta, ws.M);
-  return ws.M;
+  checked_mass_matrix("mass_matrix", model, ws, q, theta, detail::results(ws).M);
+  return ws.M();
 }
 
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q) {

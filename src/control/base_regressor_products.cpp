@@ -50,7 +50,7 @@ const Eigen::VectorXd& BaseRegressorProducts::times(const Eigen::Ref<const Eigen
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
   ardl::detail::slotine_li_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_);
-  return ws_.tau;
+  return ws_.tau();
 }
 
 const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
@@ -61,7 +61,7 @@ const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
   check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
   ardl::detail::check_v(fn, "s", s, model_, ws_);
   ardl::detail::slotine_li_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
-  const Eigen::VectorXd& full = ws_.regressor_product;
+  const Eigen::VectorXd& full = ws_.regressor_product();
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
   return transpose_b_;
 }
@@ -78,9 +78,9 @@ const Eigen::VectorXd& BaseRegressorProducts::times_and_transpose_times(
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
   ardl::detail::slotine_li_times_and_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r,
                                                                theta_full_, s);
-  const Eigen::VectorXd& full = ws_.regressor_product;
+  const Eigen::VectorXd& full = ws_.regressor_product();
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
-  return ws_.tau;
+  return ws_.tau();
 }
 
 }  // namespace ardl::control

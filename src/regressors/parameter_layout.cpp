@@ -4,8 +4,12 @@
 #include <cstring>
 
 #include "ardl/core/errors.hpp"
+#include "ardl/core/workspace.hpp"
 
 namespace ardl {
+
+// Beside ParameterLayout: the workspace (below the regressors) knows only the column count.
+Workspace::Workspace(const Model& model, const ParameterLayout& layout) : Workspace(model, layout.size()) {}
 
 ParameterLayout ParameterLayout::inertial(const Model& model) {
   return with_joint_parameters(model, {});

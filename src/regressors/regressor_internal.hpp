@@ -6,7 +6,7 @@
 
 #include "../detail/scratch.hpp"
 #include "ardl/algorithms/dynamics.hpp"
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 
 namespace ardl::detail {

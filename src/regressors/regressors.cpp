@@ -14,6 +14,7 @@
 #include "regressor_blocks.hpp"
 #include "regressor_entries.hpp"
 #include "regressor_internal.hpp"
+#include "../detail/workspace_results.hpp"
 
 #include <algorithm>
 
@@ -219,8 +220,8 @@ void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const Pa
 const Eigen::MatrixXd& inverse_dynamics_regressor(const Model& model, Workspace& ws,
                                                   const ParameterLayout& layout, const VectorRef& q,
                                                   const VectorRef& qd, const VectorRef& qdd) {
-  detail::standard_regressor(model, ws, layout, q, qd, qdd, ws.Y, false);
-  return ws.Y;
+  detail::standard_regressor(model, ws, layout, q, qd, qdd, detail::results(ws).Y, false);
+  return ws.Y();
 }
 
 void slotine_li_regressor_into(const Model& model, Workspace& ws, const ParameterLayout& layout,
@@ -233,8 +234,8 @@ const Eigen::MatrixXd& slotine_li_regressor(const Model& model, Workspace& ws,
                                             const ParameterLayout& layout, const VectorRef& q,
                                             const VectorRef& qd, const VectorRef& qd_r,
                                             const VectorRef& qdd_r) {
-  detail::slotine_li(model, ws, layout, q, qd, qd_r, qdd_r, ws.Y, false);
-  return ws.Y;
+  detail::slotine_li(model, ws, layout, q, qd, qd_r, qdd_r, detail::results(ws).Y, false);
+  return ws.Y();
 }
 
 const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Workspace& ws,
@@ -247,9 +248,9 @@ const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Work
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, ws.tau);
-  detail::add_joint_torques(model, layout, qd.data(), qdd.data(), theta, ws.tau);
-  return ws.tau;
+  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, detail::results(ws).tau);
+  detail::add_joint_torques(model, layout, qd.data(), qdd.data(), theta, detail::results(ws).tau);
+  return ws.tau();
 }
 
 const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace& ws,
@@ -260,7 +261,7 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
   detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
-  return ws.tau;
+  return ws.tau();
 }
 
 const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
@@ -273,9 +274,9 @@ const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_v(fn, "s", s, model, ws);
   detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
-  detail::inertial_transpose(model, ws.scratch(), false, s, ws.regressor_product);
-  detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, ws.regressor_product);
-  return ws.regressor_product;
+  detail::inertial_transpose(model, ws.scratch(), false, s, detail::results(ws).regressor_product);
+  detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, detail::results(ws).regressor_product);
+  return ws.regressor_product();
 }
 
 const Eigen::VectorXd& slotine_li_regressor_transpose_times(
@@ -285,7 +286,7 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
   detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
   detail::check_v(fn, "s", s, model, ws);
   detail::slotine_li_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, s);
-  return ws.regressor_product;
+  return ws.regressor_product();
 }
 
 void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspace& ws,
@@ -305,16 +306,16 @@ namespace detail {
 void slotine_li_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
                                 const VectorRef& qdd_r, const VectorRef& theta) {
-  slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), ws.tau);
-  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, ws.tau);
+  slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), detail::results(ws).tau);
+  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, detail::results(ws).tau);
 }
 
 void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                           const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
                                           const VectorRef& qdd_r, const VectorRef& s) {
   reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
-  inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
-  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+  inertial_transpose(model, ws.scratch(), true, s, detail::results(ws).regressor_product);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, detail::results(ws).regressor_product);
 }
 
 void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspace& ws,
@@ -325,8 +326,8 @@ void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspac
   // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
   // transpose product reads exactly those (and writes only its own u in s.Sd).
   slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
-  inertial_transpose(model, ws.scratch(), true, s, ws.regressor_product);
-  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ws.regressor_product);
+  inertial_transpose(model, ws.scratch(), true, s, detail::results(ws).regressor_product);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, detail::results(ws).regressor_product);
 }
 
 }  // namespace detail

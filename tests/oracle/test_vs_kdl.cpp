@@ -20,7 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "ardl/algorithms/dynamics.hpp"
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "ardl/model/model_builder.hpp"
 #include "kdl_peer.hpp"

@@ -78,7 +78,7 @@ TEST_F(BadInput, FiniteCheckCanBeSwitchedOffPerWorkspace) {
   bad[0] = std::numeric_limits<double>::quiet_NaN();
   ws.set_check_finite(false);
   EXPECT_NO_THROW(inverse_dynamics(m, ws, bad, q, q));
-  EXPECT_TRUE(ws.tau.hasNaN());
+  EXPECT_TRUE(ws.tau().hasNaN());
   // Sizes are still checked.
   EXPECT_THROW(inverse_dynamics(m, ws, v6, q, q), DimensionError);
 }

@@ -1,5 +1,7 @@
 // Regressor identities (docs/algorithms.md §10.2, 10.3, 10.10) on the bundled robots, chains and
 // random trees, with random (also non-physical) parameters.
+#include <type_traits>
+#include <utility>
 #include <limits>
 
 #include "support/test_helpers.hpp"
@@ -112,13 +114,22 @@ TEST_P(Regressors, ProductsWithoutFormingYEqualProductsWithY) {
                            Ysl.transpose() * s), 1e-12);
   // Both from one forward pass (an adaptive step), against the formed matrix.
   slotine_li_regressor_times_and_transpose_times(m, ws, layout, q, qd, qd_r, qdd_r, theta, s);
-  EXPECT_LT(relative_error(ws.tau, Ysl * theta), 1e-12);
-  EXPECT_LT(relative_error(ws.regressor_product, Ysl.transpose() * s), 1e-12);
+  EXPECT_LT(relative_error(ws.tau(), Ysl * theta), 1e-12);
+  EXPECT_LT(relative_error(ws.regressor_product(), Ysl.transpose() * s), 1e-12);
 }
 
-// ws.Y keeps its structural zeros from construction (only the subtree blocks are rewritten);
+// A workspace's results can be read, not written: ws.Y()'s structural zeros (below) rely on it.
+template <class T>
+constexpr bool is_const_reference = std::is_reference_v<T> && std::is_const_v<std::remove_reference_t<T>>;
+static_assert(is_const_reference<decltype(std::declval<Workspace&>().Y())>);
+static_assert(is_const_reference<decltype(std::declval<Workspace&>().tau())>);
+static_assert(is_const_reference<decltype(std::declval<Workspace&>().M())>);
+static_assert(is_const_reference<decltype(std::declval<Workspace&>().regressor_product())>);
+static_assert(is_const_reference<decltype(std::declval<Workspace&>().body_poses())>);
+
+// ws.Y() keeps its structural zeros from construction (only the subtree blocks are rewritten);
 // a caller's matrix gets every entry. Both must agree whatever was in the caller's matrix, and
-// whichever regressor wrote ws.Y before.
+// whichever regressor wrote ws.Y() before.
 TEST_P(Regressors, WorkspaceResultEqualsCallersMatrixWithEveryEntryWritten) {
   const Model& m = model();
   const ParameterLayout layout = full_layout(m);

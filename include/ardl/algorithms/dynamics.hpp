@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/model/model.hpp"
 
 namespace ardl {
@@ -25,8 +25,8 @@ using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 /// regressor. O(n), no allocation.
 ///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); theta (model.parameters() in the first form):
-/// 10 * model.num_bodies(). The first two forms return ws.tau (size nv); inverse_dynamics_into
-/// writes tau (size nv) instead and leaves ws.tau as it was.
+/// 10 * model.num_bodies(). The first two forms return ws.tau() (size nv); inverse_dynamics_into
+/// writes tau (size nv) instead and leaves ws.tau() as it was.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q, qd, qdd or a caller's theta
 ///         (unless ws.set_check_finite(false)).
@@ -47,7 +47,7 @@ void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
 /// are zero; two coaxial joints around a massless body; docs/numerical_behaviour.md). Every
 /// entry is written (zero for bodies on different branches).
 ///
-/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.M
+/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.M()
 /// (nv x nv); mass_matrix_into writes M (nv x nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
@@ -65,7 +65,7 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
 /// Wensing (2021, docs/algorithms.md §3.4), O(n d) for depth d, no allocation.
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies(). The first two forms
-/// return ws.C (nv x nv); coriolis_matrix_into writes C (nv x nv) instead.
+/// return ws.C() (nv x nv); coriolis_matrix_into writes C (nv x nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
 ///         (unless ws.set_check_finite(false)).
@@ -80,7 +80,7 @@ void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
 
 ///@{
 /// C(q, qd) qd (Coriolis and centrifugal torques: Newton-Euler without gravity and with
-/// qdd = 0), O(n), no allocation. Result in ws.tau (size nv).
+/// qdd = 0), O(n), no allocation. Result in ws.tau() (size nv).
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -95,7 +95,7 @@ const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws
 
 ///@{
 /// C(q, qd)^T qd = d/dq (qd^T M qd / 2), O(n), no allocation; the same for every C with
-/// dM/dt = C + C^T. Result in ws.ctqd (size nv).
+/// dM/dt = C + C^T. Result in ws.ctqd() (size nv).
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -111,7 +111,7 @@ const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Wor
 ///@{
 /// Gravity torques g(q) = inverse dynamics at qd = qdd = 0, O(n), no allocation.
 ///
-/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.g
+/// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.g()
 /// (size nv); gravity_torques_into writes g (size nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
@@ -126,7 +126,7 @@ void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
 ///@{
 /// M qdd_r + C(q, qd) qd_r + g with the Christoffel C, O(n) (recursive Slotine-Li form,
 /// docs/algorithms.md §3.2; equals inverse_dynamics when qd_r = qd, qdd_r = qdd, and
-/// Y_SL(q, qd, qd_r, qdd_r) theta for the inertial columns). No allocation. Result in ws.tau
+/// Y_SL(q, qd, qd_r, qdd_r) theta for the inertial columns). No allocation. Result in ws.tau()
 /// (size nv).
 ///
 /// Shapes: q: model.nq(); qd, qd_r, qdd_r: model.nv(); theta: 10 * model.num_bodies().
@@ -143,7 +143,7 @@ const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, con
 
 ///@{
 /// qdd = M^{-1} (tau - C qd - g) by the articulated-body algorithm, O(n), no allocation (the
-/// error path builds its message). The first two forms return ws.qdd (size nv);
+/// error path builds its message). The first two forms return ws.qdd() (size nv);
 /// forward_dynamics_into writes qdd (size nv) instead.
 ///
 /// Shapes: q: model.nq(); qd, tau: model.nv(); theta: 10 * model.num_bodies().

@@ -11,7 +11,7 @@ namespace ardl {
 /// J (6 x nv, rows [angular; linear]) with frame_velocity(q, qd, frame, reference) = J qd.
 /// Columns of joints that do not move the frame are zero (all of them for a frame fixed to the
 /// base). O(n): the poses of all bodies, then one column per joint between the frame and the
-/// base (O(depth)); no allocation. frame_jacobian returns ws.jacobian; frame_jacobian_into
+/// base (O(depth)); no allocation. frame_jacobian returns ws.jacobian(); frame_jacobian_into
 /// writes J (6 x nv) instead.
 ///
 /// Shapes: q: model.nq(); frame: an index into model.frames().
@@ -30,8 +30,8 @@ void frame_jacobian_into(const Model& model, Workspace& ws,
 /// dJ/dt along (q, qd) for the same frame and coordinates (6 x nv), so that the frame's
 /// acceleration in those coordinates is J qdd + Jdot qd (for LocalWorldAligned the linear rows
 /// give the classical acceleration of the frame origin). O(n) as frame_jacobian, no allocation.
-/// frame_jacobian_time_derivative returns ws.jacobian_dot; frame_jacobian_time_derivative_into
-/// writes Jdot (6 x nv) instead. For Local both forms also overwrite ws.jacobian (with the
+/// frame_jacobian_time_derivative returns ws.jacobian_dot(); frame_jacobian_time_derivative_into
+/// writes Jdot (6 x nv) instead. For Local both forms also overwrite ws.jacobian() (with the
 /// world-aligned Jacobian they need).
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); frame: an index into model.frames().

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/model/model.hpp"
 
 namespace ardl {
@@ -17,7 +17,7 @@ enum class ReferenceFrame {
   LocalWorldAligned,
 };
 
-/// Pose of every body in the base frame (ws.body_poses, nb poses). O(n), no allocation.
+/// Pose of every body in the base frame (ws.body_poses(), nb poses). O(n), no allocation.
 /// Shapes: q: model.nq().
 /// @throws DimensionError (q, or ws made for a model of another shape), NonFiniteError (q,
 ///         unless ws.set_check_finite(false))
@@ -33,7 +33,7 @@ const std::vector<Pose>& forward_kinematics(const Model& model, Workspace& ws,
 Pose frame_pose(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                 int frame);
 
-/// Spatial velocity of every body in its own coordinates (ws.body_velocities, nb motions):
+/// Spatial velocity of every body in its own coordinates (ws.body_velocities(), nb motions):
 /// v_i = X_i v_p + S_i qd_i. O(n), no allocation.
 /// Shapes: q: model.nq(); qd: model.nv().
 /// @throws DimensionError (q, qd, or ws made for a model of another shape), NonFiniteError (q,

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "ardl/algorithms/workspace.hpp"
+#include "ardl/core/workspace.hpp"
 #include "ardl/model/model.hpp"
 #include "ardl/regressors/base_parameters.hpp"
 #include "ardl/regressors/parameter_layout.hpp"

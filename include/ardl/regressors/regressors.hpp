@@ -10,7 +10,7 @@
 // All functions check sizes (and finiteness, unless ws.set_check_finite(false)), write into the
 // workspace (which must be made with the same layout: Workspace(model, layout)) and allocate
 // nothing. The *_into variants write every entry of a caller's nv x layout.size() matrix; into
-// ws.Y only the structurally non-zero entries are written (the rest stay zero from construction:
+// ws.Y() only the structurally non-zero entries are written (the rest stay zero from construction:
 // about half the memory traffic on a chain).
 #pragma once
 
@@ -25,7 +25,7 @@ namespace ardl {
 /// Y(q, qd, qdd) with Y theta = inverse_dynamics(q, qd, qdd; theta) + tau_joint, where
 /// tau_joint = Fv qd + Fc tanh(qd / width) + Fo + Ia qdd. O(n d) for depth d (the _into form
 /// also zeroes the other entries: O(n p)), no allocation. inverse_dynamics_regressor returns
-/// ws.Y (read-only: only its structurally non-zero entries are rewritten);
+/// ws.Y() (read-only: only its structurally non-zero entries are rewritten);
 /// inverse_dynamics_regressor_into writes every entry of Y instead.
 ///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); the result nv x layout.size().
@@ -46,7 +46,7 @@ void inverse_dynamics_regressor_into(const Model& model, Workspace& ws, const Pa
 /// terms on the reference (Fv qd_r + Fc tanh(qd_r / width) + Fo + Ia qdd_r), C the
 /// Christoffel-consistent Coriolis matrix of coriolis_matrix(). Equals the standard regressor for
 /// qd_r = qd, qdd_r = qdd. O(n d) (the _into form O(n p)), no allocation.
-/// slotine_li_regressor returns ws.Y (read-only, as for inverse_dynamics_regressor);
+/// slotine_li_regressor returns ws.Y() (read-only, as for inverse_dynamics_regressor);
 /// slotine_li_regressor_into writes every entry of Y instead.
 ///
 /// Shapes: q: model.nq(); qd, qd_r, qdd_r: model.nv(); the result nv x layout.size().
@@ -66,7 +66,7 @@ void slotine_li_regressor_into(const Model& model, Workspace& ws, const Paramete
 ///@{
 /// Y theta without forming Y, O(n), no allocation (a torque for a parameter estimate): the
 /// standard regressor's (inverse_dynamics_regressor_times) or the Slotine-Li regressor's
-/// (slotine_li_regressor_times). Result in ws.tau (size nv).
+/// (slotine_li_regressor_times). Result in ws.tau() (size nv).
 ///
 /// Shapes: q: model.nq(); qd, qdd, qd_r, qdd_r: model.nv(); theta: layout.size() (need not be
 /// physical).
@@ -86,7 +86,7 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
 
 ///@{
 /// Y^T s without forming Y, O(n), no allocation (the adaptation direction): the standard
-/// regressor's or the Slotine-Li regressor's. Result in ws.regressor_product (size
+/// regressor's or the Slotine-Li regressor's. Result in ws.regressor_product() (size
 /// layout.size()). Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i
 /// (docs/algorithms.md §2).
 ///
@@ -103,7 +103,7 @@ const Eigen::VectorXd& slotine_li_regressor_transpose_times(
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s);
 ///@}
 
-/// Y theta (into ws.tau, size nv) and Y^T s (into ws.regressor_product, size layout.size()) of
+/// Y theta (into ws.tau(), size nv) and Y^T s (into ws.regressor_product(), size layout.size()) of
 /// the Slotine-Li regressor at one state, sharing one forward pass: what each step of an
 /// adaptive controller needs (the torque and the adaptation direction). Equal to the two calls
 /// above, about 40 % cheaper. O(n), no allocation.
