@@ -3,8 +3,14 @@
 #   ardl_kdl_peer    static library: KDL behind a plain-double interface (kdl_peer.hpp), which
 #                    loads ardl_kdl_peer_module (the KDL code: no -march=native, no ARDL Eigen
 #                    settings) with dlopen, isolated from libardl.so's symbols (see kdl_peer.hpp).
+#   ardl_pinocchio_peer  static library: Pinocchio behind a plain-double interface
+#                    (pinocchio_peer.hpp), which loads ardl_pinocchio_peer_module (Pinocchio's
+#                    code, built by Clang with -O3 -march=native as a separate CMake project,
+#                    pinocchio_peer/) with dlopen. Only when find_package(pinocchio CONFIG)
+#                    finds Pinocchio through CMAKE_PREFIX_PATH: see pinocchio_peer.cmake.
 #   bench_dynamics   Google Benchmark binary (-O3, and -march=native when ARDL_NATIVE is ON).
 #   bench_regressors Google Benchmark binary for the regressors (same flags; see its header).
+#                    Both have Pinocchio rows when the Pinocchio peer is built.
 #   bench_controllers Google Benchmark binary for one control tick of the controllers (chains of
 #                    1, 4 and 29 arms: keep them in ARDL_BENCH_ARMS).
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
@@ -45,6 +51,7 @@ endforeach()
 add_custom_target(ardl_bench_chains DEPENDS ${ardl_bench_chain_files})
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/kdl_peer.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/pinocchio_peer.cmake)  # sets ARDL_BENCH_HAVE_PINOCCHIO
 
 set(ardl_bench_native_flags)
 if(ARDL_NATIVE)
@@ -54,8 +61,12 @@ string(REPLACE ";" "," ardl_bench_arms_csv "${ARDL_BENCH_ARMS}")
 
 # ---- the benchmark ------------------------------------------------------------------------------
 function(ardl_add_benchmark name)
+  cmake_parse_arguments(ARG "PINOCCHIO" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ardl::ardl ardl_kdl_peer benchmark::benchmark)
+  if(ARG_PINOCCHIO AND ARDL_BENCH_HAVE_PINOCCHIO)
+    target_link_libraries(${name} PRIVATE ardl_pinocchio_peer)  # defines ARDL_BENCH_PINOCCHIO
+  endif()
   target_compile_options(${name} PRIVATE -O3 ${ardl_bench_native_flags} -Wall -Wextra -Wno-maybe-uninitialized)
   target_compile_definitions(${name} PRIVATE
     ARDL_BENCH_CHAIN_DIR="${ARDL_BENCH_CHAIN_DIR}"
@@ -63,8 +74,8 @@ function(ardl_add_benchmark name)
     ARDL_BENCH_JUNCTION="${ardl_bench_junction}")
   add_dependencies(${name} ardl_bench_chains)
 endfunction()
-ardl_add_benchmark(bench_dynamics)
-ardl_add_benchmark(bench_regressors)
+ardl_add_benchmark(bench_dynamics PINOCCHIO)
+ardl_add_benchmark(bench_regressors PINOCCHIO)
 ardl_add_benchmark(bench_controllers)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

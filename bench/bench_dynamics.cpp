@@ -1,4 +1,5 @@
-// Dynamics benchmark: ARDL against KDL (Debian's Orocos KDL 1.5) on chains of KUKA LWR IV arms.
+// Dynamics benchmark: ARDL against KDL (Debian's Orocos KDL 1.5) and, when the Pinocchio peer is
+// built (pinocchio_peer.cmake), Pinocchio 3.7 on chains of KUKA LWR IV arms.
 //
 // Protocol: for each chain, 5000 random states are generated once (q uniform within the joint
 // limits, or [-pi, pi] where a joint has none; qd, qdd and the forward-dynamics tau uniform in
@@ -12,6 +13,13 @@
 //                 (mass_matrix), ::JntToCoriolis (coriolis_times_velocity), ::JntToGravity
 //                 (gravity_torques); the KDL states are preloaded as KDL::JntArray, so no copies
 //                 are timed.
+//   Pinocchio     rnea (inverse_dynamics), crba with the default Convention::LOCAL
+//                 (mass_matrix), computeCoriolisMatrix (coriolis_matrix),
+//                 computeGeneralizedGravity (gravity_torques), aba with Convention::LOCAL
+//                 (forward_dynamics), on the model Pinocchio's URDF parser reads from the same
+//                 file; states preloaded as Eigen::VectorXd inside the module (only with
+//                 ARDL_BENCH_PINOCCHIO).
+//   Pinocchio-world  crba and aba with Convention::WORLD.
 // Build definitions: ARDL_BENCH_CHAIN_DIR (where kuka_lwr4_chainN.urdf lie), ARDL_BENCH_ARMS
 // (comma-separated arm counts) and ARDL_BENCH_JUNCTION (a string naming the generator options).
 #include <algorithm>
@@ -32,6 +40,10 @@
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
+#ifdef ARDL_BENCH_PINOCCHIO
+#include "pinocchio_check.hpp"
+#include "pinocchio_peer.hpp"
+#endif
 
 namespace {
 
@@ -45,7 +57,11 @@ using ardl::bench::kStates;
 struct Problem {
   explicit Problem(int arms_, ardl::Model m)
       : arms(arms_), n(m.nv()), model(std::move(m)), ws(model), ws_nocheck(model),
-        kdl(ardl::bench::make_kdl_peer(model)) {
+        kdl(ardl::bench::make_kdl_peer(model))
+#ifdef ARDL_BENCH_PINOCCHIO
+        , pin(chain_file(arms_), model.gravity().data())
+#endif
+  {
     ws_nocheck.set_check_finite(false);
   }
   int arms;
@@ -53,6 +69,9 @@ struct Problem {
   ardl::Model model;
   ardl::Workspace ws, ws_nocheck;
   ardl::bench::KdlPeer kdl;
+#ifdef ARDL_BENCH_PINOCCHIO
+  ardl::bench::PinocchioPeer pin;  // reads the same URDF file with Pinocchio's parser
+#endif
   std::vector<VectorXd> q, qd, qdd, tau;
 };
 
@@ -69,7 +88,8 @@ void make_states(Problem& p, unsigned seed) {
   }
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0), u11(-1.0, 1.0);
-  std::vector<double> fq(static_cast<std::size_t>(kStates) * n), fqd(fq.size()), fqdd(fq.size());
+  std::vector<double> fq(static_cast<std::size_t>(kStates) * n), fqd(fq.size()), fqdd(fq.size()),
+      ftau(fq.size());
   for (int k = 0; k < kStates; ++k) {
     VectorXd q(n), qd(n), qdd(n), tau(n);
     for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * u01(rng);
@@ -81,6 +101,7 @@ void make_states(Problem& p, unsigned seed) {
       fq[o] = q[i];
       fqd[o] = qd[i];
       fqdd[o] = qdd[i];
+      ftau[o] = tau[i];
     }
     p.q.push_back(std::move(q));
     p.qd.push_back(std::move(qd));
@@ -88,6 +109,9 @@ void make_states(Problem& p, unsigned seed) {
     p.tau.push_back(std::move(tau));
   }
   p.kdl.load_states(kStates, fq.data(), fqd.data(), fqdd.data());
+#ifdef ARDL_BENCH_PINOCCHIO
+  p.pin.load_states(kStates, fq.data(), fqd.data(), fqdd.data(), ftau.data());
+#endif
 }
 
 double rel_err(const Eigen::Ref<const MatrixXd>& a, const Eigen::Ref<const MatrixXd>& b) {
@@ -118,6 +142,10 @@ void cross_check(Problem& p) {
       std::exit(2);
     }
   }
+#ifdef ARDL_BENCH_PINOCCHIO
+  ardl::bench::check_against_pinocchio("bench_dynamics", p.model, p.pin,
+                                       {0, kStates / 2, kStates - 1}, p.q, p.qd, p.qdd, p.tau);
+#endif
 }
 
 template <class F>
@@ -169,6 +197,33 @@ void register_kdl(Problem* p) {
   });
 }
 
+#ifdef ARDL_BENCH_PINOCCHIO
+void register_pinocchio(Problem* p) {
+  using C = ardl::bench::PinocchioPeer::Convention;
+  register_one("Pinocchio", "inverse_dynamics", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.rnea(k));
+  });
+  register_one("Pinocchio", "mass_matrix", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.crba(k, C::Local));
+  });
+  register_one("Pinocchio", "coriolis_matrix", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.coriolis_matrix(k));
+  });
+  register_one("Pinocchio", "gravity_torques", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.gravity(k));
+  });
+  register_one("Pinocchio", "forward_dynamics", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.aba(k, C::Local));
+  });
+  register_one("Pinocchio-world", "mass_matrix", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.crba(k, C::World));
+  });
+  register_one("Pinocchio-world", "forward_dynamics", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.aba(k, C::World));
+  });
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,10 +241,17 @@ int main(int argc, char** argv) {
   for (int arms : kArms) arms_list += (arms_list.empty() ? "" : ",") + std::to_string(arms);
   benchmark::AddCustomContext("chain_arms", arms_list);
   benchmark::AddCustomContext("chain_junction", ARDL_BENCH_JUNCTION);
+#ifdef ARDL_BENCH_PINOCCHIO
+  benchmark::AddCustomContext("pinocchio", ardl::bench::PinocchioPeer::version() + " (" +
+                                               ardl::bench::PinocchioPeer::compiler() + ")");
+#endif
   for (auto& p : g_problems) {
     register_ardl("ARDL", p.get(), true);
     register_ardl("ARDL-nocheck", p.get(), false);
     register_kdl(p.get());
+#ifdef ARDL_BENCH_PINOCCHIO
+    register_pinocchio(p.get());
+#endif
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -15,6 +15,11 @@
 //   ref/naive_regressor                 Y from 10 nb RNEA calls with unit parameter vectors
 //   ref/zero_matrix                     setZero() of an nv x 10 nb matrix: the memory bound
 //   KDL/inverse_dynamics                ChainIdSolver_RNE (the peer of bench_dynamics)
+//   Pinocchio/inverse_dynamics_regressor  computeJointTorqueRegressor (nv x 10 nb, the same
+//                                       columns as ARDL's inertial layout), on the model
+//                                       Pinocchio's URDF parser reads from the same file
+//   Pinocchio/inverse_dynamics          rnea, the same states (the Pinocchio rows exist only
+//                                       when the Pinocchio peer is built: ARDL_BENCH_PINOCCHIO)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +35,10 @@
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
+#ifdef ARDL_BENCH_PINOCCHIO
+#include "pinocchio_check.hpp"
+#include "pinocchio_peer.hpp"
+#endif
 
 namespace {
 
@@ -40,11 +49,16 @@ using ardl::bench::kArms;
 using ardl::bench::kStates;
 
 struct Problem {
-  Problem(ardl::Model m)
+  Problem(int arms, ardl::Model m)
       : n(m.nv()), model(std::move(m)), layout(ardl::ParameterLayout::inertial(model)),
         ws(model, layout), base(ardl::compute_base_parameters(model, layout)),
         filter(model, layout, 5.0, 1e-3), kdl(ardl::bench::make_kdl_peer(model)),
-        Yb(n, base.size()), Z(n, layout.size()), theta(layout.parameters(model)) {}
+#ifdef ARDL_BENCH_PINOCCHIO
+        pin(ardl::bench::chain_file(arms), model.gravity().data()),
+#endif
+        Yb(n, base.size()), Z(n, layout.size()), theta(layout.parameters(model)) {
+    (void)arms;
+  }
   int n;
   ardl::Model model;
   ardl::ParameterLayout layout;
@@ -52,6 +66,9 @@ struct Problem {
   ardl::BaseParameters base;
   ardl::FilteredRegressor filter;
   ardl::bench::KdlPeer kdl;
+#ifdef ARDL_BENCH_PINOCCHIO
+  ardl::bench::PinocchioPeer pin;  // reads the same URDF file with Pinocchio's parser
+#endif
   MatrixXd Yb, Z;
   VectorXd theta;
   std::vector<VectorXd> q, qd, qdd, qd_r, qdd_r, s;
@@ -62,7 +79,7 @@ std::vector<std::unique_ptr<Problem>> g_problems;
 void make_states(Problem& p, unsigned seed) {
   const int n = p.n;
   ardl::bench::StateSampler sample(p.model, seed);
-  std::vector<double> fq, fqd, fqdd;
+  std::vector<double> fq, fqd, fqdd, fs;
   for (int k = 0; k < kStates; ++k) {
     p.q.push_back(sample.position());
     p.qd.push_back(sample.uniform());
@@ -73,8 +90,13 @@ void make_states(Problem& p, unsigned seed) {
     fq.insert(fq.end(), p.q.back().data(), p.q.back().data() + n);
     fqd.insert(fqd.end(), p.qd.back().data(), p.qd.back().data() + n);
     fqdd.insert(fqdd.end(), p.qdd.back().data(), p.qdd.back().data() + n);
+    fs.insert(fs.end(), p.s.back().data(), p.s.back().data() + n);
   }
   p.kdl.load_states(kStates, fq.data(), fqd.data(), fqdd.data());
+#ifdef ARDL_BENCH_PINOCCHIO
+  // s doubles as the torque of the start-up check of forward dynamics.
+  p.pin.load_states(kStates, fq.data(), fqd.data(), fqdd.data(), fs.data());
+#endif
 }
 
 /// The regressor must reproduce inverse dynamics before it is timed.
@@ -88,6 +110,10 @@ void cross_check(Problem& p) {
       std::exit(2);
     }
   }
+#ifdef ARDL_BENCH_PINOCCHIO
+  ardl::bench::check_against_pinocchio("bench_regressors", p.model, p.pin, {0, kStates - 1}, p.q,
+                                       p.qd, p.qdd, p.s);
+#endif
 }
 
 template <class F>
@@ -149,6 +175,14 @@ void register_all(Problem* p) {
     benchmark::DoNotOptimize(r.kdl.inverse_dynamics_state(k));
     benchmark::DoNotOptimize(r.kdl.result());
   });
+#ifdef ARDL_BENCH_PINOCCHIO
+  add("Pinocchio/inverse_dynamics_regressor", p, [](Problem& r, int k) {
+    benchmark::DoNotOptimize(r.pin.regressor(k));
+  });
+  add("Pinocchio/inverse_dynamics", p, [](Problem& r, int k) {
+    benchmark::DoNotOptimize(r.pin.rnea(k));
+  });
+#endif
 }
 
 }  // namespace
@@ -158,7 +192,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   unsigned seed = 20240607;
   for (int arms : kArms) {
-    auto p = std::make_unique<Problem>(ardl::io::load_urdf(ardl::bench::chain_file(arms)));
+    auto p = std::make_unique<Problem>(arms, ardl::io::load_urdf(ardl::bench::chain_file(arms)));
     make_states(*p, seed++);
     cross_check(*p);
     p->filter.update(p->q[0], p->qd[0]);
@@ -167,6 +201,10 @@ int main(int argc, char** argv) {
   for (auto& p : g_problems) register_all(p.get());
   benchmark::AddCustomContext("states_per_chain", std::to_string(kStates));
   benchmark::AddCustomContext("chain_junction", ARDL_BENCH_JUNCTION);
+#ifdef ARDL_BENCH_PINOCCHIO
+  benchmark::AddCustomContext("pinocchio", ardl::bench::PinocchioPeer::version() + " (" +
+                                               ardl::bench::PinocchioPeer::compiler() + ")");
+#endif
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -6,8 +6,10 @@
 Uses the aggregate rows (--benchmark_repetitions) when present, else the plain rows (the minimum
 over them for --stat min, the mean otherwise). Prints (1) ns per call for every function and size;
 (2) ratios between them; (3) the growth exponent of the standard regressor (and of its
-references); (4) the targets, met or not, and the Pinocchio 3.7 context figures (measured
-elsewhere on this machine class, not by this benchmark).
+references); (4) the targets, met or not, and Pinocchio's computeJointTorqueRegressor against
+ours. Pinocchio figures come from the Pinocchio rows of the same run (the Pinocchio peer, see
+pinocchio_peer.cmake); only when the JSON has none (peer not built) does (4) fall back to the
+Pinocchio 3.7 context figures below, marked as context.
 """
 import math
 import statistics
@@ -27,6 +29,8 @@ FUNCS = [
     ("ref", "naive_regressor", "ref: naive Y (10 nb RNEA calls)"),
     ("ref", "zero_matrix", "ref: setZero() of nv x 10 nb"),
     ("KDL", "inverse_dynamics", "KDL ChainIdSolver_RNE"),
+    ("Pinocchio", "inverse_dynamics_regressor", "Pinocchio computeJointTorqueRegressor"),
+    ("Pinocchio", "inverse_dynamics", "Pinocchio rnea"),
 ]
 Y = ("ARDL", "inverse_dynamics_regressor")
 Y_INTO = ("ARDL", "inverse_dynamics_regressor_into")
@@ -35,6 +39,8 @@ ID = ("ref", "inverse_dynamics")
 ZERO = ("ref", "zero_matrix")
 NAIVE = ("ref", "naive_regressor")
 KDL = ("KDL", "inverse_dynamics")
+PIN_Y = ("Pinocchio", "inverse_dynamics_regressor")
+PIN_ID = ("Pinocchio", "inverse_dynamics")
 PRODUCTS = [("ARDL", "regressor_times"), ("ARDL", "regressor_transpose_times"),
             ("ARDL", "slotine_li_transpose_times")]
 RATIOS = [
@@ -47,9 +53,12 @@ RATIOS = [
     ("Y_SL^T s / ref ID", PRODUCTS[2], ID),
     ("Y / KDL ID", Y, KDL),
     ("naive / Y", NAIVE, Y),
+    ("Pinocchio Y / Y", PIN_Y, Y),
+    ("Pinocchio Y / Pinocchio rnea", PIN_Y, PIN_ID),
+    ("Pinocchio rnea / ref ID", PIN_ID, ID),
 ]
 # Context, not measured by us: Pinocchio 3.7 computeJointTorqueRegressor, zeroing and Debian KDL
-# on this machine class, ns.
+# on this machine class, ns. The Pinocchio ones are used only when the run has no Pinocchio rows.
 PIN_REGRESSOR = {7: 1280, 203: 735000}
 PIN_GROWTH = 1.9
 ZERO_CONTEXT = {7: 33, 203: 31000}
@@ -78,12 +87,15 @@ def main():
     a, ctx, r, dofs = parse_args_and_load()
     get = lambda key, d: r.get((key[0], key[1], d))
     out = sys.stdout
+    measured_pin = any(get(PIN_Y, d) for d in dofs)
 
     out.write(f"Times: {a.stat} of the repetitions, {a.time} time, ns per call unless marked "
               f"us or ms. Measured by this benchmark.\n\n")
     out.write("| function | " + " | ".join(f"{d} DOF" for d in dofs) + " |\n")
     out.write("|---|" + "---:|" * len(dofs) + "\n")
     for lib, fn, label in FUNCS:
+        if lib == "Pinocchio" and not any(r.get((lib, fn, d)) for d in dofs):
+            continue  # peer not built
         out.write(f"| {label} | " + " | ".join(fmt(r.get((lib, fn, d))) for d in dofs) + " |\n")
     out.write("\n")
 
@@ -91,6 +103,8 @@ def main():
     out.write("| ratio | " + " | ".join(f"{d}" for d in dofs) + " |\n")
     out.write("|---|" + "---:|" * len(dofs) + "\n")
     for label, num, den in RATIOS:
+        if not any(get(num, d) and get(den, d) for d in dofs):
+            continue
         cells = []
         for d in dofs:
             n_, d_ = get(num, d), get(den, d)
@@ -104,15 +118,21 @@ def main():
     growth = {}
     for key, label in [(Y, "standard regressor"), (SL, "Slotine-Li regressor"),
                        (ZERO, "setZero() nv x 10 nb"), (ID, "ARDL inverse dynamics"),
-                       (NAIVE, "naive regressor"), (KDL, "KDL inverse dynamics")]:
+                       (NAIVE, "naive regressor"), (KDL, "KDL inverse dynamics"),
+                       (PIN_Y, "Pinocchio computeJointTorqueRegressor (measured)"),
+                       (PIN_ID, "Pinocchio rnea (measured)")]:
         pts = [(d, get(key, d)) for d in dofs if get(key, d)]
+        if not pts:
+            continue
         k_all = slope(pts) if len(pts) >= 2 else None
         t105, t203 = get(key, 105), get(key, 203)
         k_hi = math.log(t203 / t105) / math.log(203 / 105) if (t105 and t203) else None
         growth[key] = (k_all, k_hi)
         out.write(f"| {label} | {'-' if k_all is None else f'{k_all:.2f}'} | "
                   f"{'-' if k_hi is None else f'{k_hi:.2f}'} |\n")
-    out.write(f"| Pinocchio 3.7 computeJointTorqueRegressor (context) | {PIN_GROWTH} | - |\n\n")
+    if not measured_pin:
+        out.write(f"| Pinocchio 3.7 computeJointTorqueRegressor (**context**) | {PIN_GROWTH} | - |\n")
+    out.write("\n")
 
     out.write("Targets (measured here):\n\n")
     y7, kdl7 = get(Y, 7), get(KDL, 7)
@@ -146,28 +166,48 @@ def main():
                       f"{ok(worst[1] <= PRODUCT_OVER_ID)}\n")
     out.write("\n")
 
+    if measured_pin:
+        out.write("Pinocchio's computeJointTorqueRegressor against ours (same run; both nv x 10 nb, "
+                  "the same columns):\n\n")
+        out.write("| DOF | Pinocchio | ours (into ws.Y) | Pinocchio / ours | ours, into a caller's "
+                  "matrix | Pinocchio / ours (into) |\n|---:|---:|---:|---:|---:|---:|\n")
+        for d in dofs:
+            p, y, yi = get(PIN_Y, d), get(Y, d), get(Y_INTO, d)
+            if p is None:
+                continue
+            out.write(f"| {d} | {fmt(p)} | {fmt(y)} | {f'{p / y:.2f}' if y else '-'} | "
+                      f"{fmt(yi)} | {f'{p / yi:.2f}' if yi else '-'} |\n")
+        p203, y203 = get(PIN_Y, 203), get(Y, 203)
+        if p203 and y203:
+            sp = p203 / y203
+            out.write(f"\nThe paper claims {PAPER_SPEEDUP_AT_200:.0f}x over Pinocchio at 200 DOF: "
+                      f"Pinocchio / ours at 203 DOF = {sp:.1f}x, measured in this run: "
+                      f"{ok(sp >= PAPER_SPEEDUP_AT_200)}.\n")
+        out.write("\n")
     out.write("Context figures (measured elsewhere on this machine class, NOT by this "
               "benchmark) against ours:\n\n")
     out.write("| figure | DOF | context | ours | context / ours |\n|---|---:|---:|---:|---:|\n")
-    for label, table, key in [("Pinocchio 3.7 computeJointTorqueRegressor", PIN_REGRESSOR, Y),
-                              ("setZero() nv x 10 nb", ZERO_CONTEXT, ZERO),
-                              ("KDL ChainIdSolver_RNE", KDL_ID_CONTEXT, KDL)]:
+    context_rows = [("setZero() nv x 10 nb", ZERO_CONTEXT, ZERO),
+                    ("KDL ChainIdSolver_RNE", KDL_ID_CONTEXT, KDL)]
+    if not measured_pin:
+        context_rows.insert(0, ("Pinocchio 3.7 computeJointTorqueRegressor", PIN_REGRESSOR, Y))
+    for label, table, key in context_rows:
         for d, ns in table.items():
             ours = get(key, d)
             out.write(f"| {label} | {d} | {fmt(ns)} | {fmt(ours)} | "
                       f"{f'{ns / ours:.2f}' if ours else '-'} |\n")
-    if y203:
+    if y203 and not measured_pin:
         sp = PIN_REGRESSOR[203] / y203
         out.write(f"\nThe paper claims {PAPER_SPEEDUP_AT_200:.0f}x over Pinocchio at 200 DOF: "
-                  f"Pinocchio (context) / ours at 203 DOF = {sp:.1f}x: "
+                  f"Pinocchio (**context**) / ours at 203 DOF = {sp:.1f}x: "
                   f"{ok(sp >= PAPER_SPEEDUP_AT_200)} (needs <= "
                   f"{fmt(PIN_REGRESSOR[203] / PAPER_SPEEDUP_AT_200)}; depends on the context "
-                  f"figure, not measured here).\n")
+                  f"figure: this run has no Pinocchio rows).\n")
     if ctx:
         out.write("\nRun context: " + ", ".join(
             f"{k}={ctx[k]}" for k in ("date", "host_name", "num_cpus", "mhz_per_cpu",
                                        "library_build_type", "chain_junction",
-                                       "states_per_chain") if k in ctx) + "\n")
+                                       "states_per_chain", "pinocchio") if k in ctx) + "\n")
 
 
 if __name__ == "__main__":

@@ -5,8 +5,13 @@
 
 Uses the aggregate rows (--benchmark_repetitions with --benchmark_report_aggregates_only) when
 present, else the plain rows (the minimum over them for --stat min, the mean otherwise).
-Prints (1) ns per call for every function and size, ARDL vs KDL; (2) the targets at 7 and 203
-DOF against the Pinocchio 3.7 context figures (measured elsewhere, not by this benchmark).
+Prints (1) ns per call for every function and size, ARDL vs KDL and Pinocchio; (2) Pinocchio's
+two conventions for crba and aba; (3) the targets against Pinocchio and KDL.
+
+Pinocchio figures come from the Pinocchio rows of the same run (the Pinocchio peer, see
+pinocchio_peer.cmake); where crba and aba were timed in both conventions, the faster one of each
+size is Pinocchio's figure. Only when the JSON has no Pinocchio row (peer not built) do the
+targets fall back to the context figures below, marked as such.
 """
 import sys
 from bench_results import fmt, parse_args_and_load
@@ -25,8 +30,19 @@ KDL_NAME = {
     "coriolis_times_velocity": "JntToCoriolis",
     "gravity_torques": "JntToGravity",
 }
-# Context, not measured by us: Pinocchio 3.7 (and Debian KDL) on this machine class, ns.
-PINOCCHIO = {
+PIN_NAME = {
+    "inverse_dynamics": "rnea",
+    "mass_matrix": "crba",
+    "coriolis_matrix": "computeCoriolisMatrix",
+    "gravity_torques": "computeGeneralizedGravity",
+    "forward_dynamics": "aba",
+}
+# Pinocchio's conventions: LIB "Pinocchio" is the default (Convention::LOCAL for crba and aba),
+# "Pinocchio-world" Convention::WORLD.
+PIN_LIBS = [("Pinocchio", "LOCAL"), ("Pinocchio-world", "WORLD")]
+# Context, not measured by us: Pinocchio 3.7 (and Debian KDL) on this machine class, ns. Used
+# only when the run has no Pinocchio rows.
+PINOCCHIO_CONTEXT = {
     "inverse_dynamics": {7: 575, 203: 18600},
     "mass_matrix": {7: 433, 203: 44000},
     "coriolis_matrix": {7: 1230, 203: 136000},
@@ -39,26 +55,72 @@ PIN_FACTOR = {"inverse_dynamics": 1.0, "mass_matrix": 1.0, "coriolis_matrix": 0.
               "gravity_torques": 1.0, "forward_dynamics": 1.0}
 KDL_SPEEDUP = {"inverse_dynamics": 2.0, "mass_matrix": 4.0, "coriolis_times_velocity": 2.0,
                "gravity_torques": 2.0}
+def pinocchio_best(r, fn, d):
+    """(ns, convention) of the fastest Pinocchio convention timed for fn at d, or (None, None)."""
+    timed = [(r[(lib, fn, d)], conv) for lib, conv in PIN_LIBS if (lib, fn, d) in r]
+    return min(timed) if timed else (None, None)
+
+
 def main():
     a, ctx, r, dofs = parse_args_and_load()
     out = sys.stdout
+    measured_pin = any(lib.startswith("Pinocchio") for (lib, _, _) in r)
+    pin_version = ctx.get("pinocchio", "3.7").split(" ")[0] if ctx else "3.7"
     out.write(f"Times: {a.stat} of the repetitions, {a.time} time, ns per call unless marked us. "
-              f"Speed-up = KDL time / ARDL time.\n\n")
-    out.write("| function | DOF | ARDL | ARDL-nocheck | KDL | KDL function | speed-up vs KDL |\n")
-    out.write("|---|---:|---:|---:|---:|---|---:|\n")
+              f"Speed-up = KDL time / ARDL time.")
+    if measured_pin:
+        out.write(f" Pinocchio {pin_version}: measured in the same run (for crba and aba the "
+                  f"faster of its two conventions, named); Pinocchio / ARDL > 1: ARDL is faster.")
+    else:
+        out.write(" No Pinocchio rows in this run (peer not built).")
+    out.write("\n\n")
+    out.write("| function | DOF | ARDL | ARDL-nocheck | KDL | KDL function | speed-up vs KDL |" +
+              (" Pinocchio | Pinocchio function | Pinocchio / ARDL |" if measured_pin else "") +
+              "\n|---|---:|---:|---:|---:|---|---:|" + ("---:|---|---:|" if measured_pin else "") +
+              "\n")
     for fn, label, kdl_fn in FUNCS:
         for d in dofs:
             ardl = r.get(("ARDL", fn, d))
             nochk = r.get(("ARDL-nocheck", fn, d))
             kdl = r.get(("KDL", kdl_fn, d)) if kdl_fn else None
             sp = f"{kdl / ardl:.2f}x" if (kdl and ardl) else "-"
+            pin, conv = pinocchio_best(r, fn, d)
+            pin_fn = PIN_NAME.get(fn, "-") if pin else "-"
+            if pin and fn in ("mass_matrix", "forward_dynamics"):
+                pin_fn += f" ({conv})"
+            pr = f"{pin / ardl:.2f}" if (pin and ardl) else "-"
             out.write(f"| {label} | {d} | {fmt(ardl)} | {fmt(nochk)} | {fmt(kdl)} | "
-                      f"{KDL_NAME.get(kdl_fn, '-') if kdl_fn else '-'} | {sp} |\n")
+                      f"{KDL_NAME.get(kdl_fn, '-') if kdl_fn else '-'} | {sp} |" +
+                      (f" {fmt(pin)} | {pin_fn} | {pr} |" if measured_pin else "") + "\n")
     out.write("\n")
 
-    out.write("Targets. Pinocchio 3.7 figures are context measured elsewhere on this machine "
-              "class, not by this benchmark; only 7 and 203 DOF are given.\n\n")
-    out.write("| function | DOF | ARDL | Pinocchio 3.7 (context) | target vs Pinocchio | met | "
+    if any((lib, fn, d) in r for lib, _ in PIN_LIBS for fn in ("mass_matrix", "forward_dynamics")
+           for d in dofs):
+        out.write("Pinocchio's conventions (pinocchio::Convention; LOCAL is the default):\n\n")
+        out.write("| function | DOF | ARDL | Pinocchio LOCAL | Pinocchio WORLD | LOCAL / ARDL | "
+                  "WORLD / ARDL |\n|---|---:|---:|---:|---:|---:|---:|\n")
+        for fn, label, _ in FUNCS:
+            if fn not in ("mass_matrix", "forward_dynamics"):
+                continue
+            for d in dofs:
+                ardl = r.get(("ARDL", fn, d))
+                loc, wor = r.get(("Pinocchio", fn, d)), r.get(("Pinocchio-world", fn, d))
+                if loc is None and wor is None:
+                    continue
+                ratio = lambda t: f"{t / ardl:.2f}" if (t and ardl) else "-"
+                out.write(f"| {PIN_NAME[fn]} | {d} | {fmt(ardl)} | {fmt(loc)} | {fmt(wor)} | "
+                          f"{ratio(loc)} | {ratio(wor)} |\n")
+        out.write("\n")
+
+    if measured_pin:
+        out.write("Targets, against Pinocchio and KDL as measured in this run.\n\n")
+        pin_head = "Pinocchio (measured)"
+    else:
+        out.write("Targets. This run has no Pinocchio rows (peer not built): the Pinocchio 3.7 "
+                  "figures are **context**, measured elsewhere on this machine class, not by "
+                  "this benchmark; only 7 and 203 DOF are given.\n\n")
+        pin_head = "Pinocchio 3.7 (context)"
+    out.write(f"| function | DOF | ARDL | {pin_head} | target vs Pinocchio | met | "
               "KDL speed-up (measured) | target vs KDL | met |\n")
     out.write("|---|---:|---:|---:|---:|:-:|---:|---:|:-:|\n")
     for fn, label, kdl_fn in FUNCS:
@@ -66,7 +128,10 @@ def main():
             ardl = r.get(("ARDL", fn, d))
             if ardl is None:
                 continue
-            pin = PINOCCHIO.get(fn, {}).get(d)
+            if measured_pin:
+                pin = pinocchio_best(r, fn, d)[0] if fn in PIN_FACTOR else None
+            else:
+                pin = PINOCCHIO_CONTEXT.get(fn, {}).get(d)
             if pin is not None:
                 lim = PIN_FACTOR[fn] * pin
                 pin_t, pin_ok = f"<= {fmt(lim)}", ("yes" if ardl <= lim else "**no**")
@@ -93,7 +158,7 @@ def main():
         out.write("\nRun context: " + ", ".join(
             f"{k}={ctx[k]}" for k in ("date", "host_name", "num_cpus", "mhz_per_cpu",
                                        "library_build_type", "chain_arms", "chain_junction",
-                                       "states_per_chain") if k in ctx) + "\n")
+                                       "states_per_chain", "pinocchio") if k in ctx) + "\n")
 
 
 if __name__ == "__main__":

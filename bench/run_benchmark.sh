@@ -12,6 +12,8 @@
 #   MIN_TIME              --benchmark_min_time in seconds (default: 0.25)
 #   ARDL_BENCH_CPU        pin the run to this CPU with taskset (default: no pinning)
 #   ARDL_BENCH_NO_BUILD   set to 1 to skip configure and build (binary already built)
+#   CMAKE_PREFIX_PATH     read by CMake's find_package: name the Pinocchio installation (e.g.
+#                         /opt/peers/pinocchio, see README.md) to get the Pinocchio rows
 # Outputs: RESULT_NAME.json (every repetition and the aggregates), RESULT_NAME.txt (console,
 # aggregates only), TABLE_NAME.md (medians) and TABLE_NAME_min.md (fastest repetition).
 set -euo pipefail
