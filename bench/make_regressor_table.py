@@ -58,7 +58,8 @@ RATIOS = [
     ("Pinocchio rnea / ref ID", PIN_ID, ID),
 ]
 # Context, not measured by us: Pinocchio 3.7 computeJointTorqueRegressor, zeroing and Debian KDL
-# on this machine class, ns. The Pinocchio ones are used only when the run has no Pinocchio rows.
+# on the AMD EPYC VM class of the earlier runs (bench/README.md), ns. The Pinocchio ones are used
+# only when the run has no Pinocchio rows.
 PIN_REGRESSOR = {7: 1280, 203: 735000}
 PIN_GROWTH = 1.9
 ZERO_CONTEXT = {7: 33, 203: 31000}
@@ -184,7 +185,7 @@ def main():
                       f"Pinocchio / ours at 203 DOF = {sp:.1f}x, measured in this run: "
                       f"{ok(sp >= PAPER_SPEEDUP_AT_200)}.\n")
         out.write("\n")
-    out.write("Context figures (measured elsewhere on this machine class, NOT by this "
+    out.write("Context figures (measured elsewhere, AMD EPYC VM class, NOT by this "
               "benchmark) against ours:\n\n")
     out.write("| figure | DOF | context | ours | context / ours |\n|---|---:|---:|---:|---:|\n")
     context_rows = [("setZero() nv x 10 nb", ZERO_CONTEXT, ZERO),

@@ -40,8 +40,9 @@ PIN_NAME = {
 # Pinocchio's conventions: LIB "Pinocchio" is the default (Convention::LOCAL for crba and aba),
 # "Pinocchio-world" Convention::WORLD.
 PIN_LIBS = [("Pinocchio", "LOCAL"), ("Pinocchio-world", "WORLD")]
-# Context, not measured by us: Pinocchio 3.7 (and Debian KDL) on this machine class, ns. Used
-# only when the run has no Pinocchio rows.
+# Context, not measured by us: Pinocchio 3.7 (and Debian KDL) on the AMD EPYC VM class of the
+# earlier runs (bench/README.md), ns. The Pinocchio ones are used only when the run has no
+# Pinocchio rows.
 PINOCCHIO_CONTEXT = {
     "inverse_dynamics": {7: 575, 203: 18600},
     "mass_matrix": {7: 433, 203: 44000},
@@ -117,7 +118,7 @@ def main():
         pin_head = "Pinocchio (measured)"
     else:
         out.write("Targets. This run has no Pinocchio rows (peer not built): the Pinocchio 3.7 "
-                  "figures are **context**, measured elsewhere on this machine class, not by "
+                  "figures are **context**, measured elsewhere (AMD EPYC VM class), not by "
                   "this benchmark; only 7 and 203 DOF are given.\n\n")
         pin_head = "Pinocchio 3.7 (context)"
     out.write(f"| function | DOF | ARDL | {pin_head} | target vs Pinocchio | met | "
@@ -149,7 +150,8 @@ def main():
             out.write(f"| {label} | {d} | {fmt(ardl)} | {fmt(pin)} | {pin_t} | {pin_ok} | "
                       f"{kdl_sp} | {kdl_t} | {kdl_ok} |\n")
     out.write("\n")
-    out.write("Debian KDL, context figures vs measured here (same machine class?):\n\n")
+    out.write("Debian KDL, context figures (measured elsewhere, AMD EPYC VM class) vs measured "
+              "here:\n\n")
     out.write("| KDL function | DOF | context | measured |\n|---|---:|---:|---:|\n")
     for fn, per in KDL_CONTEXT.items():
         for d, ns in per.items():
