@@ -12,11 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "ardl/algorithms/dynamics.hpp"
-#include "ardl/algorithms/workspace.hpp"
-#include "ardl/model/model.hpp"
-#include "ardl/regressors/parameter_layout.hpp"
-#include "ardl/regressors/regressors.hpp"
+#include "ardl/ardl.hpp"  // the umbrella header: dynamics, Workspace, regressors, Model
 #include "pinocchio_peer.hpp"
 
 namespace ardl::bench {
