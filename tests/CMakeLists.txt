@@ -208,6 +208,12 @@ if(ARDL_BUILD_PYTHON AND TARGET ardl::sim)
              COMMAND $<TARGET_FILE:ardl_cli> identify ${CMAKE_BINARY_DIR}/python_example_identify/run.csv
                      --friction --coulomb-width 0.02 --weighted -o ${CMAKE_BINARY_DIR}/ardl_identify_run)
     set_tests_properties(ardl_identify_on_simulated_run PROPERTIES FIXTURES_REQUIRED identify_run
+      FIXTURES_SETUP identify_output
       PASS_REGULAR_EXPRESSION "57 base parameters of 84.*converged.*identified.urdf.*fit.png")
+    add_test(NAME ardl_identify_accuracy
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_identify_accuracy.py
+                     ${CMAKE_BINARY_DIR}/ardl_identify_run ${ARDL_MODEL_DIR}/kuka_lwr4.urdf)
+    set_tests_properties(ardl_identify_accuracy PROPERTIES FIXTURES_REQUIRED identify_output
+      ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH}")
   endif()
 endif()

@@ -17,9 +17,10 @@ namespace {
 
 using Theta = std::optional<VectorArg>;
 
-/// theta, or the model's own parameters when None.
-Eigen::VectorXd parameters_or_model(const Model& model, const Theta& theta, const char* fn) {
-  return theta ? Eigen::VectorXd(vector_view(*theta, fn, "theta")) : Eigen::VectorXd(model.parameters());
+/// theta, or the model's own parameters when None (a view either way: no copy).
+Eigen::Map<const Eigen::VectorXd> parameters_or_model(const Model& model, const Theta& theta, const char* fn) {
+  if (theta) return vector_view(*theta, fn, "theta");
+  return {model.parameters().data(), model.parameters().size()};
 }
 
 }  // namespace
@@ -34,7 +35,7 @@ void bind_dynamics(py::module_& m) {
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qdd,
          const Theta& theta) {
         const char* fn = "inverse_dynamics";
-        return Eigen::VectorXd(inverse_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+        return to_numpy(inverse_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                                 vector_view(qdd, fn, "qdd"), parameters_or_model(model, theta, fn)));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("theta") = py::none(),
@@ -42,7 +43,7 @@ void bind_dynamics(py::module_& m) {
   m.def(
       "mass_matrix",
       [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
-        return Eigen::MatrixXd(mass_matrix(model, ws, vector_view(q, "mass_matrix", "q"),
+        return to_numpy(mass_matrix(model, ws, vector_view(q, "mass_matrix", "q"),
                                            parameters_or_model(model, theta, "mass_matrix")));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("theta") = py::none(),
@@ -51,7 +52,7 @@ void bind_dynamics(py::module_& m) {
       "coriolis_matrix",
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
         const char* fn = "coriolis_matrix";
-        return Eigen::MatrixXd(coriolis_matrix(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+        return to_numpy(coriolis_matrix(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                                parameters_or_model(model, theta, fn)));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
@@ -60,7 +61,7 @@ void bind_dynamics(py::module_& m) {
       "coriolis_times_velocity",
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
         const char* fn = "coriolis_times_velocity";
-        return Eigen::VectorXd(coriolis_times_velocity(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+        return to_numpy(coriolis_times_velocity(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                                        parameters_or_model(model, theta, fn)));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("theta") = py::none(),
@@ -69,7 +70,7 @@ void bind_dynamics(py::module_& m) {
       "coriolis_transpose_times_velocity",
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const Theta& theta) {
         const char* fn = "coriolis_transpose_times_velocity";
-        return Eigen::VectorXd(coriolis_transpose_times_velocity(model, ws, vector_view(q, fn, "q"),
+        return to_numpy(coriolis_transpose_times_velocity(model, ws, vector_view(q, fn, "q"),
                                                                  vector_view(qd, fn, "qd"),
                                                                  parameters_or_model(model, theta, fn)));
       },
@@ -80,7 +81,7 @@ void bind_dynamics(py::module_& m) {
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qd_r,
          const VectorArg& qdd_r, const Theta& theta) {
         const char* fn = "slotine_li_torques";
-        return Eigen::VectorXd(slotine_li_torques(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+        return to_numpy(slotine_li_torques(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                                   vector_view(qd_r, fn, "qd_r"), vector_view(qdd_r, fn, "qdd_r"),
                                                   parameters_or_model(model, theta, fn)));
       },
@@ -91,7 +92,7 @@ void bind_dynamics(py::module_& m) {
   m.def(
       "gravity_torques",
       [](const Model& model, Workspace& ws, const VectorArg& q, const Theta& theta) {
-        return Eigen::VectorXd(gravity_torques(model, ws, vector_view(q, "gravity_torques", "q"),
+        return to_numpy(gravity_torques(model, ws, vector_view(q, "gravity_torques", "q"),
                                                parameters_or_model(model, theta, "gravity_torques")));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("theta") = py::none(), "g(q) (nv,), O(n).");
@@ -100,7 +101,7 @@ void bind_dynamics(py::module_& m) {
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& tau,
          const Theta& theta) {
         const char* fn = "forward_dynamics";
-        return Eigen::VectorXd(forward_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+        return to_numpy(forward_dynamics(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                                 vector_view(tau, fn, "tau"), parameters_or_model(model, theta, fn)));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("theta") = py::none(),
@@ -169,7 +170,7 @@ void bind_dynamics(py::module_& m) {
   m.def(
       "frame_jacobian",
       [](const Model& model, Workspace& ws, const VectorArg& q, int frame, ReferenceFrame reference) {
-        return Eigen::MatrixXd(frame_jacobian(model, ws, vector_view(q, "frame_jacobian", "q"), frame, reference));
+        return to_numpy(frame_jacobian(model, ws, vector_view(q, "frame_jacobian", "q"), frame, reference));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("frame"), py::arg("reference") = ReferenceFrame::Local,
       "J (6, nv), rows [angular; linear]: the frame's spatial velocity is J qd.");
@@ -178,7 +179,7 @@ void bind_dynamics(py::module_& m) {
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, int frame,
          ReferenceFrame reference) {
         const char* fn = "frame_jacobian_time_derivative";
-        return Eigen::MatrixXd(frame_jacobian_time_derivative(model, ws, vector_view(q, fn, "q"),
+        return to_numpy(frame_jacobian_time_derivative(model, ws, vector_view(q, fn, "q"),
                                                               vector_view(qd, fn, "qd"), frame, reference));
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("frame"),

@@ -49,7 +49,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qdd) {
         const char* fn = "inverse_dynamics_regressor";
-        return Eigen::MatrixXd(inverse_dynamics_regressor(model, ws, layout, vector_view(q, fn, "q"),
+        return to_numpy(inverse_dynamics_regressor(model, ws, layout, vector_view(q, fn, "q"),
                                                           vector_view(qd, fn, "qd"), vector_view(qdd, fn, "qdd")));
       },
       py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qdd"),
@@ -60,7 +60,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qd_r, const VectorArg& qdd_r) {
         const char* fn = "slotine_li_regressor";
-        return Eigen::MatrixXd(slotine_li_regressor(model, ws, layout, vector_view(q, fn, "q"),
+        return to_numpy(slotine_li_regressor(model, ws, layout, vector_view(q, fn, "q"),
                                                     vector_view(qd, fn, "qd"), vector_view(qd_r, fn, "qd_r"),
                                                     vector_view(qdd_r, fn, "qdd_r")));
       },
@@ -71,7 +71,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qdd, const VectorArg& theta) {
         const char* fn = "inverse_dynamics_regressor_times";
-        return Eigen::VectorXd(inverse_dynamics_regressor_times(model, ws, layout, vector_view(q, fn, "q"),
+        return to_numpy(inverse_dynamics_regressor_times(model, ws, layout, vector_view(q, fn, "q"),
                                                                 vector_view(qd, fn, "qd"), vector_view(qdd, fn, "qdd"),
                                                                 vector_view(theta, fn, "theta")));
       },
@@ -82,7 +82,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qdd, const VectorArg& s) {
         const char* fn = "inverse_dynamics_regressor_transpose_times";
-        return Eigen::VectorXd(inverse_dynamics_regressor_transpose_times(
+        return to_numpy(inverse_dynamics_regressor_transpose_times(
             model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qdd, fn, "qdd"),
             vector_view(s, fn, "s")));
       },
@@ -106,7 +106,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qd_r, const VectorArg& qdd_r, const VectorArg& theta) {
         const char* fn = "slotine_li_regressor_times";
-        return Eigen::VectorXd(slotine_li_regressor_times(
+        return to_numpy(slotine_li_regressor_times(
             model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qd_r, fn, "qd_r"),
             vector_view(qdd_r, fn, "qdd_r"), vector_view(theta, fn, "theta")));
       },
@@ -117,7 +117,7 @@ void bind_regressors(py::module_& m) {
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qd_r, const VectorArg& qdd_r, const VectorArg& s) {
         const char* fn = "slotine_li_regressor_transpose_times";
-        return Eigen::VectorXd(slotine_li_regressor_transpose_times(
+        return to_numpy(slotine_li_regressor_transpose_times(
             model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"), vector_view(qd_r, fn, "qd_r"),
             vector_view(qdd_r, fn, "qdd_r"), vector_view(s, fn, "s")));
       },
