@@ -8,7 +8,7 @@ packages=(
   libmujoco-dev liborocos-kdl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libcsv-dev nlohmann-json3-dev
-  python3-matplotlib python3-numpy python3-dev pybind11-dev
+  python3-matplotlib python3-numpy python3-pytest python3-dev pybind11-dev
   clang libclang-rt-14-dev time doxygen
 )
 sudo=""

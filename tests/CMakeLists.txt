@@ -178,8 +178,9 @@ endif()
 
 # The Python module (python/): its tests run against the build tree's package.
 if(ARDL_BUILD_PYTHON)
+  # pytest (Debian's python3-pytest) runs the unittest cases with per-test reports.
   add_test(NAME python_bindings
-           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -v -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_bindings PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ARDL_PYTHON_PATH};ARDL_MODEL_DIR=${ARDL_MODEL_DIR}")
 endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The `ardl` command as a user runs it: bad options give one line and exit 2; a short demo
 writes the CSV logs, summary.json (whose figures are recomputed here from the CSV) and the
-plots; a diverging run exits 1 and keeps what it logged.
+plots; identify refuses bad input with one line; a diverging run exits 1 and keeps what it logged.
 
 usage: test_ardl_command.py ARDL_EXECUTABLE WORK_FOLDER
 """
@@ -103,6 +103,20 @@ for name, run_ in runs.items():
             check(all(float(row[f"tau_ff_{j}"]) == 0.0 for row in mine for j in range(n)),
                   f"{name} {phase['name']}: feed-forward not zero")
 check("composite_adaptive" in r.stdout and "param. error" in r.stdout, "comparison table printed")
+
+# identify on bad input: one line naming what is wrong; 2 for options, 1 for the data.
+r = run("identify", "/nonexistent.csv")
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"identify missing file: {r.stderr!r}")
+bad = work / "missing_column.csv"
+bad.write_text("t," + ",".join(f"{g}_{j}" for g in ("q", "qd", "tau") for j in range(7) if (g, j) != ("tau", 3))
+               + "\n" + ",".join(["0"] * 21) + "\n")
+r = run("identify", str(bad), "-o", str(work / "identify_bad"))
+check(r.returncode == 1 and len(r.stderr.strip().splitlines()) == 1 and "no column 'tau_lwr_joint_4'" in r.stderr
+      and str(bad) in r.stderr, f"identify missing column: {r.returncode} {r.stderr!r}")
+log = json.loads((out / "summary.json").read_text())["runs"][0]["csv"]
+r = run("identify", log, "--cutoff", "80", "-o", str(work / "identify_nyquist"))
+check(r.returncode == 1 and "Nyquist" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+      f"identify cut-off above Nyquist: {r.returncode} {r.stderr!r}")
 
 # A diverging run (an absurd adaptation gain) ends with exit code 1 and keeps its log.
 out = work / "diverging"
