@@ -2,12 +2,10 @@
 // interface. No Eigen and no KDL here, so this file may be built with any flags.
 #include "kdl_peer.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "isolated_module.hpp"
 #include "kdl_peer_module_api.h"
 
 #ifndef ARDL_KDL_PEER_MODULE_PATH
@@ -24,24 +22,15 @@ struct Api {
 #undef ARDL_KDL_DECLARE
 };
 
-/// Loads the module once per process and never unloads it. RTLD_LOCAL keeps its symbols (and
-/// liborocos-kdl's) out of the global scope; RTLD_DEEPBIND makes the module and its dependencies
-/// resolve symbols in themselves first, so KDL's Eigen code never binds to the Eigen symbols
-/// exported by libardl.so (which uses other allocator settings).
+/// The module's functions, loaded once per process.
 const Api& api() {
   static const Api instance = [] {
-    const char* env = std::getenv("ARDL_KDL_PEER_MODULE");
-    const std::string path = env && *env ? env : ARDL_KDL_PEER_MODULE_PATH;
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
-    if (!handle) throw std::runtime_error("KdlPeer: cannot load " + path + ": " + dlerror());
+    const IsolatedModule module("KdlPeer", "ARDL_KDL_PEER_MODULE", ARDL_KDL_PEER_MODULE_PATH);
     Api a;
-#define ARDL_KDL_LOAD(ret, name, params)                                                   \
-  a.name = reinterpret_cast<ret(*) params>(dlsym(handle, #name));                          \
-  if (!a.name) throw std::runtime_error("KdlPeer: " + path + " lacks " + std::string(#name));
+#define ARDL_KDL_LOAD(ret, name, params) a.name = module.symbol<ret(*) params>(#name);
     ARDL_KDL_PEER_FUNCTIONS(ARDL_KDL_LOAD)
 #undef ARDL_KDL_LOAD
-    if (a.ardl_kdl_peer_abi() != ARDL_KDL_PEER_ABI)
-      throw std::runtime_error("KdlPeer: " + path + " has another interface version");
+    module.check_abi(a.ardl_kdl_peer_abi(), ARDL_KDL_PEER_ABI);
     return a;
   }();
   return instance;

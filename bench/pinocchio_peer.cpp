@@ -3,12 +3,10 @@
 // this file is built with the project's compiler and flags.
 #include "pinocchio_peer.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "isolated_module.hpp"
 #include "pinocchio_peer_module_api.h"
 
 #ifndef ARDL_PINOCCHIO_PEER_MODULE_PATH
@@ -25,25 +23,15 @@ struct Api {
 #undef ARDL_PINOCCHIO_DECLARE
 };
 
-/// Loads the module once per process and never unloads it. RTLD_LOCAL keeps its symbols (and
-/// those of libpinocchio_parsers.so) out of the global scope; RTLD_DEEPBIND makes the module and
-/// its dependencies resolve symbols in themselves first, so Pinocchio's Eigen code never binds
-/// to the Eigen symbols exported by libardl.so (other alignment and allocator settings).
+/// The module's functions, loaded once per process.
 const Api& api() {
   static const Api instance = [] {
-    const char* env = std::getenv("ARDL_PINOCCHIO_PEER_MODULE");
-    const std::string path = env && *env ? env : ARDL_PINOCCHIO_PEER_MODULE_PATH;
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
-    if (!handle) throw std::runtime_error("PinocchioPeer: cannot load " + path + ": " + dlerror());
+    const IsolatedModule module("PinocchioPeer", "ARDL_PINOCCHIO_PEER_MODULE", ARDL_PINOCCHIO_PEER_MODULE_PATH);
     Api a;
-#define ARDL_PINOCCHIO_LOAD(ret, name, params)                                            \
-  a.name = reinterpret_cast<ret(*) params>(dlsym(handle, #name));                         \
-  if (!a.name)                                                                            \
-    throw std::runtime_error("PinocchioPeer: " + path + " lacks " + std::string(#name));
+#define ARDL_PINOCCHIO_LOAD(ret, name, params) a.name = module.symbol<ret(*) params>(#name);
     ARDL_PINOCCHIO_PEER_FUNCTIONS(ARDL_PINOCCHIO_LOAD)
 #undef ARDL_PINOCCHIO_LOAD
-    if (a.ardl_pinocchio_peer_abi() != ARDL_PINOCCHIO_PEER_ABI)
-      throw std::runtime_error("PinocchioPeer: " + path + " has another interface version");
+    module.check_abi(a.ardl_pinocchio_peer_abi(), ARDL_PINOCCHIO_PEER_ABI);
     return a;
   }();
   return instance;

@@ -167,10 +167,15 @@ int run_identify(const IdentifyOptions& o) {
   report["residual_rms"] = ls.residual_rms;
   json joints = json::array();
   const Eigen::VectorXd residual = reduced.T - fit;
+  Eigen::VectorXd residual_rms(nv), torque_rms(nv);
+  for (int j = 0; j < nv; ++j) {
+    residual_rms[j] = joint_rms(residual, nv, j);
+    torque_rms[j] = joint_rms(reduced.T, nv, j);
+  }
   for (int j = 0; j < nv; ++j)
     joints.push_back({{"name", model.body(j).joint_name},
-                      {"residual_rms", joint_rms(residual, nv, j)},
-                      {"torque_rms", joint_rms(reduced.T, nv, j)},
+                      {"residual_rms", residual_rms[j]},
+                      {"torque_rms", torque_rms[j]},
                       {"noise", ls.joint_noise[j]}});
   report["joints"] = joints;
   if (o.physical) {
@@ -211,7 +216,7 @@ int run_identify(const IdentifyOptions& o) {
     for (int j = 0; j < nv; ++j) {
       std::string name = model.body(j).joint_name;
       if (name.size() < 26) name += std::string(26 - name.size(), ' ');
-      std::cout << name << column(joint_rms(residual, nv, j), 19) << column(joint_rms(reduced.T, nv, j), 18) << "\n";
+      std::cout << name << column(residual_rms[j], 19) << column(torque_rms[j], 18) << "\n";
     }
     if (o.physical)
       std::cout << "\nphysically consistent full parameters: residual rms " << sig(phys.residual_rms) << " N m, "

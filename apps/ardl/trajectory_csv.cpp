@@ -1,6 +1,5 @@
 #include "trajectory_csv.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -52,7 +51,6 @@ struct Reader {
     } else if (field < static_cast<int>(target.size()) && target[static_cast<std::size_t>(field)] != -2) {
       const char* begin = value.c_str();
       char* end = nullptr;
-      errno = 0;
       const double x = std::strtod(begin, &end);
       while (end && (*end == ' ' || *end == '\t')) ++end;
       if (value.empty() || end == begin || *end != '\0') {
