@@ -47,6 +47,7 @@ set(ARDL_TEST_SOURCES
   unit/test_filtered_regressor.cpp
   unit/test_controllers.cpp
   unit/test_controller_api.cpp
+  unit/test_semi_parametric_controller.cpp
   unit/test_gain_kernels.cpp
   unit/test_fuzz_regressions.cpp
   unit/test_api_input_table.cpp

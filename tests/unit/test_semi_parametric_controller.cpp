@@ -1,0 +1,159 @@
+// SemiParametricController: the protocol around its residual model (what it is given, when),
+// checked with stand-in residual models on the ARDL closed loop, where the plant is the model.
+#include <memory>
+#include <vector>
+
+#include "ardl/control/semi_parametric_controller.hpp"
+#include "support/control_fixture.hpp"
+
+namespace ardl::test {
+namespace {
+
+/// A residual model that predicts a constant and records what learn() receives.
+class RecordingResidual : public learning::ResidualModel {
+ public:
+  struct Sample {
+    Eigen::VectorXd x, tau, theta, dtheta;
+    Eigen::MatrixXd Y;
+  };
+  RecordingResidual(int nq, int nv, int parameters, double constant = 0.0)
+      : nq_(nq), nv_(nv), parameters_(parameters), constant_(constant) {}
+
+  std::string name() const override { return "recording"; }
+  int inputs() const override { return nq_ + 2 * nv_; }
+  int outputs() const override { return nv_; }
+  int parameters() const override { return parameters_; }
+  void predict(const learning::VectorRef& x, Eigen::Ref<Eigen::VectorXd> y) override {
+    last_x = x;
+    y.setConstant(constant_);
+  }
+  void learn(const learning::VectorRef& x, const learning::VectorRef& tau, const learning::MatrixRef& Y,
+             const learning::VectorRef& theta, const learning::VectorRef& dtheta) override {
+    samples.push_back({x, tau, theta, dtheta, Y});
+  }
+  void reset() override { samples.clear(); }
+  std::size_t memory_bytes() const override { return 0; }
+
+  std::vector<Sample> samples;
+  Eigen::VectorXd last_x;
+
+ private:
+  int nq_, nv_, parameters_;
+  double constant_;
+};
+
+std::unique_ptr<RecordingResidual> recording(const LwrControlSetup& s, double constant = 0.0) {
+  return std::make_unique<RecordingResidual>(s.model.nq(), s.model.nv(), s.base.size(), constant);
+}
+
+control::SemiParametricOptions options(const LwrControlSetup& s) {
+  control::SemiParametricOptions o;
+  o.composite = s.composite_options();
+  return o;
+}
+
+TEST(SemiParametricController, ZeroResidualGivesTheCompositeControllersTorques) {
+  const auto& s = lwr_control_setup();
+  control::CompositeAdaptiveController composite(s.model, s.layout, s.base, s.gains, s.composite_options());
+  control::SemiParametricController sp(s.model, s.layout, s.base, s.gains, recording(s), options(s));
+  ClosedLoop loop_c(s.model, s.reference), loop_sp(s.model, s.reference);
+  std::vector<Eigen::VectorXd> torques, estimates;
+  loop_c.run(composite, 400, [&](int, double) {
+    torques.push_back(composite.torque());
+    estimates.push_back(composite.parameters());
+  });
+  loop_sp.run(sp, 400, [&](int k, double) {
+    ASSERT_EQ(sp.torque(), torques[static_cast<std::size_t>(k)]) << "tick " << k;
+    ASSERT_EQ(sp.parameters(), estimates[static_cast<std::size_t>(k)]) << "tick " << k;
+  });
+  EXPECT_GT(sp.parameters().norm(), 0.0);
+  EXPECT_EQ(sp.name(), "semi_parametric_recording");
+}
+
+TEST(SemiParametricController, EachSampleIsTheStateAndTorqueOfOnePeriod) {
+  // The plant is the model integrated by semi-implicit Euler: tau_k = ID(q_k, qd_k, (qd_k+1 -
+  // qd_k) / dt) exactly, so Y_b(x) theta_true must give each sample's torque back.
+  const auto& s = lwr_control_setup();
+  auto owned = recording(s);
+  RecordingResidual& r = *owned;
+  control::SemiParametricController sp(s.model, s.layout, s.base, s.gains, std::move(owned), options(s));
+  ClosedLoop loop(s.model, s.reference);
+  const Eigen::VectorXd theta0 = sp.parameters();
+  loop.run(sp, 300);
+  ASSERT_EQ(r.samples.size(), 299u);  // the first tick has no previous state
+  Eigen::VectorXd dtheta_sum = Eigen::VectorXd::Zero(s.base.size());
+  double worst = 0.0;
+  for (const auto& smp : r.samples) {
+    const Eigen::VectorXd predicted = smp.Y * s.theta_b;
+    worst = std::max(worst, (predicted - smp.tau).norm() / std::max(1.0, smp.tau.norm()));
+    dtheta_sum += smp.dtheta;
+  }
+  EXPECT_LT(worst, 1e-9);
+  // The changes handed on add up to the whole change of the estimate (the first tick's with the
+  // second tick's sample), and the last sample carries the current estimate.
+  EXPECT_LT((dtheta_sum - (sp.parameters() - theta0)).norm(), 1e-12 * std::max(1.0, theta0.norm()));
+  EXPECT_EQ(r.samples.back().theta, sp.parameters());
+  EXPECT_GT(dtheta_sum.norm(), 0.0);
+}
+
+TEST(SemiParametricController, ResidualIsAddedToTheFeedforwardAtTheChosenInput) {
+  const auto& s = lwr_control_setup();
+  for (const auto input : {control::ResidualInput::Measured, control::ResidualInput::Desired}) {
+    auto owned = recording(s, 0.25);
+    RecordingResidual& r = *owned;
+    control::SemiParametricOptions o = options(s);
+    o.control_input = input;
+    control::SemiParametricController sp(s.model, s.layout, s.base, s.gains, std::move(owned), o);
+    ClosedLoop loop(s.model, s.reference);
+    loop.run(sp, 50, [&](int, double) {
+      const int n = s.model.nv();
+      Eigen::VectorXd expected(3 * n);
+      if (input == control::ResidualInput::Measured)
+        expected << loop.q, loop.qd, sp.reference_acceleration();
+      else
+        expected << loop.q_d, loop.qd_d, loop.qdd_d;
+      ASSERT_EQ(r.last_x, expected);
+      EXPECT_EQ(sp.residual_prediction(), Eigen::VectorXd::Constant(n, 0.25));
+      EXPECT_EQ(sp.torque(), sp.feedforward() + sp.feedback());
+    });
+  }
+}
+
+TEST(SemiParametricController, NothingIsLearnedWithLearningOffAndTheFirstTickAfterHasNoSample) {
+  const auto& s = lwr_control_setup();
+  auto owned = recording(s);
+  RecordingResidual& r = *owned;
+  control::SemiParametricController sp(s.model, s.layout, s.base, s.gains, std::move(owned), options(s));
+  ClosedLoop loop(s.model, s.reference);
+  sp.set_learning(false);
+  const Eigen::VectorXd theta0 = sp.parameters();
+  loop.run(sp, 20);
+  EXPECT_TRUE(r.samples.empty());
+  EXPECT_EQ(sp.parameters(), theta0);
+  sp.set_learning(true);
+  loop.run(sp, 5);
+  EXPECT_EQ(r.samples.size(), 4u);
+  sp.reset();
+  EXPECT_TRUE(r.samples.empty());
+  EXPECT_EQ(sp.parameters(), theta0);
+}
+
+TEST(SemiParametricController, MismatchedResidualModelsAreRefused) {
+  const auto& s = lwr_control_setup();
+  const int nq = s.model.nq(), nv = s.model.nv(), b = s.base.size();
+  EXPECT_THROW(control::SemiParametricController(s.model, s.layout, s.base, s.gains, nullptr), InvalidArgumentError);
+  for (const auto& [inputs_nq, outputs, parameters] :
+       {std::tuple{nq + 1, nv, b}, std::tuple{nq, nv + 1, b}, std::tuple{nq, nv, b - 1}}) {
+    EXPECT_THROW(control::SemiParametricController(
+                     s.model, s.layout, s.base, s.gains,
+                     std::make_unique<RecordingResidual>(inputs_nq, outputs, parameters)),
+                 InvalidArgumentError);
+  }
+  control::SemiParametricController sp(s.model, s.layout, s.base, s.gains, recording(s), options(s));
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(nv);
+  EXPECT_THROW(sp.learn(z), InvalidArgumentError);  // no compute() yet
+  EXPECT_THROW(sp.compute(0.0, Eigen::VectorXd::Zero(nv + 1), z, z, z, z), DimensionError);
+}
+
+}  // namespace
+}  // namespace ardl::test
