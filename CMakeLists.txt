@@ -58,6 +58,9 @@ add_library(ardl SHARED
   src/identification/excitation.cpp
   src/identification/least_squares.cpp
   src/identification/physical_identification.cpp
+  src/learning/rbf_network.cpp
+  src/learning/semi_parametric_rbf_network.cpp
+  src/learning/sobol_sequence.cpp
   src/regressors/regressors.cpp
 )
 add_library(ardl::ardl ALIAS ardl)

@@ -13,6 +13,7 @@
 #                    Both have Pinocchio rows when the Pinocchio peer is built.
 #   bench_controllers Google Benchmark binary for one control tick of the controllers (chains of
 #                    1, 4 and 29 arms: keep them in ARDL_BENCH_ARMS).
+#   bench_learning   Google Benchmark binary for one step of the semi-parametric RBF network.
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -77,5 +78,6 @@ endfunction()
 ardl_add_benchmark(bench_dynamics PINOCCHIO)
 ardl_add_benchmark(bench_regressors PINOCCHIO)
 ardl_add_benchmark(bench_controllers)
+ardl_add_benchmark(bench_learning)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

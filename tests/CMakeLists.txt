@@ -77,6 +77,12 @@ add_executable(ardl_no_allocation_tests unit/test_no_allocation.cpp)
 target_link_libraries(ardl_no_allocation_tests PRIVATE ardl_test_support GTest::gtest_main)
 gtest_discover_tests(ardl_no_allocation_tests DISCOVERY_TIMEOUT 60)
 
+# The residual learners (RBF network, Sobol' sequence); malloc is interposed here too (the
+# no-allocation tests of predict and learn).
+add_executable(ardl_learning_tests unit/test_rbf_network.cpp unit/test_sobol_sequence.cpp)
+target_link_libraries(ardl_learning_tests PRIVATE ardl_test_support GTest::gtest_main)
+gtest_discover_tests(ardl_learning_tests DISCOVERY_TIMEOUT 60)
+
 # A consumer project built against the installed package (CMake and pkg-config), without
 # -march=native, run against a library built with whatever flags this build uses.
 add_test(NAME packaging_consumer
