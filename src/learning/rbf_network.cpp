@@ -323,6 +323,23 @@ void RbfNetwork::sparse_gain_step() {
   const double* const t = theta_active_.data();
   double* const u = u_active_.data();
   for (int a = 0; a < count; ++a) u[a] = 0.0;
+  // Decouple the active set from the rest (P_AI = 0): what is left is block diagonal with
+  // principal blocks of a positive definite P, so it stays positive definite, and the update of
+  // P_AA below is then the exact RLS step of that P.
+  std::size_t next = 0;
+  for (int j = 0; j < options_.basis_count; ++j) {
+    if (next < static_cast<std::size_t>(count) && A[next] == j) {
+      ++next;
+      continue;
+    }
+    for (int a = 0; a < count; ++a) {
+      const int i = A[a];
+      if (i < j)
+        P[column_offset(j) + static_cast<std::size_t>(i)] = 0.0;
+      else
+        P[column_offset(i) + static_cast<std::size_t>(j)] = 0.0;
+    }
+  }
   // u_A = P_AA Theta_A from the upper triangle.
   for (int b = 0; b < count; ++b) {
     const double* column = P + column_offset(A[b]);

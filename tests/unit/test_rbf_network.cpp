@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "ardl/core/errors.hpp"
@@ -241,8 +242,7 @@ TEST(SemiParametricRbfNetwork, FastStepEqualsReferenceStep) {
 TEST(RbfNetwork, SparseUpdateErrorAgainstDense) {
   // A smooth 6-D function on [-1, 1]^6, 512 basis functions, 6000 samples: test RMS error of the
   // dense RLS and of the sparse one. A threshold below every activation gives the dense result;
-  // the figures at 1e-3 and 1e-2 are printed, not checked: there the restricted update lets P
-  // lose definiteness and the weights diverge (RbfNetwork's documentation).
+  // above, the decoupled update stays bounded and costs accuracy (figures printed).
   const int d = 6;
   auto f = [](const Eigen::VectorXd& x) {
     Eigen::VectorXd y(2);
@@ -274,6 +274,12 @@ TEST(RbfNetwork, SparseUpdateErrorAgainstDense) {
     std::cout << "threshold " << threshold << ": RMS error " << rms << ", mean active " << active / 6000.0
               << " of 512\n";
     if (threshold == 1e-300) EXPECT_NEAR(rms, dense_rms, 1e-9 * dense_rms);
+    if (threshold > 1e-300) {
+      EXPECT_LT(rms, 0.2) << threshold;  // the function's RMS is about 0.6
+      EXPECT_LT(active / 6000.0, 512.0) << threshold;
+      const Eigen::MatrixXd P = net.gain();
+      EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues().minCoeff(), 0.0) << threshold;
+    }
   }
 }
 

@@ -48,11 +48,12 @@ struct RbfNetworkOptions {
 /// for k = 1): an activation of about exp(-width_scale) at the typical distance to the nearest
 /// centre, so neighbouring basis functions overlap whatever the dimension and k.
 ///
-/// The sparse option (activation_threshold > 0) is an approximation that does not keep P
-/// positive definite: the restricted update shrinks P_AA but leaves the covariances between the
-/// active and the inactive basis functions as they were, and a later step whose active set
-/// straddles both can meet an indefinite block and diverge (seen in the tests: 6-D inputs, 512
-/// basis functions, thresholds 1e-3 and 1e-2). Use it only where it was checked to stay bounded.
+/// The sparse option (activation_threshold > 0) is an approximation: before the update the
+/// covariances between the active and the inactive basis functions are set to zero (P_AI = 0),
+/// which keeps P positive definite (block diagonal with principal blocks of a positive definite
+/// matrix) at the price of the information those covariances held; the figures are in the
+/// tests (SparseUpdateErrorAgainstDense). In 21-D inputs every basis function is active at
+/// useful widths, and the option saves nothing.
 ///
 /// learn(x, y) is one step of recursive least squares with forgetting rho, with one gain P
 /// (k x k) shared by all outputs (they share Theta):
@@ -67,9 +68,9 @@ struct RbfNetworkOptions {
 /// reads the k(k+1)/2 doubles of P once, and writes them once per update_batch steps).
 ///
 /// With activation_threshold > 0 a step updates only the active set A = {j : theta_j >
-/// threshold}: u_A = P_AA Theta_A, W_A += e g_A^T, P_AA = (P_AA - g_A u_A^T) / rho, the rest of
-/// P and W unchanged (the forgetting too acts on P_AA only); prediction still uses every basis
-/// function. Cost O(|A|^2 + n |A|) instead of O(k^2 + n k).
+/// threshold}: P_AI = 0, u_A = P_AA Theta_A, W_A += e g_A^T, P_AA = (P_AA - g_A u_A^T) / rho,
+/// P_II and W_I unchanged (the forgetting too acts on P_AA only); prediction still uses every
+/// basis function. Cost O(|A| k + n |A|) instead of O(k^2 + n k).
 ///
 /// No allocation after construction in activations(), predict() and learn().
 class RbfNetwork {
