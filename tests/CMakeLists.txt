@@ -117,6 +117,7 @@ if(ARDL_BUILD_SIM)
     sim/test_experiment.cpp
     sim/test_sim_no_allocation.cpp
     sim/test_adaptive_control_mujoco.cpp
+    sim/test_semi_parametric_mujoco.cpp
     oracle/test_identification_mujoco.cpp)
   target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
   target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")

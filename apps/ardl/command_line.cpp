@@ -15,7 +15,7 @@ namespace ardl::app {
 namespace {
 
 const std::vector<std::string> kControllers{"feedback", "computed_torque", "direct_adaptive",
-                                            "composite_adaptive"};
+                                            "composite_adaptive", "semi_parametric_rbf_network"};
 
 /// Option checks with one short message (CLI11's own range checks print the largest double).
 CLI::Validator number_check(bool allow_zero) {
@@ -66,6 +66,16 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
       ->check(non_negative)->capture_default_str();
   demo->add_option("--k0", o.k0, "composite: gain bound, ||P|| <= k0 ||P0||")->check(positive)->capture_default_str();
   demo->add_option("--cutoff", o.cutoff_hz, "composite: filter cut-off [Hz]")->check(positive)->capture_default_str();
+  demo->add_option("--rbf-count", o.rbf_count, "semi-parametric RBF network: basis functions")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  demo->add_option("--rbf-p0", o.rbf_p0, "semi-parametric RBF network: initial RLS gain P0 = rbf_p0 I")
+      ->check(positive)->capture_default_str();
+  demo->add_flag("!--no-consistency", o.consistency,
+                 "semi-parametric: do not correct the residual model when the parameters move");
+  demo->add_option("--residual-input", o.residual_input,
+                   "semi-parametric: the residual model's input for the torque, the desired state "
+                   "(q_d, qd_d, qdd_d) or the measured one (q, qd, qdd_r)")
+      ->check(CLI::IsMember({"desired", "measured"}))->capture_default_str();
   demo->add_option("--period", o.period, "period of the reference trajectory [s]")
       ->check(positive)->capture_default_str();
   demo->add_option("--amplitude", o.amplitude, "largest excursion of the reference from its centre [rad or m]")

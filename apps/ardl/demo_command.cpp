@@ -1,8 +1,10 @@
 #include "demo_command.hpp"
 
 #include <ardl/ardl.hpp>
+#include <ardl/learning/semi_parametric_rbf_network.hpp>
 #include <ardl/sim/experiment.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -59,6 +61,22 @@ control::TrackingGains tracking_gains(const Model& model, const ReferenceSamples
   return gains;
 }
 
+/// The box of the residual models' inputs x = [q; qd; qdd]: each one's range along the
+/// reference, widened by half of it on either side (the closed loop leaves the reference,
+/// most in the feedback-only window).
+void input_box(const ReferenceSamples& s, Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+  const Eigen::Index n = s.q.rows();
+  lower.resize(3 * n);
+  upper.resize(3 * n);
+  const Eigen::MatrixXd* parts[3] = {&s.q, &s.qd, &s.qdd};
+  for (int part = 0; part < 3; ++part) {
+    const Eigen::VectorXd lo = parts[part]->rowwise().minCoeff(), hi = parts[part]->rowwise().maxCoeff();
+    const Eigen::VectorXd margin = (0.5 * (hi - lo)).cwiseMax(1e-3);
+    lower.segment(part * n, n) = lo - margin;
+    upper.segment(part * n, n) = hi + margin;
+  }
+}
+
 std::unique_ptr<control::Controller> make_controller(const std::string& name, const Model& model,
                                                      const ParameterLayout& layout,
                                                      const BaseParameters& base,
@@ -86,19 +104,37 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
   c.lambda0 = o.lambda0;
   c.k0 = o.k0 * c.p0_diagonal.maxCoeff();
   c.cutoff_hz = o.cutoff_hz;
-  return std::make_unique<control::CompositeAdaptiveController>(model, layout, base, gains, c);
+  if (name == "composite_adaptive")
+    return std::make_unique<control::CompositeAdaptiveController>(model, layout, base, gains, c);
+  control::SemiParametricOptions sp;
+  sp.composite = c;
+  sp.control_input = o.residual_input == "measured" ? control::ResidualInput::Measured : control::ResidualInput::Desired;
+  std::unique_ptr<learning::ResidualModel> residual;
+  if (name == "semi_parametric_rbf_network") {
+    learning::RbfNetworkOptions r;
+    input_box(samples, r.input_lower, r.input_upper);
+    r.outputs = model.nv();
+    r.basis_count = o.rbf_count;
+    r.p0 = o.rbf_p0;
+    residual = std::make_unique<learning::SemiParametricRbfNetwork>(r, base.size(), o.consistency);
+  } else {
+    throw InvalidArgumentError("ardl demo: unknown controller '" + name + "'");
+  }
+  return std::make_unique<control::SemiParametricController>(model, layout, base, gains, std::move(residual), sp);
 }
 
 void print_table(const std::vector<sim::RunSummary>& runs) {
-  std::cout << "\n" << std::left << std::setw(20) << "controller" << std::setw(10) << "phase"
+  int width = 20;
+  for (const auto& run : runs) width = std::max(width, static_cast<int>(run.controller.size()) + 2);
+  std::cout << "\n" << std::left << std::setw(width) << "controller" << std::setw(10) << "phase"
             << std::right << std::setw(14) << "RMS |e| [rad]" << std::setw(14) << "max |e| [rad]"
             << std::setw(15) << "RMS tau_fb" << std::setw(15) << "RMS tau_ff" << std::setw(14)
             << "param. error" << "\n"
-            << std::setw(20 + 10 + 14 + 14) << "" << std::setw(15) << "[N m]" << std::setw(15)
+            << std::setw(width + 10 + 14 + 14) << "" << std::setw(15) << "[N m]" << std::setw(15)
             << "[N m]" << std::setw(14) << "(relative)" << "\n";
   for (const auto& run : runs) {
     for (const auto& p : run.phases)
-      std::cout << std::left << std::setw(20) << run.controller << std::setw(10)
+      std::cout << std::left << std::setw(width) << run.controller << std::setw(10)
                 << (p.completed ? p.name : p.name + "*") << std::right
                 << column(p.rms_position_error_all, 14, 4) << column(p.max_position_error_all, 14, 4)
                 << column(p.rms_feedback_all, 15, 4) << column(p.rms_feedforward_all, 15, 4)

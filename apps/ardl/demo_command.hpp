@@ -10,7 +10,7 @@ namespace ardl::app {
 
 struct DemoOptions {
   std::vector<std::string> controllers{"feedback", "computed_torque", "direct_adaptive",
-                                       "composite_adaptive"};
+                                       "composite_adaptive", "semi_parametric_rbf_network"};
   std::string model;  ///< URDF for ARDL
   std::string mjcf;   ///< MJCF (or URDF) for MuJoCo
   std::string output = "ardl_demo_output";
@@ -21,6 +21,10 @@ struct DemoOptions {
   std::vector<double> kd_values;         ///< K_D per joint instead (when given)
   double gamma = 1.0;                    ///< direct adaptation gain
   double p0 = 1.0, r = 1.0, lambda0 = 0.1, k0 = 10.0, cutoff_hz = 5.0;  ///< composite
+  int rbf_count = 512;                   ///< basis functions of the semi-parametric RBF network
+  double rbf_p0 = 1.0;                   ///< its initial RLS gain P0 = rbf_p0 I
+  bool consistency = true;               ///< semi-parametric: apply the consistency transform
+  std::string residual_input = "desired";  ///< semi-parametric: where the residual model is evaluated
   double period = 10.0;                  ///< reference period, s
   double amplitude = 0.5;                ///< largest |q_d - centre| per joint, rad
   double q_noise = 0, qd_noise = 0, tau_noise = 0;

@@ -37,7 +37,8 @@ TEST(CommandLine, DemoWithoutOptionsRunsEveryControllerOnTheBundledModel) {
   const CommandLine c = parse("demo");
   ASSERT_EQ(c.command, CommandLine::Command::Demo);
   EXPECT_EQ(c.demo.controllers,
-            (std::vector<std::string>{"feedback", "computed_torque", "direct_adaptive", "composite_adaptive"}));
+            (std::vector<std::string>{"feedback", "computed_torque", "direct_adaptive", "composite_adaptive",
+                                      "semi_parametric_rbf_network"}));
   EXPECT_THAT(c.demo.model, HasSubstr("kuka_lwr4.urdf"));
   EXPECT_THAT(c.demo.mjcf, HasSubstr("kuka_lwr4.xml"));
   EXPECT_EQ(c.demo.feedback_end, 16.0);

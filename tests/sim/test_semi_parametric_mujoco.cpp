@@ -1,0 +1,112 @@
+// The semi-parametric controllers in closed loop with MuJoCo, joint damping and friction loss on
+// (what a rigid-body model cannot represent), on a shortened protocol of the paper's experiment
+// (feedback only 0-2 s, learning 2-26 s, frozen 26-30 s) with the gains `ardl demo` designs: in
+// the frozen window they track better and need less feedback than composite adaptation alone
+// (the paper's finding, §4.1.3-4.1.4), and worse without the consistency transform.
+#include <ardl/learning/semi_parametric_rbf_network.hpp>
+#include <ardl/sim/experiment.hpp>
+
+#include <iostream>
+
+#include "sim_test_support.hpp"
+
+namespace ardl::test {
+namespace {
+
+struct Setup {
+  Model model = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  ParameterLayout layout = ParameterLayout::inertial(model);
+  BaseParameters base = compute_base_parameters(model, layout);
+  sim::FourierTrajectory reference{model, [] {
+                                     sim::FourierTrajectoryOptions o;
+                                     o.max_amplitude = 0.5;
+                                     return o;
+                                   }()};
+  Eigen::MatrixXd q, qd, qdd;  // one period of the reference
+  control::TrackingGains gains;
+
+  Setup() {
+    const int n = model.nv(), samples = 200;
+    q.resize(n, samples), qd.resize(n, samples), qdd.resize(n, samples);
+    for (int k = 0; k < samples; ++k) reference.evaluate(10.0 * k / samples, q.col(k), qd.col(k), qdd.col(k));
+    gains = control::TrackingGains::uniform(n, 10.0, 1.0);
+    gains.kd = control::inertia_scaled_feedback_gains(model, q, 20.0, 1e-3);
+  }
+  control::CompositeAdaptiveOptions composite_options() const {
+    control::CompositeAdaptiveOptions o;
+    o.p0_diagonal = control::mass_normalized_adaptation_gains(model, layout, base, q, qd, qdd, 1.0);
+    o.lambda0 = 0.1;
+    o.k0 = 10.0 * o.p0_diagonal.maxCoeff();
+    return o;
+  }
+  /// Each input's range along the reference, widened by half of it on either side.
+  void input_box(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+    const Eigen::Index n = q.rows();
+    lower.resize(3 * n), upper.resize(3 * n);
+    const Eigen::MatrixXd* parts[3] = {&q, &qd, &qdd};
+    for (int part = 0; part < 3; ++part) {
+      const Eigen::VectorXd lo = parts[part]->rowwise().minCoeff(), hi = parts[part]->rowwise().maxCoeff();
+      lower.segment(part * n, n) = lo - 0.5 * (hi - lo);
+      upper.segment(part * n, n) = hi + 0.5 * (hi - lo);
+    }
+  }
+  std::unique_ptr<control::Controller> semi_parametric_rbf(bool consistency) const {
+    learning::RbfNetworkOptions r;
+    input_box(r.input_lower, r.input_upper);
+    r.outputs = model.nv();
+    r.basis_count = 256;
+    r.p0 = 1.0;
+    control::SemiParametricOptions o;
+    o.composite = composite_options();
+    o.control_input = control::ResidualInput::Desired;
+    return std::make_unique<control::SemiParametricController>(
+        model, layout, base, gains, std::make_unique<learning::SemiParametricRbfNetwork>(r, base.size(), consistency), o);
+  }
+  sim::RunSummary run(control::Controller& c) const {
+    sim::Simulation simulation(model, model_path("kuka_lwr4.xml"));  // damping and friction loss on
+    sim::ExperimentOptions eo;
+    eo.feedback_end = 2.0;
+    eo.learning_end = 26.0;
+    eo.end = 30.0;
+    return sim::run_experiment(simulation, c, reference, eo);
+  }
+};
+
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+const sim::RunSummary& composite_run() {
+  static const sim::RunSummary r = [] {
+    control::CompositeAdaptiveController c(setup().model, setup().layout, setup().base, setup().gains,
+                                           setup().composite_options());
+    return setup().run(c);
+  }();
+  return r;
+}
+
+TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
+  const sim::RunSummary& composite = composite_run();
+  ASSERT_TRUE(composite.completed) << composite.status;
+  const auto with = setup().semi_parametric_rbf(true), without = setup().semi_parametric_rbf(false);
+  const sim::RunSummary consistent = setup().run(*with), inconsistent = setup().run(*without);
+  ASSERT_TRUE(consistent.completed) << consistent.status;
+  const sim::PhaseSummary &c = composite.phases.back(), &sp = consistent.phases.back();
+  ASSERT_EQ(sp.name, "frozen");
+  std::cout << "frozen window, RMS |e| [rad] / RMS tau_fb [N m]: composite " << c.rms_position_error_all << " / "
+            << c.rms_feedback_all << ", semi-parametric RBF network " << sp.rms_position_error_all << " / "
+            << sp.rms_feedback_all;
+  if (inconsistent.completed)
+    std::cout << ", without the consistency transform " << inconsistent.phases.back().rms_position_error_all
+              << " / " << inconsistent.phases.back().rms_feedback_all;
+  else
+    std::cout << ", without the consistency transform: " << inconsistent.status;
+  std::cout << "\n";
+  EXPECT_LT(sp.rms_feedback_all, 0.7 * c.rms_feedback_all);
+  EXPECT_LT(sp.rms_position_error_all, 0.7 * c.rms_position_error_all);
+  if (inconsistent.completed) EXPECT_GT(inconsistent.phases.back().rms_feedback_all, sp.rms_feedback_all);
+}
+
+}  // namespace
+}  // namespace ardl::test
