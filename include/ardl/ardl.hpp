@@ -10,6 +10,7 @@
 /// docs/algorithms.md; every entry point reports bad input with an ardl::Error subclass.
 
 #include "ardl/algorithms/dynamics.hpp"
+#include "ardl/algorithms/dynamics_derivatives.hpp"
 #include "ardl/algorithms/jacobian.hpp"
 #include "ardl/algorithms/kinematics.hpp"
 #include "ardl/control/adaptive_controller.hpp"

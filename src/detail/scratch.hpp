@@ -32,12 +32,30 @@ struct BodyForceBlocks {
   Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles of the bodies, sin and cos
 };
 
+/// Inverse-dynamics derivatives (src/algorithms/dynamics_derivatives.cpp): per-body quantities in
+/// base coordinates. The nv x 6 arrays hold one 6-vector [angular, linear] per row (joint).
+struct DerivativeScratch {
+  explicit DerivativeScratch(int nb)
+      : v(nb), a(nb), S(nb, 6), U(nb, 6), W(nb, 6), R1(nb, 6), R2(nb, 6), D(nb, 6), E(nb, 6),
+        P(nb), last(nb) {}
+  std::vector<Motion> v, a;  // body velocities and accelerations (a from the base acceleration -a_g)
+  Eigen::Matrix<double, Eigen::Dynamic, 6> S;  // joint axes
+  Eigen::Matrix<double, Eigen::Dynamic, 6> U;  // u_k = S_k x v_parent
+  Eigen::Matrix<double, Eigen::Dynamic, 6> W;  // w_k = u_k x v_parent - S_k x a_parent
+  Eigen::Matrix<double, Eigen::Dynamic, 6> R1;  // IC_j S_j
+  Eigen::Matrix<double, Eigen::Dynamic, 6> R2;  // PC_j^T S_j
+  Eigen::Matrix<double, Eigen::Dynamic, 6> D;   // S_k x* F_k + IC_k w_k - PC_k u_k
+  Eigen::Matrix<double, Eigen::Dynamic, 6> E;   // PC_k S_k - 2 IC_k u_k
+  std::vector<Matrix6d> P;   // composite PC of P_i = v_i x* I_i - I_i v_i x + (I_i v_i) bar x*
+  std::vector<int> last;     // last body of each subtree (bodies are numbered depth-first)
+};
+
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -56,6 +74,7 @@ struct Scratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
   BodyForceBlocks blocks;        // regressors: body force blocks in base coordinates
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
+  DerivativeScratch derivatives; // inverse-dynamics derivatives
 };
 
 }  // namespace ardl::detail

@@ -80,6 +80,10 @@ const std::vector<std::string>& public_functions() {
       "kinetic_energy(theta)",
       "potential_energy",
       "potential_energy(theta)",
+      // algorithms/dynamics_derivatives.hpp
+      "inverse_dynamics_derivatives",
+      "inverse_dynamics_derivatives(theta)",
+      "regressor_times_derivatives",
       // algorithms/kinematics.hpp, jacobian.hpp
       "forward_kinematics",
       "frame_pose",
@@ -502,6 +506,65 @@ void add_regressor_rows(std::vector<Row>& rows, Setup& s) {
                     slotine_li_regressor_times_and_transpose_times(s.m, s.ws, s.layout, a[0], a[1],
                                                                    a[2], a[3], a[4], a[5]);
                   });
+}
+
+void add_derivative_rows(std::vector<Row>& rows, Setup& s) {
+  const Eigen::VectorXd &q = s.q, &qd = s.qd, &qdd = s.qdd, &theta = s.theta;
+  const Eigen::VectorXd theta_joint = s.joint_layout.parameters(s.m);
+  add_vector_rows(rows, "inverse_dynamics_derivatives", {"q", "qd", "qdd"}, {q, qd, qdd},
+                  [&s](const Args& a) {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n);
+                    inverse_dynamics_derivatives(s.m, s.ws, a[0], a[1], a[2], dq, dqd);
+                  });
+  rows.push_back({"inverse_dynamics_derivatives",
+                  [&s] {
+                    Eigen::MatrixXd dq(s.n, s.n - 1), dqd(s.n, s.n);
+                    inverse_dynamics_derivatives(s.m, s.ws, s.q, s.qd, s.qdd, dq, dqd);
+                  },
+                  Expect::Dimension,
+                  "inverse_dynamics_derivatives(): dtau_dq is 7 x 6, expected 7 x 7"});
+  rows.push_back({"inverse_dynamics_derivatives",
+                  [&s] {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n - 1, s.n);
+                    inverse_dynamics_derivatives(s.m, s.ws, s.q, s.qd, s.qdd, dq, dqd);
+                  },
+                  Expect::Dimension,
+                  "inverse_dynamics_derivatives(): dtau_dqd is 6 x 7, expected 7 x 7"});
+  rows.push_back({"inverse_dynamics_derivatives",
+                  [&s] {
+                    Workspace other(s.other);
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n);
+                    inverse_dynamics_derivatives(s.m, other, s.q, s.qd, s.qdd, dq, dqd);
+                  },
+                  Expect::Dimension,
+                  "inverse_dynamics_derivatives(): the workspace was made for a model with nv = 2"});
+  add_vector_rows(rows, "inverse_dynamics_derivatives(theta)", "inverse_dynamics_derivatives",
+                  {"q", "qd", "qdd", "theta"}, {q, qd, qdd, theta}, [&s](const Args& a) {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n);
+                    inverse_dynamics_derivatives(s.m, s.ws, a[0], a[1], a[2], a[3], dq, dqd);
+                  });
+  add_vector_rows(rows, "regressor_times_derivatives", {"q", "qd", "qdd", "theta"},
+                  {q, qd, qdd, theta_joint}, [&s](const Args& a) {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n), dqdd(s.n, s.n);
+                    regressor_times_derivatives(s.m, s.ws, s.joint_layout, a[0], a[1], a[2], a[3],
+                                                dq, dqd, dqdd);
+                  });
+  rows.push_back({"regressor_times_derivatives",
+                  [&s, theta_joint] {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n), dqdd(s.n + 1, s.n);
+                    regressor_times_derivatives(s.m, s.ws, s.joint_layout, s.q, s.qd, s.qdd,
+                                                theta_joint, dq, dqd, dqdd);
+                  },
+                  Expect::Dimension,
+                  "regressor_times_derivatives(): dtau_dqdd is 8 x 7, expected 7 x 7"});
+  rows.push_back({"regressor_times_derivatives",
+                  [&s] {
+                    Eigen::MatrixXd dq(s.n, s.n), dqd(s.n, s.n), dqdd(s.n, s.n);
+                    regressor_times_derivatives(s.m, s.ws, s.other_layout, s.q, s.qd, s.qdd,
+                                                s.theta_layout, dq, dqd, dqdd);
+                  },
+                  Expect::Dimension,
+                  "regressor_times_derivatives(): the parameter layout was made for another model"});
 }
 
 void add_base_parameter_rows(std::vector<Row>& rows, Setup& s) {
@@ -1198,6 +1261,7 @@ const std::vector<Row>& input_table() {
     add_dynamics_rows(r, s);
     add_kinematics_rows(r, s);
     add_regressor_rows(r, s);
+    add_derivative_rows(r, s);
     add_base_parameter_rows(r, s);
     add_layout_rows(r, s);
     add_filter_rows(r, s);

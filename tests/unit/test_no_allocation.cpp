@@ -80,6 +80,29 @@ TEST(NoAllocation, ControllerStepsDoNotAllocate) {
   }
 }
 
+TEST(NoAllocation, DynamicsDerivativesDoNotAllocate) {
+  for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(29))}) {
+    JointParameterOptions o;
+    o.viscous = o.coulomb = o.offset = o.armature = true;
+    const ParameterLayout layout = ParameterLayout::with_joint_parameters(r, o);
+    Workspace ws(r, layout);
+    std::mt19937 rng(54);
+    const Eigen::VectorXd q = random_configuration(r, rng), qd = random_vector(rng, r.nv()),
+                          qdd = random_vector(rng, r.nv()), theta = layout.parameters(r);
+    const Eigen::VectorXd inertial = r.parameters();
+    Eigen::MatrixXd dq(r.nv(), r.nv()), dqd(r.nv(), r.nv()), dqdd(r.nv(), r.nv());
+    Eigen::MatrixXd G(r.nv(), 3 * r.nv());
+    const long n = allocations_during([&] {
+      inverse_dynamics_derivatives(r, ws, q, qd, qdd, dq, dqd);
+      inverse_dynamics_derivatives(r, ws, q, qd, qdd, inertial, dq, dqd);
+      regressor_times_derivatives(r, ws, layout, q, qd, qdd, theta, dq, dqd, dqdd);
+      regressor_times_derivatives(r, ws, layout, q, qd, qdd, theta, G.leftCols(r.nv()),
+                                  G.middleCols(r.nv(), r.nv()), G.rightCols(r.nv()));
+    });
+    EXPECT_EQ(n, 0) << r.name();
+  }
+}
+
 TEST(NoAllocation, InterpositionWorks) {
   EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);
 }

@@ -1,0 +1,65 @@
+// Analytical partial derivatives of inverse dynamics (Carpentier & Mansard 2018, "Analytical
+// derivatives of rigid body dynamics algorithms", RSS), docs/algorithms.md §9.3.
+//
+// Same call shape as dynamics.hpp: every function takes the state it needs, checks sizes (always)
+// and finiteness (unless ws.set_check_finite(false)), and writes into the caller's matrices
+// without allocating. The `theta` forms take a caller's parameter vector, which need not be
+// physical (a parameter difference, a negative mass).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ardl/algorithms/dynamics.hpp"
+#include "ardl/core/workspace.hpp"
+#include "ardl/model/model.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl {
+
+///@{
+/// Partial derivatives d tau / d q and d tau / d qd of tau = RNEA(q, qd, qdd; theta), the
+/// inverse dynamics of inverse_dynamics() (gravity included, no joint friction); d tau / d qdd
+/// is M(q). Entry (j, k) is d tau_j / d q_k (d tau_j / d qd_k). One forward and one backward
+/// pass in base coordinates, O(n), then O(n d) for the entries (d the depth of the tree, n on a
+/// chain): O(n d) in all, no allocation. Every entry is written (zero for joints on different
+/// branches). dtau_dq and dtau_dqd must be different matrices.
+///
+/// Shapes: q: model.nq(); qd, qdd: model.nv(); theta (model.parameters() in the first form):
+/// 10 * model.num_bodies(); dtau_dq, dtau_dqd: model.nv() x model.nv() (column k of dtau_dq is
+/// the derivative along velocity coordinate k, which is d / d q_k for the joint types of a Model,
+/// where nq == nv). The workspace's results are left as they were.
+/// @throws DimensionError if an argument or output has the wrong size or ws was made for a model
+///         of another shape; NonFiniteError for NaN or infinity in q, qd, qdd or a caller's theta
+///         (unless ws.set_check_finite(false)).
+void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, const VectorRef& qdd,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqd);
+void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqd);
+///@}
+
+/// Partial derivatives of tau = Y(q, qd, qdd) theta for the columns of `layout`
+/// (inverse_dynamics_regressor_times): the inertial part as inverse_dynamics_derivatives(), plus
+/// the per-joint columns, Fv + Fc (1 - tanh^2(qd / width)) / width on the diagonal of
+/// d tau / d qd and Ia on the diagonal of d tau / d qdd = M(q; theta) + diag(Ia). These are the
+/// blocks G = [d/dq, d/dqd, d/dqdd] of (Y theta) that the semi-parametric Gaussian mixture's
+/// consistency transform uses (docs/algorithms.md §9.3). O(n d), no allocation; every entry is
+/// written. The three outputs must be different matrices.
+///
+/// Shapes: q: model.nq(); qd, qdd: model.nv(); theta: layout.size() (need not be physical);
+/// dtau_dq, dtau_dqd, dtau_dqdd: model.nv() x model.nv() (dtau_dq as in
+/// inverse_dynamics_derivatives). ws may be any workspace made for the model (its regressor
+/// columns are not used); its results are left as they were.
+/// @throws DimensionError if an argument or output has the wrong size, the layout was made for
+///         another model, or ws was made for a model of another shape; NonFiniteError for NaN or
+///         infinity in q, qd, qdd or theta (unless ws.set_check_finite(false)).
+void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd);
+
+}  // namespace ardl
