@@ -16,7 +16,8 @@
 //   Pinocchio     rnea (inverse_dynamics), crba with the default Convention::LOCAL
 //                 (mass_matrix), computeCoriolisMatrix (coriolis_matrix),
 //                 computeGeneralizedGravity (gravity_torques), aba with Convention::LOCAL
-//                 (forward_dynamics), on the model Pinocchio's URDF parser reads from the same
+//                 (forward_dynamics), computeRNEADerivatives (inverse_dynamics_derivatives:
+//                 d tau / dq and d tau / dqd; Pinocchio also fills M), on the model Pinocchio's URDF parser reads from the same
 //                 file; states preloaded as Eigen::VectorXd inside the module (only with
 //                 ARDL_BENCH_PINOCCHIO).
 //   Pinocchio-world  crba and aba with Convention::WORLD.
@@ -35,6 +36,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ardl/algorithms/dynamics.hpp"
+#include "ardl/algorithms/dynamics_derivatives.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "bench_common.hpp"
@@ -73,6 +75,7 @@ struct Problem {
   ardl::bench::PinocchioPeer pin;  // reads the same URDF file with Pinocchio's parser
 #endif
   std::vector<VectorXd> q, qd, qdd, tau;
+  MatrixXd dtau_dq = MatrixXd(n, n), dtau_dqd = MatrixXd(n, n);  // inverse_dynamics_derivatives
 };
 
 std::vector<std::unique_ptr<Problem>> g_problems;
@@ -176,6 +179,12 @@ void register_ardl(const std::string& lib, Problem* p, bool check) {
     benchmark::DoNotOptimize(
         ardl::forward_dynamics(pr.model, ws(pr), pr.q[k], pr.qd[k], pr.tau[k]).data());
   });
+  register_one(lib, "inverse_dynamics_derivatives", p, [ws](Problem& pr, int k) {
+    ardl::inverse_dynamics_derivatives(pr.model, ws(pr), pr.q[k], pr.qd[k], pr.qdd[k], pr.dtau_dq,
+                                       pr.dtau_dqd);
+    benchmark::DoNotOptimize(pr.dtau_dq.data());
+    benchmark::DoNotOptimize(pr.dtau_dqd.data());
+  });
 }
 
 void register_kdl(Problem* p) {
@@ -214,6 +223,9 @@ void register_pinocchio(Problem* p) {
   });
   register_one("Pinocchio", "forward_dynamics", p, [](Problem& pr, int k) {
     benchmark::DoNotOptimize(pr.pin.aba(k, C::Local));
+  });
+  register_one("Pinocchio", "inverse_dynamics_derivatives", p, [](Problem& pr, int k) {
+    benchmark::DoNotOptimize(pr.pin.rnea_derivatives(k));
   });
   register_one("Pinocchio-world", "mass_matrix", p, [](Problem& pr, int k) {
     benchmark::DoNotOptimize(pr.pin.crba(k, C::World));

@@ -23,6 +23,7 @@ FUNCS = [
     ("coriolis_times_velocity", "C(q, qd) qd", "coriolis_times_velocity"),
     ("gravity_torques", "gravity g(q)", "gravity_torques"),
     ("forward_dynamics", "forward dynamics (ABA)", None),
+    ("inverse_dynamics_derivatives", "d tau / dq, d tau / dqd (RNEA derivatives)", None),
 ]
 KDL_NAME = {
     "inverse_dynamics": "ChainIdSolver_RNE",
@@ -36,6 +37,7 @@ PIN_NAME = {
     "coriolis_matrix": "computeCoriolisMatrix",
     "gravity_torques": "computeGeneralizedGravity",
     "forward_dynamics": "aba",
+    "inverse_dynamics_derivatives": "computeRNEADerivatives",
 }
 # Pinocchio's conventions: LIB "Pinocchio" is the default (Convention::LOCAL for crba and aba),
 # "Pinocchio-world" Convention::WORLD.

@@ -27,7 +27,8 @@ constexpr double kPinocchioTolerance = 1e-9;  ///< relative, max |a - b| / max |
 ///    rnea = inverse_dynamics, the upper triangle of crba (LOCAL and WORLD) = mass_matrix's,
 ///    computeCoriolisMatrix = coriolis_matrix, computeGeneralizedGravity = gravity_torques,
 ///    aba (LOCAL and WORLD) = forward_dynamics with tau[k], and computeJointTorqueRegressor =
-///    inverse_dynamics_regressor with ParameterLayout::inertial (same column order),
+///    inverse_dynamics_regressor with ParameterLayout::inertial (same column order), and
+///    computeRNEADerivatives = inverse_dynamics_derivatives (d tau / d q and d tau / d qd),
 /// all to kPinocchioTolerance relative. Prints the worst difference per function on stderr.
 inline void check_against_pinocchio(const char* program, const Model& model, PinocchioPeer& pin,
                                     const std::vector<int>& states,
@@ -65,7 +66,8 @@ inline void check_against_pinocchio(const char* program, const Model& model, Pin
   };
   std::vector<Worst> worst = {{"rnea", 0},          {"crba LOCAL", 0}, {"crba WORLD", 0},
                               {"coriolis", 0},      {"gravity", 0},    {"aba LOCAL", 0},
-                              {"aba WORLD", 0},     {"regressor", 0}};
+                              {"aba WORLD", 0},     {"regressor", 0},  {"rnea dq", 0},
+                              {"rnea dqd", 0}};
   auto upd = [](double& w, double e) { w = std::max(w, e); };
   using C = PinocchioPeer::Convention;
   for (int k : states) {
@@ -87,6 +89,12 @@ inline void check_against_pinocchio(const char* program, const Model& model, Pin
     upd(worst[7].err,
         rel(Map<const MatrixXd>(pin.regressor(k), n, layout.size()),
             inverse_dynamics_regressor(model, wsy, layout, q[k], qd[k], qdd[k])));
+    MatrixXd dq(n, n), dqd(n, n);
+    inverse_dynamics_derivatives(model, ws, q[k], qd[k], qdd[k], dq, dqd);
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    upd(worst[8].err, rel(Map<const RowMajor>(pin.rnea_derivatives(k), n, n), dq));
+    upd(worst[9].err, rel(Map<const RowMajor>(pin.rnea_derivatives_dv(), n, n), dqd));
+
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "parameters %.1e", e_theta);

@@ -119,4 +119,12 @@ const double* PinocchioPeer::regressor(int k) {
                "computeJointTorqueRegressor");
 }
 
+const double* PinocchioPeer::rnea_derivatives(int k) {
+  return check(impl_->api->ardl_pinocchio_peer_rnea_derivatives(impl_->peer, k),
+               "computeRNEADerivatives");
+}
+const double* PinocchioPeer::rnea_derivatives_dv() {
+  return impl_->api->ardl_pinocchio_peer_rnea_derivatives_dv(impl_->peer);
+}
+
 }  // namespace ardl::bench

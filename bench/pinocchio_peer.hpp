@@ -62,6 +62,10 @@ class PinocchioPeer {
   const double* gravity(int k);               ///< computeGeneralizedGravity(q), nv
   const double* aba(int k, Convention c);     ///< qdd = aba(q, qd, tau), nv
   const double* regressor(int k);             ///< computeJointTorqueRegressor, nv x 10 nb
+  /// computeRNEADerivatives(q, qd, qdd): d tau / d q (nv x nv, row-major: Pinocchio's
+  /// RowMatrixXs); d tau / d qd of the same call in rnea_derivatives_dv().
+  const double* rnea_derivatives(int k);
+  const double* rnea_derivatives_dv();  ///< d tau / d qd of the last rnea_derivatives call (row-major)
 
  private:
   struct Impl;

@@ -2,12 +2,12 @@
  * linked into the benchmarks) and pinocchio_peer/pinocchio_peer_module.cpp (the Pinocchio side,
  * a module built by Clang and loaded with dlopen). Plain C types only.
  *
- * Matrices are column-major. The evaluation functions return a pointer to Pinocchio's own result
+ * Matrices are column-major, except Pinocchio's row-major dtau_dq and dtau_dv. The evaluation functions return a pointer to Pinocchio's own result
  * (valid until the next call on the same peer), or NULL if Pinocchio threw. */
 #ifndef ARDL_BENCH_PINOCCHIO_PEER_MODULE_API_H
 #define ARDL_BENCH_PINOCCHIO_PEER_MODULE_API_H
 
-#define ARDL_PINOCCHIO_PEER_ABI 1
+#define ARDL_PINOCCHIO_PEER_ABI 2
 #define ARDL_PINOCCHIO_API __attribute__((visibility("default")))
 
 #ifdef __cplusplus
@@ -30,7 +30,9 @@ typedef struct ardl_pinocchio_peer ardl_pinocchio_peer;
  *   coriolis_matrix     computeCoriolisMatrix(q, v): data.C (nv x nv)
  *   gravity             computeGeneralizedGravity(q): data.g (nv)
  *   aba                 aba(q, v, tau, LOCAL or WORLD): data.ddq (nv)
- *   regressor           computeJointTorqueRegressor(q, v, a): nv x 10 num_bodies */
+ *   regressor           computeJointTorqueRegressor(q, v, a): nv x 10 num_bodies
+ *   rnea_derivatives    computeRNEADerivatives(q, v, a): data.dtau_dq (nv x nv, row-major)
+ *   rnea_derivatives_dv data.dtau_dv (nv x nv, row-major) of the last rnea_derivatives call */
 #define ARDL_PINOCCHIO_PEER_FUNCTIONS(X)                                                        \
   X(int, ardl_pinocchio_peer_abi, (void))                                                        \
   X(const char*, ardl_pinocchio_peer_version, (void))                                            \
@@ -52,7 +54,9 @@ typedef struct ardl_pinocchio_peer ardl_pinocchio_peer;
   X(const double*, ardl_pinocchio_peer_coriolis_matrix, (ardl_pinocchio_peer*, int k))          \
   X(const double*, ardl_pinocchio_peer_gravity, (ardl_pinocchio_peer*, int k))                  \
   X(const double*, ardl_pinocchio_peer_aba, (ardl_pinocchio_peer*, int k, int world))           \
-  X(const double*, ardl_pinocchio_peer_regressor, (ardl_pinocchio_peer*, int k))
+  X(const double*, ardl_pinocchio_peer_regressor, (ardl_pinocchio_peer*, int k))                \
+  X(const double*, ardl_pinocchio_peer_rnea_derivatives, (ardl_pinocchio_peer*, int k))         \
+  X(const double*, ardl_pinocchio_peer_rnea_derivatives_dv, (ardl_pinocchio_peer*))
 
 #ifdef __cplusplus
 }

@@ -12,6 +12,7 @@
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -170,6 +171,18 @@ ARDL_PINOCCHIO_API const double* ardl_pinocchio_peer_regressor(ardl_pinocchio_pe
     return pinocchio::computeJointTorqueRegressor(p->model, p->data, p->q[k], p->v[k], p->a[k])
         .data();
   });
+}
+
+ARDL_PINOCCHIO_API const double* ardl_pinocchio_peer_rnea_derivatives(ardl_pinocchio_peer* p,
+                                                                      int k) {
+  return guarded([&] {
+    pinocchio::computeRNEADerivatives(p->model, p->data, p->q[k], p->v[k], p->a[k]);
+    return p->data.dtau_dq.data();
+  });
+}
+
+ARDL_PINOCCHIO_API const double* ardl_pinocchio_peer_rnea_derivatives_dv(ardl_pinocchio_peer* p) {
+  return p->data.dtau_dv.data();
 }
 
 }  // extern "C"

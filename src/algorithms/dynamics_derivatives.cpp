@@ -1,5 +1,5 @@
 // Analytical derivatives of the recursive Newton-Euler algorithm with respect to q and qd
-// (Carpentier & Mansard 2018), in base coordinates.
+// (Carpentier & Mansard 2018), in base coordinates (docs/algorithms.md §3.5).
 //
 // In base coordinates a change of q_k moves only the bodies of subtree(k), by the twist S_k:
 // every vector attached to such a body changes by S_k x (S_k x* for forces), its inertia by

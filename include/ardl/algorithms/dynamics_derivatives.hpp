@@ -1,5 +1,5 @@
 // Analytical partial derivatives of inverse dynamics (Carpentier & Mansard 2018, "Analytical
-// derivatives of rigid body dynamics algorithms", RSS), docs/algorithms.md §9.3.
+// derivatives of rigid body dynamics algorithms", RSS), docs/algorithms.md §3.5.
 //
 // Same call shape as dynamics.hpp: every function takes the state it needs, checks sizes (always)
 // and finiteness (unless ws.set_check_finite(false)), and writes into the caller's matrices
@@ -46,7 +46,7 @@ void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const Vecto
 /// the per-joint columns, Fv + Fc (1 - tanh^2(qd / width)) / width on the diagonal of
 /// d tau / d qd and Ia on the diagonal of d tau / d qdd = M(q; theta) + diag(Ia). These are the
 /// blocks G = [d/dq, d/dqd, d/dqdd] of (Y theta) that the semi-parametric Gaussian mixture's
-/// consistency transform uses (docs/algorithms.md §9.3). O(n d), no allocation; every entry is
+/// consistency transform uses. O(n d), no allocation; every entry is
 /// written. The three outputs must be different matrices.
 ///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); theta: layout.size() (need not be physical);
