@@ -46,6 +46,7 @@ add_library(ardl SHARED
   src/control/direct_adaptive_controller.cpp
   src/control/feedback_controller.cpp
   src/control/gain_design.cpp
+  src/control/regressor_correction.cpp
   src/control/semi_parametric_controller.cpp
   src/io/urdf.cpp
   src/model/check_inputs.cpp

@@ -21,6 +21,7 @@
 #include "ardl/control/direct_adaptive_controller.hpp"
 #include "ardl/control/feedback_controller.hpp"
 #include "ardl/control/gain_design.hpp"
+#include "ardl/control/regressor_correction.hpp"
 #include "ardl/control/semi_parametric_controller.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"

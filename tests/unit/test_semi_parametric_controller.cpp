@@ -155,5 +155,43 @@ TEST(SemiParametricController, MismatchedResidualModelsAreRefused) {
   EXPECT_THROW(sp.compute(0.0, Eigen::VectorXd::Zero(nv + 1), z, z, z, z), DimensionError);
 }
 
+TEST(RegressorCorrection, IsTheBaseRegressorTimesDthetaAndItsDerivatives) {
+  // Friction columns too: the correction's qd-derivative includes the smooth Coulomb slope.
+  const Model model = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  JointParameterOptions jo;
+  jo.viscous = jo.coulomb = jo.armature = true;
+  const ParameterLayout layout = ParameterLayout::with_joint_parameters(model, jo);
+  const BaseParameters base = compute_base_parameters(model, layout);
+  const control::RegressorCorrection correction = control::regressor_correction(model, layout, base);
+  std::mt19937 rng(81);
+  const int n = model.nv(), b = base.size();
+  Workspace ws(model, layout);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = random_vector(rng, 3 * n), dtheta = random_vector(rng, b);
+    Eigen::VectorXd theta = Eigen::VectorXd::Zero(layout.size());
+    for (int i = 0; i < b; ++i) theta[base.independent_columns()[static_cast<std::size_t>(i)]] = dtheta[i];
+    const auto h_of = [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
+      return inverse_dynamics_regressor_times(model, ws, layout, at.head(n), at.segment(n, n), at.tail(n), theta);
+    };
+    Eigen::VectorXd h(n);
+    Eigen::MatrixXd G(n, 3 * n);
+    correction(x, dtheta, h, G);
+    // h against Y_b dtheta formed explicitly.
+    const Eigen::MatrixXd& Y = inverse_dynamics_regressor(model, ws, layout, x.head(n), x.segment(n, n), x.tail(n));
+    Eigen::MatrixXd Y_b(n, b);
+    for (int i = 0; i < b; ++i) Y_b.col(i) = Y.col(base.independent_columns()[static_cast<std::size_t>(i)]);
+    EXPECT_LT((h - Y_b * dtheta).norm(), 1e-12 * std::max(1.0, h.norm()));
+    const double step = 1e-6;
+    for (int c = 0; c < 3 * n; ++c) {
+      Eigen::VectorXd plus = x, minus = x;
+      plus[c] += step;
+      minus[c] -= step;
+      const Eigen::VectorXd column = (h_of(plus) - h_of(minus)) / (2 * step);
+      EXPECT_LT((G.col(c) - column).norm(), 1e-6 * std::max(1.0, column.norm())) << "column " << c;
+    }
+  }
+  EXPECT_THROW(control::regressor_correction(model, ParameterLayout::inertial(model), base), InvalidArgumentError);
+}
+
 }  // namespace
 }  // namespace ardl::test

@@ -1,0 +1,30 @@
+// The parametric correction of a semi-parametric Gaussian mixture from the robot's regressor:
+// h(x) = Y_b(x) dtheta and its Jacobian G = dh/dx (docs/algorithms.md §9.3).
+#pragma once
+
+#include <functional>
+
+#include <Eigen/Core>
+
+#include "ardl/model/model.hpp"
+#include "ardl/regressors/base_parameters.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+
+namespace ardl::control {
+
+/// A function giving, for x = [q; qd; qdd] and a change dtheta of the base parameters,
+/// h = Y_b(x) dtheta (size nv) and G = dh/dx = [dh/dq, dh/dqd, dh/dqdd] (nv x (nq + 2 nv)).
+using RegressorCorrection =
+    std::function<void(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& dtheta,
+                       Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::MatrixXd> G)>;
+
+/// The RegressorCorrection of a robot: h is inverse dynamics with the "parameters" E_b dtheta
+/// (gravity and the layout's joint columns included), G its analytical derivatives
+/// (regressor_times_derivatives), O(n^2) per call. The function owns copies of the model,
+/// layout and base parameters and its workspace, which copies of the function share; a call
+/// does not allocate, and calls must not overlap (one thread per function and its copies).
+/// @throws InvalidArgumentError if the layout or the base parameters were made for another model.
+RegressorCorrection regressor_correction(const Model& model, const ParameterLayout& layout,
+                                         const BaseParameters& base);
+
+}  // namespace ardl::control
