@@ -46,6 +46,8 @@ add_library(ardl SHARED
   src/control/feedback_controller.cpp
   src/control/gain_design.cpp
   src/io/urdf.cpp
+  src/learning/incremental_gaussian_mixture.cpp
+  src/learning/semi_parametric_gaussian_mixture.cpp
   src/model/check_inputs.cpp
   src/model/inertial_parameters.cpp
   src/model/model.cpp

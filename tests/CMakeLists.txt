@@ -77,6 +77,12 @@ add_executable(ardl_no_allocation_tests unit/test_no_allocation.cpp)
 target_link_libraries(ardl_no_allocation_tests PRIVATE ardl_test_support GTest::gtest_main)
 gtest_discover_tests(ardl_no_allocation_tests DISCOVERY_TIMEOUT 60)
 
+# The Gaussian mixture (learning/): its own executable, with malloc interposed for the
+# no-allocation checks.
+add_executable(ardl_gmm_tests unit/test_gaussian_mixture.cpp)
+target_link_libraries(ardl_gmm_tests PRIVATE ardl_test_support GTest::gtest_main)
+gtest_discover_tests(ardl_gmm_tests DISCOVERY_TIMEOUT 60)
+
 # A consumer project built against the installed package (CMake and pkg-config), without
 # -march=native, run against a library built with whatever flags this build uses.
 add_test(NAME packaging_consumer

@@ -1,0 +1,442 @@
+#include "ardl/learning/incremental_gaussian_mixture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "learning_checks.hpp"
+
+namespace ardl::learning {
+
+namespace {
+
+constexpr const char* kWho = "IncrementalGaussianMixture";
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The regularised incomplete gamma functions P(a, x) and Q(a, x) = 1 - P(a, x), each to full
+/// relative accuracy on the side it is computed on (series below x = a + 1, continued fraction
+/// above).
+void incomplete_gamma(double a, double x, double& P, double& Q) {
+  if (x <= 0.0) {
+    P = 0.0;
+    Q = 1.0;
+    return;
+  }
+  const double log_prefix = a * std::log(x) - x - std::lgamma(a);
+  if (x < a + 1.0) {
+    // P = x^a e^-x / Gamma(a) * sum_n x^n / (a (a + 1) ... (a + n))
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 10000; ++n) {
+      term *= x / (a + n);
+      sum += term;
+      if (std::abs(term) <= std::abs(sum) * 1e-17) break;
+    }
+    P = std::exp(log_prefix) * sum;
+    Q = 1.0 - P;
+  } else {
+    // Q = x^a e^-x / Gamma(a) * 1 / (x + 1 - a - 1 (1 - a) / (x + 3 - a - 2 (2 - a) / ...)),
+    // evaluated by the modified Lentz method.
+    constexpr double tiny = 1e-300;
+    double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
+    for (int i = 1; i < 10000; ++i) {
+      const double an = -i * (i - a);
+      b += 2.0;
+      d = an * d + b;
+      if (std::abs(d) < tiny) d = tiny;
+      c = b + an / c;
+      if (std::abs(c) < tiny) c = tiny;
+      d = 1.0 / d;
+      const double step = d * c;
+      h *= step;
+      if (std::abs(step - 1.0) <= 1e-16) break;
+    }
+    Q = std::exp(log_prefix) * h;
+    P = 1.0 - Q;
+  }
+}
+
+/// The x with P(X <= x) = p and P(X > x) = q (p + q = 1, each given accurately) for a
+/// chi-square X with k degrees of freedom.
+double chi_square_solve(int k, double p, double q) {
+  const double a = 0.5 * k;
+  const bool lower = p <= 0.5;
+  const double tail = lower ? p : q;
+  // Normal quantile of the tail (Abramowitz & Stegun 26.2.23, |error| < 4.5e-4), then
+  // Wilson-Hilferty: x = k (1 - 2 / (9k) + z sqrt(2 / (9k)))^3.
+  const double t = std::sqrt(-2.0 * std::log(tail));
+  double z = t - (2.515517 + 0.802853 * t + 0.010328 * t * t) /
+                     (1.0 + 1.432788 * t + 0.189269 * t * t + 0.001308 * t * t * t);
+  if (lower) z = -z;
+  const double c = 2.0 / (9.0 * k);
+  double x = k * std::pow(std::max(1.0 - c + z * std::sqrt(c), 0.0), 3);
+  // Lower tail of small k: P(a, x / 2) ~ (x / 2)^a / Gamma(a + 1).
+  const double x_small = 2.0 * std::exp((std::log(p) + std::lgamma(a + 1.0)) / a);
+  if (lower && (x <= 0.0 || x_small < x)) x = x_small;
+  if (!(x > 0.0)) x = k;
+  const double log_norm = a * std::log(2.0) + std::lgamma(a);
+  double lo = 0.0, hi = kInf;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    double P = 0.0, Q = 0.0;
+    incomplete_gamma(a, 0.5 * x, P, Q);
+    const double f = lower ? P - p : q - Q;  // increasing in x on both sides
+    if (f == 0.0) return x;
+    if (f > 0.0)
+      hi = x;
+    else
+      lo = x;
+    const double density = std::exp((a - 1.0) * std::log(x) - 0.5 * x - log_norm);
+    double next = density > 0.0 ? x - f / density : std::nan("");
+    if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * x;
+    if (std::abs(next - x) <= 1e-15 * x) return next;
+    x = next;
+  }
+  return x;
+}
+
+void check_dof_and_probability(const char* who, int dof, const char* name, double value) {
+  if (dof < 1) detail::throw_invalid(who, "dof is " + std::to_string(dof) + ", expected at least 1");
+  if (!(value > 0.0 && value < 1.0)) {
+    std::ostringstream s;
+    s << name << " is " << value << ", expected in (0, 1)";
+    detail::throw_invalid(who, s.str());
+  }
+}
+
+void check_positive_finite(const char* argument, double value) {
+  if (!(value > 0.0 && std::isfinite(value))) {
+    std::ostringstream s;
+    s << argument << " is " << value << ", expected positive and finite";
+    detail::throw_invalid(kWho, s.str());
+  }
+}
+
+/// A checked options struct (the member initialisers read the options before the body runs).
+const IncrementalGaussianMixtureOptions& checked(const IncrementalGaussianMixtureOptions& o) {
+  if (o.inputs < 1)
+    detail::throw_invalid(kWho, "options.inputs is " + std::to_string(o.inputs) + ", expected at least 1");
+  if (o.outputs < 1)
+    detail::throw_invalid(kWho, "options.outputs is " + std::to_string(o.outputs) + ", expected at least 1");
+  if (o.range.size() != o.inputs + o.outputs)
+    throw DimensionError(std::string(kWho) + "(): options.range has size " +
+                         std::to_string(o.range.size()) + ", expected inputs + outputs = " +
+                         std::to_string(o.inputs + o.outputs));
+  for (Eigen::Index i = 0; i < o.range.size(); ++i)
+    check_positive_finite(("options.range[" + std::to_string(i) + "]").c_str(), o.range[i]);
+  check_positive_finite("options.delta", o.delta);
+  if (!(o.novelty > 0.0 && o.novelty < 1.0)) {
+    std::ostringstream s;
+    s << "options.novelty is " << o.novelty << ", expected in (0, 1)";
+    detail::throw_invalid(kWho, s.str());
+  }
+  if (o.max_components < 1)
+    detail::throw_invalid(kWho, "options.max_components is " + std::to_string(o.max_components) +
+                                    ", expected at least 1");
+  if (!std::isfinite(o.min_age)) detail::throw_invalid(kWho, "options.min_age is not finite");
+  if (!std::isfinite(o.min_support)) detail::throw_invalid(kWho, "options.min_support is not finite");
+  if (!(o.max_support >= 1.0)) {
+    std::ostringstream s;
+    s << "options.max_support is " << o.max_support << ", expected at least 1";
+    detail::throw_invalid(kWho, s.str());
+  }
+  return o;
+}
+
+}  // namespace
+
+double chi_square_quantile(int dof, double p) {
+  check_dof_and_probability("chi_square_quantile", dof, "p", p);
+  return chi_square_solve(dof, p, 1.0 - p);
+}
+
+double chi_square_critical_value(int dof, double alpha) {
+  check_dof_and_probability("chi_square_critical_value", dof, "alpha", alpha);
+  return chi_square_solve(dof, 1.0 - alpha, alpha);
+}
+
+IncrementalGaussianMixture::IncrementalGaussianMixture(const IncrementalGaussianMixtureOptions& options)
+    : options_(checked(options)),
+      nx_(options.inputs),
+      ny_(options.outputs),
+      d_(options.inputs + options.outputs),
+      max_(options.max_components) {
+  threshold_ = chi_square_critical_value(d_, options.novelty);
+  min_age_ = options.min_age >= 0.0 ? options.min_age : 2.0 * d_;
+  min_support_ = options.min_support >= 0.0 ? options.min_support : d_ + 1.0;
+  forgetting_ = std::isfinite(options.max_support) ? 1.0 - 1.0 / options.max_support : 1.0;
+  const Eigen::ArrayXd sigma = options.delta * options.range.array();
+  precision_ini_ = sigma.square().inverse().matrix();
+  log_det_ini_ = 2.0 * sigma.log().sum();
+
+  means_ = Eigen::MatrixXd::Zero(d_, max_);
+  precisions_ = Eigen::MatrixXd::Zero(d_, static_cast<Eigen::Index>(d_) * max_);
+  log_det_ = support_ = age_ = Eigen::VectorXd::Zero(max_);
+  u_ = Eigen::MatrixXd::Zero(d_, max_);
+  distance_ = log_weight_ = Eigen::VectorXd::Zero(max_);
+  e_ = t_ = Eigen::VectorXd::Zero(d_);
+  y_j_ = Eigen::MatrixXd::Zero(ny_, max_);
+  m_ = a_ = g_ = Eigen::MatrixXd::Zero(ny_, nx_);
+  k_ = Eigen::MatrixXd::Zero(nx_, nx_);
+  inverse_yy_ = Eigen::MatrixXd::Zero(ny_, ny_);
+  h_ = solve_ = Eigen::VectorXd::Zero(ny_);
+  llt_yy_.compute(Eigen::MatrixXd::Identity(ny_, ny_));  // sizes the factor once
+}
+
+void IncrementalGaussianMixture::reset() {
+  count_ = 0;
+  created_last_ = false;
+}
+
+void IncrementalGaussianMixture::check_index(const char* who, int j) const {
+  if (j < 0 || j >= count_)
+    throw DimensionError(std::string(who) + "(): component " + std::to_string(j) +
+                         " does not exist (components() = " + std::to_string(count_) + ")");
+}
+
+VectorRef IncrementalGaussianMixture::mean(int j) const {
+  check_index("IncrementalGaussianMixture::mean", j);
+  return means_.col(j);
+}
+
+MatrixRef IncrementalGaussianMixture::precision(int j) const {
+  check_index("IncrementalGaussianMixture::precision", j);
+  return precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+}
+
+double IncrementalGaussianMixture::log_determinant(int j) const {
+  check_index("IncrementalGaussianMixture::log_determinant", j);
+  return log_det_[j];
+}
+
+double IncrementalGaussianMixture::prior(int j) const {
+  check_index("IncrementalGaussianMixture::prior", j);
+  return support_[j] / support_.head(count_).sum();
+}
+
+double IncrementalGaussianMixture::support(int j) const {
+  check_index("IncrementalGaussianMixture::support", j);
+  return support_[j];
+}
+
+double IncrementalGaussianMixture::age(int j) const {
+  check_index("IncrementalGaussianMixture::age", j);
+  return age_[j];
+}
+
+std::size_t IncrementalGaussianMixture::memory_bytes() const {
+  const std::size_t doubles = means_.size() + precisions_.size() + log_det_.size() + support_.size() +
+                              age_.size() + u_.size() + distance_.size() + log_weight_.size() +
+                              e_.size() + t_.size() + y_j_.size() + m_.size() + a_.size() + g_.size() +
+                              k_.size() + inverse_yy_.size() + h_.size() + solve_.size() +
+                              precision_ini_.size() + 2 * static_cast<std::size_t>(ny_) * ny_;
+  return sizeof(*this) + doubles * sizeof(double);
+}
+
+void IncrementalGaussianMixture::set_component(int j, const VectorRef& mean, double support,
+                                               double age) {
+  means_.col(j) = mean;
+  support_[j] = support;
+  age_[j] = age;
+}
+
+void IncrementalGaussianMixture::create(const VectorRef& z) {
+  int j = count_;
+  if (count_ < max_)
+    ++count_;
+  else
+    support_.head(count_).minCoeff(&j);
+  set_component(j, z, 1.0, 1.0);
+  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  L.setZero();
+  L.diagonal() = precision_ini_;
+  log_det_[j] = log_det_ini_;
+  created_last_ = true;
+}
+
+void IncrementalGaussianMixture::remove(int j) {
+  const int last = count_ - 1;
+  if (j != last) {
+    means_.col(j) = means_.col(last);
+    precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_) =
+        precisions_.middleCols(static_cast<Eigen::Index>(last) * d_, d_);
+    log_det_[j] = log_det_[last];
+    support_[j] = support_[last];
+    age_[j] = age_[last];
+  }
+  count_ = last;
+}
+
+void IncrementalGaussianMixture::prune() {
+  for (int j = count_ - 1; j >= 0; --j)
+    if (age_[j] > min_age_ && support_[j] < min_support_) remove(j);
+}
+
+void IncrementalGaussianMixture::learn(const VectorRef& z) {
+  constexpr const char* who = "IncrementalGaussianMixture::learn";
+  detail::check_size(who, "z", z, d_);
+  detail::check_finite(who, "z", z);
+  created_last_ = false;
+  if (count_ == 0) {
+    create(z);
+    return;
+  }
+  // Squared distances d_j^2 = e^T Lambda e, keeping u = Lambda e for the update.
+  double nearest = kInf;
+  for (int j = 0; j < count_; ++j) {
+    e_ = z - means_.col(j);
+    u_.col(j).noalias() = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_) * e_;
+    distance_[j] = e_.dot(u_.col(j));
+    nearest = std::min(nearest, distance_[j]);
+  }
+  if (nearest >= threshold_ &&
+      (count_ < max_ || options_.capacity_policy == CapacityPolicy::ReplaceWeakest)) {
+    create(z);
+    prune();
+    return;
+  }
+  // Posteriors p(j|z) ~ sp_j N(z; mu_j, C_j), by log-sum-exp.
+  double top = -kInf;
+  for (int j = 0; j < count_; ++j) {
+    log_weight_[j] = std::log(support_[j]) - 0.5 * (distance_[j] + log_det_[j]);
+    top = std::max(top, log_weight_[j]);
+  }
+  double total = 0.0;
+  for (int j = 0; j < count_; ++j) total += (log_weight_[j] = std::exp(log_weight_[j] - top));
+  for (int j = 0; j < count_; ++j) {
+    const double posterior = log_weight_[j] / total;
+    age_[j] += 1.0;
+    const double sp = forgetting_ * support_[j] + posterior;
+    support_[j] = sp;
+    if (!(posterior > 0.0)) continue;  // w = 0: the component is unchanged
+    const double w = std::min(posterior / sp, 0.5);
+    means_.col(j) += w * (z - means_.col(j));
+    // Lambda <- [Lambda - w u u^T / (1 + w s)] / (1 - w), one pass over the columns.
+    const double s = distance_[j];
+    const double scale = 1.0 / (1.0 - w), coefficient = scale * w / (1.0 + w * s);
+    auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+    const auto u = u_.col(j);
+    for (int c = 0; c < d_; ++c) L.col(c) = scale * L.col(c) - (coefficient * u[c]) * u;
+    log_det_[j] += d_ * std::log1p(-w) + std::log1p(w * s);
+  }
+  prune();
+}
+
+void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
+                                         Eigen::Ref<Eigen::VectorXd> y,
+                                         Eigen::Ref<Eigen::MatrixXd>* variance) {
+  detail::check_size(who, "x", x, nx_);
+  detail::check_size(who, "y", y, ny_);
+  if (variance) detail::check_size(who, "variance", *variance, ny_, ny_);
+  detail::check_finite(who, "x", x);
+  y.setZero();
+  if (variance) variance->setZero();
+  if (count_ == 0) return;
+  const bool any_mature = (age_.head(count_).array() >= min_age_).any();
+  double top = -kInf;
+  for (int j = 0; j < count_; ++j) {
+    log_weight_[j] = -kInf;
+    if (any_mature && age_[j] < min_age_) continue;
+    const auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+    e_.head(nx_) = x - means_.col(j).head(nx_);
+    // [Lambda_xx dx; Lambda_yx dx] in one product.
+    t_.noalias() = L.leftCols(nx_) * e_.head(nx_);
+    const double q = e_.head(nx_).dot(t_.head(nx_));
+    llt_yy_.compute(L.bottomRightCorner(ny_, ny_));
+    if (llt_yy_.info() != Eigen::Success) continue;
+    solve_ = t_.tail(ny_);
+    llt_yy_.matrixL().solveInPlace(solve_);  // a = L^-1 Lambda_yx dx
+    const double reduction = solve_.squaredNorm();
+    llt_yy_.matrixU().solveInPlace(solve_);  // Lambda_yy^-1 Lambda_yx dx
+    y_j_.col(j) = means_.col(j).tail(ny_) - solve_;
+    const double log_det_yy = 2.0 * llt_yy_.matrixLLT().diagonal().array().log().sum();
+    log_weight_[j] = std::log(support_[j]) - 0.5 * (q - reduction) - 0.5 * (log_det_[j] + log_det_yy);
+    top = std::max(top, log_weight_[j]);
+  }
+  if (top == -kInf) return;
+  double total = 0.0;
+  for (int j = 0; j < count_; ++j)
+    total += (log_weight_[j] = log_weight_[j] == -kInf ? 0.0 : std::exp(log_weight_[j] - top));
+  for (int j = 0; j < count_; ++j)
+    if (log_weight_[j] > 0.0) y.noalias() += (log_weight_[j] / total) * y_j_.col(j);
+  if (!variance) return;
+  Eigen::Ref<Eigen::MatrixXd>& V = *variance;
+  for (int j = 0; j < count_; ++j) {
+    if (!(log_weight_[j] > 0.0)) continue;
+    const double w = log_weight_[j] / total;
+    llt_yy_.compute(precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_).bottomRightCorner(ny_, ny_));
+    inverse_yy_.setIdentity();
+    llt_yy_.solveInPlace(inverse_yy_);
+    V += w * inverse_yy_;
+    V.noalias() += w * y_j_.col(j) * y_j_.col(j).transpose();
+  }
+  V.noalias() -= y * y.transpose();
+}
+
+void IncrementalGaussianMixture::predict(const VectorRef& x, Eigen::Ref<Eigen::VectorXd> y) {
+  regress("IncrementalGaussianMixture::predict", x, y, nullptr);
+}
+
+void IncrementalGaussianMixture::predict(const VectorRef& x, Eigen::Ref<Eigen::VectorXd> y,
+                                         Eigen::Ref<Eigen::MatrixXd> variance) {
+  regress("IncrementalGaussianMixture::predict", x, y, &variance);
+}
+
+void IncrementalGaussianMixture::apply_transform(int j, const VectorRef& h, const MatrixRef& G) {
+  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  means_.col(j).tail(ny_) -= h;
+  // M = Lambda_yy G, A = Lambda_yx + M / 2: Lambda_xx += G^T A + A^T G, Lambda_yx += M.
+  m_.noalias() = L.bottomRightCorner(ny_, ny_) * G;
+  a_ = L.bottomLeftCorner(ny_, nx_) + 0.5 * m_;
+  k_.noalias() = G.transpose() * a_;
+  L.topLeftCorner(nx_, nx_) += k_ + k_.transpose();
+  L.bottomLeftCorner(ny_, nx_) += m_;
+  L.topRightCorner(nx_, ny_) = L.bottomLeftCorner(ny_, nx_).transpose();
+}
+
+void IncrementalGaussianMixture::transform(int j, const VectorRef& h, const MatrixRef& G) {
+  constexpr const char* who = "IncrementalGaussianMixture::transform";
+  check_index(who, j);
+  detail::check_size(who, "h", h, ny_);
+  detail::check_size(who, "G", G, ny_, nx_);
+  detail::check_finite(who, "h", h);
+  detail::check_finite(who, "G", G);
+  apply_transform(j, h, G);
+}
+
+void IncrementalGaussianMixture::transform(const ComponentMap& map) {
+  constexpr const char* who = "IncrementalGaussianMixture::transform";
+  for (int j = 0; j < count_; ++j) {
+    map(means_.col(j).head(nx_), h_, g_);
+    detail::check_finite(who, "h", h_);
+    detail::check_finite(who, "G", g_);
+    apply_transform(j, h_, g_);
+  }
+}
+
+void IncrementalGaussianMixture::insert(const VectorRef& mean, const MatrixRef& covariance,
+                                        double support, double age) {
+  constexpr const char* who = "IncrementalGaussianMixture::insert";
+  detail::check_size(who, "mean", mean, d_);
+  detail::check_size(who, "covariance", covariance, d_, d_);
+  detail::check_finite(who, "mean", mean);
+  detail::check_finite(who, "covariance", covariance);
+  if (!(support > 0.0 && std::isfinite(support)))
+    detail::throw_invalid(who, "support is not positive and finite");
+  if (!std::isfinite(age)) detail::throw_invalid(who, "age is not finite");
+  const Eigen::LLT<Eigen::MatrixXd> llt(covariance);
+  if (llt.info() != Eigen::Success || !((covariance - covariance.transpose()).norm() <=
+                                        1e-12 * covariance.norm()))
+    detail::throw_invalid(who, "covariance is not symmetric positive definite");
+  int j = count_;
+  if (count_ < max_)
+    ++count_;
+  else
+    support_.head(count_).minCoeff(&j);
+  set_component(j, mean, support, age);
+  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  L.setIdentity();
+  llt.solveInPlace(L);
+  L = (0.5 * (L + L.transpose())).eval();
+  log_det_[j] = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+}
+
+}  // namespace ardl::learning
