@@ -13,6 +13,8 @@
 #                    Both have Pinocchio rows when the Pinocchio peer is built.
 #   bench_controllers Google Benchmark binary for one control tick of the controllers (chains of
 #                    1, 4 and 29 arms: keep them in ARDL_BENCH_ARMS).
+#   bench_gaussian_mixture one step (predict + transform + learn) of the semi-parametric Gaussian
+#                    mixture at the LWR IV shapes (D = 28) with 10, 50 and 200 components.
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -77,5 +79,6 @@ endfunction()
 ardl_add_benchmark(bench_dynamics PINOCCHIO)
 ardl_add_benchmark(bench_regressors PINOCCHIO)
 ardl_add_benchmark(bench_controllers)
+ardl_add_benchmark(bench_gaussian_mixture)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

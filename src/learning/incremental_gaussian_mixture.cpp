@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+
+#include <Eigen/Cholesky>
 #include <sstream>
 
 #include "learning_checks.hpp"
@@ -93,6 +96,75 @@ double chi_square_solve(int k, double p, double q) {
   return x;
 }
 
+/// In-place Cholesky factor (lower triangle) of the n x n column-major matrix a; false unless
+/// a is positive definite. The strict upper triangle is left as it was.
+bool cholesky_in_place(double* __restrict a, int n) {
+  for (int j = 0; j < n; ++j) {
+    double d = a[j + j * n];
+    for (int k = 0; k < j; ++k) d -= a[j + k * n] * a[j + k * n];
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    a[j + j * n] = d;
+    const double inverse = 1.0 / d;
+    for (int i = j + 1; i < n; ++i) {
+      double v = a[i + j * n];
+      for (int k = 0; k < j; ++k) v -= a[i + k * n] * a[j + k * n];
+      a[i + j * n] = v * inverse;
+    }
+  }
+  return true;
+}
+
+/// b <- L^{-1} b for the lower factor l (n x n, column-major).
+void solve_lower(const double* __restrict l, int n, double* __restrict b) {
+  for (int j = 0; j < n; ++j) {
+    const double v = b[j] / l[j + j * n];
+    b[j] = v;
+    for (int i = j + 1; i < n; ++i) b[i] -= l[i + j * n] * v;
+  }
+}
+
+/// b <- L^{-T} b for the lower factor l (n x n, column-major).
+void solve_lower_transpose(const double* __restrict l, int n, double* __restrict b) {
+  for (int j = n - 1; j >= 0; --j) {
+    double v = b[j];
+    for (int i = j + 1; i < n; ++i) v -= l[i + j * n] * b[i];
+    b[j] = v / l[j + j * n];
+  }
+}
+
+/// y[0, B) = A[0, B) x for the column-major A (leading dimension lda, `cols` columns): B rows
+/// accumulated in registers over the columns.
+template <int B>
+inline void multiply_block(const double* __restrict A, std::ptrdiff_t lda, int cols,
+                           const double* __restrict x, double* __restrict y) {
+  double acc[B] = {};
+  for (int c = 0; c < cols; ++c) {
+    const double a = x[c];
+    const double* __restrict column = A + c * lda;
+    for (int i = 0; i < B; ++i) acc[i] += column[i] * a;
+  }
+  for (int i = 0; i < B; ++i) y[i] = acc[i];
+}
+
+/// y = A x for the column-major rows x cols matrix A with leading dimension lda; rows is a
+/// multiple of 8 (the storage is padded to it).
+void multiply(const double* __restrict A, std::ptrdiff_t lda, int rows, int cols,
+              const double* __restrict x, double* __restrict y) {
+  int r = 0;
+  for (; rows - r > 32; r += 32) multiply_block<32>(A + r, lda, cols, x, y + r);
+  switch (rows - r) {
+    case 32: multiply_block<32>(A + r, lda, cols, x, y + r); break;
+    case 24: multiply_block<24>(A + r, lda, cols, x, y + r); break;
+    case 16: multiply_block<16>(A + r, lda, cols, x, y + r); break;
+    case 8: multiply_block<8>(A + r, lda, cols, x, y + r); break;
+    default: break;
+  }
+}
+
+/// n rounded up to a multiple of 8.
+int padded(int n) { return (n + 7) / 8 * 8; }
+
 void check_dof_and_probability(const char* who, int dof, const char* name, double value) {
   if (dof < 1) detail::throw_invalid(who, "dof is " + std::to_string(dof) + ", expected at least 1");
   if (!(value > 0.0 && value < 1.0)) {
@@ -168,17 +240,19 @@ IncrementalGaussianMixture::IncrementalGaussianMixture(const IncrementalGaussian
   log_det_ini_ = 2.0 * sigma.log().sum();
 
   means_ = Eigen::MatrixXd::Zero(d_, max_);
-  precisions_ = Eigen::MatrixXd::Zero(d_, static_cast<Eigen::Index>(d_) * max_);
+  ld_ = padded(d_);
+  ldx_ = padded(nx_);
+  precisions_ = Eigen::MatrixXd::Zero(ld_, static_cast<Eigen::Index>(d_) * max_);
   log_det_ = support_ = age_ = Eigen::VectorXd::Zero(max_);
-  u_ = Eigen::MatrixXd::Zero(d_, max_);
+  u_ = Eigen::MatrixXd::Zero(ld_, max_);
   distance_ = log_weight_ = Eigen::VectorXd::Zero(max_);
-  e_ = t_ = Eigen::VectorXd::Zero(d_);
+  e_ = t_ = Eigen::VectorXd::Zero(ld_);
   y_j_ = Eigen::MatrixXd::Zero(ny_, max_);
-  m_ = a_ = g_ = Eigen::MatrixXd::Zero(ny_, nx_);
-  k_ = Eigen::MatrixXd::Zero(nx_, nx_);
-  inverse_yy_ = Eigen::MatrixXd::Zero(ny_, ny_);
-  h_ = solve_ = Eigen::VectorXd::Zero(ny_);
-  llt_yy_.compute(Eigen::MatrixXd::Identity(ny_, ny_));  // sizes the factor once
+  m_ = a_ = gt_ = Eigen::MatrixXd::Zero(ldx_, ny_);
+  g_ = Eigen::MatrixXd::Zero(ny_, nx_);
+  k_ = Eigen::MatrixXd::Zero(ldx_, nx_);
+  inverse_yy_ = chol_ = Eigen::MatrixXd::Zero(ny_, ny_);
+  h_ = solve_ = v_ = Eigen::VectorXd::Zero(ny_);
 }
 
 void IncrementalGaussianMixture::reset() {
@@ -199,7 +273,7 @@ VectorRef IncrementalGaussianMixture::mean(int j) const {
 
 MatrixRef IncrementalGaussianMixture::precision(int j) const {
   check_index("IncrementalGaussianMixture::precision", j);
-  return precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  return precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
 }
 
 double IncrementalGaussianMixture::log_determinant(int j) const {
@@ -226,8 +300,8 @@ std::size_t IncrementalGaussianMixture::memory_bytes() const {
   const std::size_t doubles = means_.size() + precisions_.size() + log_det_.size() + support_.size() +
                               age_.size() + u_.size() + distance_.size() + log_weight_.size() +
                               e_.size() + t_.size() + y_j_.size() + m_.size() + a_.size() + g_.size() +
-                              k_.size() + inverse_yy_.size() + h_.size() + solve_.size() +
-                              precision_ini_.size() + 2 * static_cast<std::size_t>(ny_) * ny_;
+                              k_.size() + inverse_yy_.size() + chol_.size() + gt_.size() + h_.size() +
+                              solve_.size() + v_.size() + precision_ini_.size();
   return sizeof(*this) + doubles * sizeof(double);
 }
 
@@ -245,7 +319,7 @@ void IncrementalGaussianMixture::create(const VectorRef& z) {
   else
     support_.head(count_).minCoeff(&j);
   set_component(j, z, 1.0, 1.0);
-  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  auto L = precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
   L.setZero();
   L.diagonal() = precision_ini_;
   log_det_[j] = log_det_ini_;
@@ -256,8 +330,8 @@ void IncrementalGaussianMixture::remove(int j) {
   const int last = count_ - 1;
   if (j != last) {
     means_.col(j) = means_.col(last);
-    precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_) =
-        precisions_.middleCols(static_cast<Eigen::Index>(last) * d_, d_);
+    precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_) =
+        precisions_.block(0, static_cast<Eigen::Index>(last) * d_, d_, d_);
     log_det_[j] = log_det_[last];
     support_[j] = support_[last];
     age_[j] = age_[last];
@@ -281,11 +355,17 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
   }
   // Squared distances d_j^2 = e^T Lambda e, keeping u = Lambda e for the update.
   double nearest = kInf;
+  double* __restrict e = e_.data();
+  const double* __restrict zp = z.data();
   for (int j = 0; j < count_; ++j) {
-    e_ = z - means_.col(j);
-    u_.col(j).noalias() = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_) * e_;
-    distance_[j] = e_.dot(u_.col(j));
-    nearest = std::min(nearest, distance_[j]);
+    const double* __restrict mu = means_.col(j).data();
+    for (int r = 0; r < d_; ++r) e[r] = zp[r] - mu[r];
+    double* __restrict u = u_.col(j).data();
+    multiply(precision_data(j), ld_, ld_, d_, e, u);
+    double s = 0.0;
+    for (int r = 0; r < d_; ++r) s += e[r] * u[r];
+    distance_[j] = s;
+    nearest = std::min(nearest, s);
   }
   if (nearest >= threshold_ &&
       (count_ < max_ || options_.capacity_policy == CapacityPolicy::ReplaceWeakest)) {
@@ -308,16 +388,30 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
     support_[j] = sp;
     if (!(posterior > 0.0)) continue;  // w = 0: the component is unchanged
     const double w = std::min(posterior / sp, 0.5);
-    means_.col(j) += w * (z - means_.col(j));
-    // Lambda <- [Lambda - w u u^T / (1 + w s)] / (1 - w), one pass over the columns.
+    double* __restrict mu = means_.col(j).data();
+    for (int r = 0; r < d_; ++r) mu[r] += w * (zp[r] - mu[r]);
+    // Lambda <- [Lambda - w u u^T / (1 + w s)] / (1 - w), one pass over the columns (the same
+    // expression for (r, c) and (c, r): Lambda stays exactly symmetric).
     const double s = distance_[j];
     const double scale = 1.0 / (1.0 - w), coefficient = scale * w / (1.0 + w * s);
-    auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
-    const auto u = u_.col(j);
-    for (int c = 0; c < d_; ++c) L.col(c) = scale * L.col(c) - (coefficient * u[c]) * u;
+    double* __restrict L = precision_data(j);
+    const double* __restrict u = u_.col(j).data();
+    for (int c = 0; c < d_; ++c) {
+      const double f = coefficient * u[c];
+      double* __restrict column = L + static_cast<std::ptrdiff_t>(c) * ld_;
+      for (int r = 0; r < ld_; ++r) column[r] = scale * column[r] - f * u[r];
+    }
     log_det_[j] += d_ * std::log1p(-w) + std::log1p(w * s);
   }
   prune();
+}
+
+bool IncrementalGaussianMixture::factor_yy(int j) {
+  const double* __restrict L = precision_data(j);
+  double* __restrict f = chol_.data();
+  for (int c = 0; c < ny_; ++c)
+    for (int r = c; r < ny_; ++r) f[r + c * ny_] = L[(nx_ + r) + static_cast<std::ptrdiff_t>(nx_ + c) * ld_];
+  return cholesky_in_place(f, ny_);
 }
 
 void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
@@ -332,23 +426,31 @@ void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
   if (count_ == 0) return;
   const bool any_mature = (age_.head(count_).array() >= min_age_).any();
   double top = -kInf;
+  double* __restrict dx = e_.data();
+  double* __restrict t = t_.data();
+  double* __restrict b = solve_.data();
+  const double* __restrict xp = x.data();
   for (int j = 0; j < count_; ++j) {
     log_weight_[j] = -kInf;
     if (any_mature && age_[j] < min_age_) continue;
-    const auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
-    e_.head(nx_) = x - means_.col(j).head(nx_);
+    const double* __restrict mu = means_.col(j).data();
+    for (int r = 0; r < nx_; ++r) dx[r] = xp[r] - mu[r];
     // [Lambda_xx dx; Lambda_yx dx] in one product.
-    t_.noalias() = L.leftCols(nx_) * e_.head(nx_);
-    const double q = e_.head(nx_).dot(t_.head(nx_));
-    llt_yy_.compute(L.bottomRightCorner(ny_, ny_));
-    if (llt_yy_.info() != Eigen::Success) continue;
-    solve_ = t_.tail(ny_);
-    llt_yy_.matrixL().solveInPlace(solve_);  // a = L^-1 Lambda_yx dx
-    const double reduction = solve_.squaredNorm();
-    llt_yy_.matrixU().solveInPlace(solve_);  // Lambda_yy^-1 Lambda_yx dx
-    y_j_.col(j) = means_.col(j).tail(ny_) - solve_;
-    const double log_det_yy = 2.0 * llt_yy_.matrixLLT().diagonal().array().log().sum();
-    log_weight_[j] = std::log(support_[j]) - 0.5 * (q - reduction) - 0.5 * (log_det_[j] + log_det_yy);
+    multiply(precision_data(j), ld_, ld_, nx_, dx, t);
+    double q = 0.0;
+    for (int r = 0; r < nx_; ++r) q += dx[r] * t[r];
+    if (!factor_yy(j)) continue;
+    for (int r = 0; r < ny_; ++r) b[r] = t[nx_ + r];
+    solve_lower(chol_.data(), ny_, b);  // a = L^-1 Lambda_yx dx
+    double reduction = 0.0, log_det_yy = 0.0;
+    for (int r = 0; r < ny_; ++r) {
+      reduction += b[r] * b[r];
+      log_det_yy += std::log(chol_(r, r));
+    }
+    solve_lower_transpose(chol_.data(), ny_, b);  // Lambda_yy^-1 Lambda_yx dx
+    double* __restrict yj = y_j_.col(j).data();
+    for (int r = 0; r < ny_; ++r) yj[r] = mu[nx_ + r] - b[r];
+    log_weight_[j] = std::log(support_[j]) - 0.5 * (q - reduction) - 0.5 * log_det_[j] - log_det_yy;
     top = std::max(top, log_weight_[j]);
   }
   if (top == -kInf) return;
@@ -362,9 +464,13 @@ void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
   for (int j = 0; j < count_; ++j) {
     if (!(log_weight_[j] > 0.0)) continue;
     const double w = log_weight_[j] / total;
-    llt_yy_.compute(precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_).bottomRightCorner(ny_, ny_));
-    inverse_yy_.setIdentity();
-    llt_yy_.solveInPlace(inverse_yy_);
+    factor_yy(j);
+    for (int c = 0; c < ny_; ++c) {  // column c of Lambda_yy^-1
+      double* __restrict column = inverse_yy_.col(c).data();
+      for (int r = 0; r < ny_; ++r) column[r] = r == c ? 1.0 : 0.0;
+      solve_lower(chol_.data(), ny_, column);
+      solve_lower_transpose(chol_.data(), ny_, column);
+    }
     V += w * inverse_yy_;
     V.noalias() += w * y_j_.col(j) * y_j_.col(j).transpose();
   }
@@ -381,15 +487,40 @@ void IncrementalGaussianMixture::predict(const VectorRef& x, Eigen::Ref<Eigen::V
 }
 
 void IncrementalGaussianMixture::apply_transform(int j, const VectorRef& h, const MatrixRef& G) {
-  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
-  means_.col(j).tail(ny_) -= h;
-  // M = Lambda_yy G, A = Lambda_yx + M / 2: Lambda_xx += G^T A + A^T G, Lambda_yx += M.
-  m_.noalias() = L.bottomRightCorner(ny_, ny_) * G;
-  a_ = L.bottomLeftCorner(ny_, nx_) + 0.5 * m_;
-  k_.noalias() = G.transpose() * a_;
-  L.topLeftCorner(nx_, nx_) += k_ + k_.transpose();
-  L.bottomLeftCorner(ny_, nx_) += m_;
-  L.topRightCorner(nx_, ny_) = L.bottomLeftCorner(ny_, nx_).transpose();
+  double* __restrict L = precision_data(j);
+  const std::ptrdiff_t ld = ld_, lx = ldx_;
+  double* __restrict mu = means_.col(j).data();
+  for (int r = 0; r < ny_; ++r) mu[nx_ + r] -= h[r];
+  // With Gt = G^T (nx x n, rows padded with zeros): Mt = G^T Lambda_yy, At = Lambda_xy + Mt / 2,
+  // K = G^T A; Lambda_xx += K + K^T (exactly symmetric), Lambda_xy += Mt, Lambda_yx = Lambda_xy^T.
+  double* __restrict gt = gt_.data();
+  for (int k = 0; k < ny_; ++k)
+    for (int r = 0; r < nx_; ++r) gt[r + k * lx] = G(k, r);
+  double* __restrict mt = m_.data();
+  double* __restrict at = a_.data();
+  for (int k = 0; k < ny_; ++k) {
+    multiply(gt, lx, ldx_, ny_, L + nx_ + (nx_ + k) * ld, mt + k * lx);
+    const double* __restrict lxy = L + (nx_ + k) * ld;
+    for (int r = 0; r < nx_; ++r) at[r + k * lx] = lxy[r] + 0.5 * mt[r + k * lx];
+  }
+  double* __restrict K = k_.data();
+  double* __restrict v = v_.data();
+  for (int c = 0; c < nx_; ++c) {
+    for (int k = 0; k < ny_; ++k) v[k] = at[c + k * lx];
+    multiply(gt, lx, ldx_, ny_, v, K + c * lx);
+  }
+  for (int c = 0; c < nx_; ++c) {
+    double* __restrict column = L + c * ld;
+    for (int r = 0; r < nx_; ++r) column[r] += K[r + c * lx] + K[c + r * lx];
+  }
+  for (int k = 0; k < ny_; ++k) {
+    double* __restrict lxy = L + (nx_ + k) * ld;
+    const double* __restrict mk = mt + k * lx;
+    for (int r = 0; r < nx_; ++r) {
+      lxy[r] += mk[r];
+      L[(nx_ + k) + r * ld] = lxy[r];
+    }
+  }
 }
 
 void IncrementalGaussianMixture::transform(int j, const VectorRef& h, const MatrixRef& G) {
@@ -432,7 +563,7 @@ void IncrementalGaussianMixture::insert(const VectorRef& mean, const MatrixRef& 
   else
     support_.head(count_).minCoeff(&j);
   set_component(j, mean, support, age);
-  auto L = precisions_.middleCols(static_cast<Eigen::Index>(j) * d_, d_);
+  auto L = precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
   L.setIdentity();
   llt.solveInPlace(L);
   L = (0.5 * (L + L.transpose())).eval();

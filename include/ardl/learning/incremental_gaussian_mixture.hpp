@@ -7,7 +7,6 @@
 #include <functional>
 #include <limits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "ardl/learning/residual_model.hpp"
@@ -185,12 +184,14 @@ class IncrementalGaussianMixture {
  private:
   IncrementalGaussianMixtureOptions options_;
   int nx_, ny_, d_, max_;
+  int ld_ = 0, ldx_ = 0;  // D and inputs rounded up to a multiple of 8 (the padded storage)
   int count_ = 0;
   double threshold_, min_age_, min_support_, forgetting_;
   double log_det_ini_;
   bool created_last_ = false;
   Eigen::VectorXd precision_ini_;  // diag(C_ini)^{-1}
-  // Component storage: mean j = means_.col(j), precision j = precisions_.middleCols(j D, D).
+  // Component storage: mean j = means_.col(j), precision j = the top D rows of
+  // precisions_.middleCols(j D, D) (the padding rows below stay zero).
   Eigen::MatrixXd means_, precisions_;
   Eigen::VectorXd log_det_, support_, age_;
   // Scratch of a step.
@@ -200,13 +201,14 @@ class IncrementalGaussianMixture {
   Eigen::VectorXd e_;          // D
   Eigen::MatrixXd y_j_;        // n x K: component predictions
   Eigen::VectorXd t_;          // D
-  Eigen::MatrixXd lyy_, m_, a_, k_;  // n x n, n x nx, n x nx, nx x nx
-  Eigen::VectorXd h_;          // n
+  Eigen::MatrixXd m_, a_, gt_, k_;  // padded nx x n (three), padded nx x nx
+  Eigen::VectorXd h_, v_;      // n
   Eigen::MatrixXd g_;          // n x nx
   Eigen::VectorXd solve_;      // n
-  Eigen::MatrixXd inverse_yy_; // n x n
-  Eigen::LLT<Eigen::MatrixXd> llt_yy_;
+  Eigen::MatrixXd inverse_yy_, chol_;  // n x n
 
+  double* precision_data(int j) { return precisions_.data() + static_cast<std::ptrdiff_t>(j) * ld_ * d_; }
+  bool factor_yy(int j);
   void check_index(const char* who, int j) const;
   void create(const VectorRef& z);
   void remove(int j);
