@@ -241,18 +241,17 @@ IncrementalGaussianMixture::IncrementalGaussianMixture(const IncrementalGaussian
 
   means_ = Eigen::MatrixXd::Zero(d_, max_);
   ld_ = padded(d_);
-  ldx_ = padded(nx_);
   precisions_ = Eigen::MatrixXd::Zero(ld_, static_cast<Eigen::Index>(d_) * max_);
   log_det_ = support_ = age_ = Eigen::VectorXd::Zero(max_);
   u_ = Eigen::MatrixXd::Zero(ld_, max_);
   distance_ = log_weight_ = Eigen::VectorXd::Zero(max_);
   e_ = t_ = Eigen::VectorXd::Zero(ld_);
   y_j_ = Eigen::MatrixXd::Zero(ny_, max_);
-  m_ = a_ = gt_ = Eigen::MatrixXd::Zero(ldx_, ny_);
+  shears_ = Eigen::MatrixXd::Zero(ny_, static_cast<Eigen::Index>(nx_) * max_);
+  sheared_.assign(static_cast<std::size_t>(max_), 0);
   g_ = Eigen::MatrixXd::Zero(ny_, nx_);
-  k_ = Eigen::MatrixXd::Zero(ldx_, nx_);
   inverse_yy_ = chol_ = Eigen::MatrixXd::Zero(ny_, ny_);
-  h_ = solve_ = v_ = Eigen::VectorXd::Zero(ny_);
+  h_ = solve_ = Eigen::VectorXd::Zero(ny_);
 }
 
 void IncrementalGaussianMixture::reset() {
@@ -271,9 +270,13 @@ VectorRef IncrementalGaussianMixture::mean(int j) const {
   return means_.col(j);
 }
 
-MatrixRef IncrementalGaussianMixture::precision(int j) const {
+Eigen::MatrixXd IncrementalGaussianMixture::precision(int j) const {
   check_index("IncrementalGaussianMixture::precision", j);
-  return precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
+  // Lambda = T^-T Lambda~ T^-1 with T^-1 = [1 0; S 1].
+  Eigen::MatrixXd Ti = Eigen::MatrixXd::Identity(d_, d_);
+  Ti.bottomLeftCorner(ny_, nx_) = Eigen::Map<const Eigen::MatrixXd>(shear_data(j), ny_, nx_);
+  const Eigen::MatrixXd L = precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
+  return Ti.transpose() * L * Ti;
 }
 
 double IncrementalGaussianMixture::log_determinant(int j) const {
@@ -299,10 +302,11 @@ double IncrementalGaussianMixture::age(int j) const {
 std::size_t IncrementalGaussianMixture::memory_bytes() const {
   const std::size_t doubles = means_.size() + precisions_.size() + log_det_.size() + support_.size() +
                               age_.size() + u_.size() + distance_.size() + log_weight_.size() +
-                              e_.size() + t_.size() + y_j_.size() + m_.size() + a_.size() + g_.size() +
-                              k_.size() + inverse_yy_.size() + chol_.size() + gt_.size() + h_.size() +
-                              solve_.size() + v_.size() + precision_ini_.size();
-  return sizeof(*this) + doubles * sizeof(double);
+                              e_.size() + t_.size() + y_j_.size() + shears_.size() + g_.size() +
+                              inverse_yy_.size() + chol_.size() + h_.size() + solve_.size() +
+                              precision_ini_.size();
+  const std::size_t flags = sheared_.capacity();
+  return sizeof(*this) + doubles * sizeof(double) + flags;
 }
 
 void IncrementalGaussianMixture::set_component(int j, const VectorRef& mean, double support,
@@ -323,6 +327,7 @@ void IncrementalGaussianMixture::create(const VectorRef& z) {
   L.setZero();
   L.diagonal() = precision_ini_;
   log_det_[j] = log_det_ini_;
+  clear_shear(j);
   created_last_ = true;
 }
 
@@ -333,6 +338,9 @@ void IncrementalGaussianMixture::remove(int j) {
     precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_) =
         precisions_.block(0, static_cast<Eigen::Index>(last) * d_, d_, d_);
     log_det_[j] = log_det_[last];
+    shears_.middleCols(static_cast<Eigen::Index>(j) * nx_, nx_) =
+        shears_.middleCols(static_cast<Eigen::Index>(last) * nx_, nx_);
+    sheared_[j] = sheared_[last];
     support_[j] = support_[last];
     age_[j] = age_[last];
   }
@@ -360,6 +368,7 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
   for (int j = 0; j < count_; ++j) {
     const double* __restrict mu = means_.col(j).data();
     for (int r = 0; r < d_; ++r) e[r] = zp[r] - mu[r];
+    shear_forward(j, e);
     double* __restrict u = u_.col(j).data();
     multiply(precision_data(j), ld_, ld_, d_, e, u);
     double s = 0.0;
@@ -435,10 +444,13 @@ void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
     if (any_mature && age_[j] < min_age_) continue;
     const double* __restrict mu = means_.col(j).data();
     for (int r = 0; r < nx_; ++r) dx[r] = xp[r] - mu[r];
-    // [Lambda_xx dx; Lambda_yx dx] in one product.
-    multiply(precision_data(j), ld_, ld_, nx_, dx, t);
+    for (int r = 0; r < ny_; ++r) dx[nx_ + r] = 0.0;
+    // With e = T^-1 [dx; 0] = [dx; S dx] and t = Lambda~ e: Lambda [dx; 0] = T^-T t, so
+    // Lambda_yx dx = t_y and dx^T Lambda_xx dx = e^T t.
+    shear_forward(j, dx);
+    multiply(precision_data(j), ld_, ld_, d_, dx, t);
     double q = 0.0;
-    for (int r = 0; r < nx_; ++r) q += dx[r] * t[r];
+    for (int r = 0; r < d_; ++r) q += dx[r] * t[r];
     if (!factor_yy(j)) continue;
     for (int r = 0; r < ny_; ++r) b[r] = t[nx_ + r];
     solve_lower(chol_.data(), ny_, b);  // a = L^-1 Lambda_yx dx
@@ -486,41 +498,24 @@ void IncrementalGaussianMixture::predict(const VectorRef& x, Eigen::Ref<Eigen::V
   regress("IncrementalGaussianMixture::predict", x, y, &variance);
 }
 
+void IncrementalGaussianMixture::shear_forward(int j, double* __restrict e) const {
+  if (!sheared_[j]) return;
+  const double* __restrict S = shear_data(j);
+  for (int r = 0; r < nx_; ++r) {
+    const double a = e[r];
+    const double* __restrict column = S + static_cast<std::ptrdiff_t>(r) * ny_;
+    for (int k = 0; k < ny_; ++k) e[nx_ + k] += column[k] * a;
+  }
+}
+
 void IncrementalGaussianMixture::apply_transform(int j, const VectorRef& h, const MatrixRef& G) {
-  double* __restrict L = precision_data(j);
-  const std::ptrdiff_t ld = ld_, lx = ldx_;
   double* __restrict mu = means_.col(j).data();
   for (int r = 0; r < ny_; ++r) mu[nx_ + r] -= h[r];
-  // With Gt = G^T (nx x n, rows padded with zeros): Mt = G^T Lambda_yy, At = Lambda_xy + Mt / 2,
-  // K = G^T A; Lambda_xx += K + K^T (exactly symmetric), Lambda_xy += Mt, Lambda_yx = Lambda_xy^T.
-  double* __restrict gt = gt_.data();
-  for (int k = 0; k < ny_; ++k)
-    for (int r = 0; r < nx_; ++r) gt[r + k * lx] = G(k, r);
-  double* __restrict mt = m_.data();
-  double* __restrict at = a_.data();
-  for (int k = 0; k < ny_; ++k) {
-    multiply(gt, lx, ldx_, ny_, L + nx_ + (nx_ + k) * ld, mt + k * lx);
-    const double* __restrict lxy = L + (nx_ + k) * ld;
-    for (int r = 0; r < nx_; ++r) at[r + k * lx] = lxy[r] + 0.5 * mt[r + k * lx];
-  }
-  double* __restrict K = k_.data();
-  double* __restrict v = v_.data();
-  for (int c = 0; c < nx_; ++c) {
-    for (int k = 0; k < ny_; ++k) v[k] = at[c + k * lx];
-    multiply(gt, lx, ldx_, ny_, v, K + c * lx);
-  }
-  for (int c = 0; c < nx_; ++c) {
-    double* __restrict column = L + c * ld;
-    for (int r = 0; r < nx_; ++r) column[r] += K[r + c * lx] + K[c + r * lx];
-  }
-  for (int k = 0; k < ny_; ++k) {
-    double* __restrict lxy = L + (nx_ + k) * ld;
-    const double* __restrict mk = mt + k * lx;
-    for (int r = 0; r < nx_; ++r) {
-      lxy[r] += mk[r];
-      L[(nx_ + k) + r * ld] = lxy[r];
-    }
-  }
+  // T(S) T(G) = T(S + G): the maps compose by adding their slopes.
+  double* __restrict S = shear_data(j);
+  for (int r = 0; r < nx_; ++r)
+    for (int k = 0; k < ny_; ++k) S[k + static_cast<std::ptrdiff_t>(r) * ny_] += G(k, r);
+  sheared_[j] = 1;
 }
 
 void IncrementalGaussianMixture::transform(int j, const VectorRef& h, const MatrixRef& G) {
@@ -568,6 +563,12 @@ void IncrementalGaussianMixture::insert(const VectorRef& mean, const MatrixRef& 
   llt.solveInPlace(L);
   L = (0.5 * (L + L.transpose())).eval();
   log_det_[j] = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+  clear_shear(j);
+}
+
+void IncrementalGaussianMixture::clear_shear(int j) {
+  shears_.middleCols(static_cast<Eigen::Index>(j) * nx_, nx_).setZero();
+  sheared_[j] = 0;
 }
 
 }  // namespace ardl::learning

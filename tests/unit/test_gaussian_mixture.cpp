@@ -106,6 +106,15 @@ struct ReferenceMixture {
         v.pop_back();
       }
   }
+  void transform(int nx, const VectorXd& b, const MatrixXd& G) {  // y -> y - b - G x
+    const int ny = d - nx;
+    MatrixXd T = MatrixXd::Identity(d, d);
+    T.bottomLeftCorner(ny, nx) = -G;
+    for (size_t j = 0; j < mu.size(); ++j) {
+      mu[j].tail(ny) -= b + G * mu[j].head(nx);
+      C[j] = T * C[j] * T.transpose();
+    }
+  }
   void learn(const VectorXd& z) {
     if (mu.empty()) return create(z);
     const size_t K = mu.size();
@@ -257,6 +266,65 @@ TEST(IncrementalGaussianMixture, RankOneUpdatesEqualDirectInverseAndLogDet) {
     IncrementalGaussianMixture m(o);
     compare_with_reference(m, clustered_samples(rng, 3, 3, 600, 1.0, 0.1), 1e-10, "forgetting");
   }
+}
+
+TEST(IncrementalGaussianMixture, LearningAfterTransformsMatchesCovarianceReference) {
+  // The precision is kept as Lambda~ and an accumulated slope: learning, prediction and the
+  // distances on it equal the covariance-form mixture transformed eagerly.
+  std::mt19937 rng(12);
+  const int nx = 4, ny = 2, D = 6;
+  auto o = make_options(nx, ny, 0.3, 0.05);
+  o.min_support = 0.0;
+  IncrementalGaussianMixture m(o);
+  ReferenceMixture ref(m);
+  const auto samples = clustered_samples(rng, D, 3, 600, 1.0, 0.15);
+  double worst_precision = 0.0, worst_mean = 0.0, worst_prediction = 0.0;
+  VectorXd y(ny);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (i % 20 == 5) {  // an affine map of every past sample: y -> y - b - G x
+      const MatrixXd G = 0.2 * MatrixXd::Random(ny, nx);
+      const VectorXd b = 0.1 * VectorXd::Random(ny);
+      m.transform([&](const learning::VectorRef& mean_x, Eigen::Ref<VectorXd> h, Eigen::Ref<MatrixXd> g) {
+        h = b + G * mean_x;
+        g = G;
+      });
+      ref.transform(nx, b, G);
+    }
+    // Targets drift with the maps so the data stay near the components.
+    m.learn(samples[i]);
+    ref.learn(samples[i]);
+    ASSERT_EQ(m.components(), static_cast<int>(ref.mu.size()));
+    for (int j = 0; j < m.components(); ++j) {
+      worst_mean = std::max(worst_mean, relative(m.mean(j), ref.mu[j]));
+      worst_precision = std::max(worst_precision, relative(m.precision(j), ref.C[j].inverse()));
+    }
+  }
+  // Mixture regression of the reference (covariance form) at a few inputs.
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorXd x = samples[trial].head(nx);
+    std::vector<double> lw;
+    std::vector<VectorXd> yk;
+    for (size_t k = 0; k < ref.mu.size(); ++k) {
+      const MatrixXd Cxx = ref.C[k].topLeftCorner(nx, nx);
+      const VectorXd dx = x - ref.mu[k].head(nx);
+      lw.push_back(ref.v[k] >= m.min_age() ? std::log(ref.sp[k]) - 0.5 * dx.dot(Cxx.inverse() * dx) -
+                                                 0.5 * log_det(Cxx)
+                                           : -INFINITY);
+      yk.push_back(ref.mu[k].tail(ny) + ref.C[k].bottomLeftCorner(ny, nx) * Cxx.inverse() * dx);
+    }
+    const double top = *std::max_element(lw.begin(), lw.end());
+    double total = 0.0;
+    for (double& w : lw) total += (w = std::exp(w - top));
+    VectorXd expected = VectorXd::Zero(ny);
+    for (size_t k = 0; k < lw.size(); ++k) expected += lw[k] / total * yk[k];
+    m.predict(x, y);
+    worst_prediction = std::max(worst_prediction, relative(y, expected));
+  }
+  EXPECT_LT(worst_mean, 1e-10);
+  EXPECT_LT(worst_precision, 1e-10);
+  EXPECT_LT(worst_prediction, 1e-10);
+  std::printf("transforms + learning: %d components, mean %.2e, precision %.2e, prediction %.2e\n",
+              m.components(), worst_mean, worst_precision, worst_prediction);
 }
 
 TEST(IncrementalGaussianMixture, HighDimensionalDataDoNotUnderflow) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -90,6 +91,14 @@ struct IncrementalGaussianMixtureOptions {
 /// y_j = mu_y - Lambda_yy^{-1} Lambda_yx (x - mu_x), weights p(j) N(x; mu_x, C_xx) with
 /// log|C_xx| = log|C| + log|Lambda_yy|.
 ///
+/// transform() maps a component's data by y -> y - h - G (x - mu_x), i.e. z -> T z + b with
+/// T = [1 0; -G 1]: the mean is moved, and the precision T^-T Lambda T^-1 is kept in factored
+/// form, Lambda = T_S^-T Lambda~ T_S^-1 with the accumulated slope S (T(S) T(G) = T(S + G)), so
+/// a transform costs O(n inputs) per component. learn() and predict() work on Lambda~ with
+/// e~ = T_S^-1 e = [e_x; e_y + S e_x] (Lambda's rank-one update is Lambda~'s with u~ = Lambda~ e~;
+/// Lambda_yy = Lambda~_yy and log|C| are unchanged by T), which adds O(n inputs) to each
+/// component's O(D^2).
+///
 /// Storage for max_components components is allocated at construction; learn(), predict() and
 /// transform() do not allocate. Cost per sample O(K D^2) (K components).
 class IncrementalGaussianMixture {
@@ -127,7 +136,8 @@ class IncrementalGaussianMixture {
   /// The affine map z' = [x; y - h - G (x - mu_x)] applied to component j: mu_y -= h,
   /// Lambda_xx += Lambda_xy G + G^T Lambda_yx + G^T Lambda_yy G, Lambda_yx += Lambda_yy G;
   /// Lambda_yy, log|C| (|C'| = |C|), sp and v are unchanged. Exact for data mapped by an h
-  /// affine in x. O(n D^2), no allocation.
+  /// affine in x. The precision's slope is accumulated (see the class comment): O(n inputs), no
+  /// allocation.
   /// @throws DimensionError for j outside [0, components()) or wrong sizes (h: outputs,
   ///         G: outputs x inputs), NonFiniteError for NaN or infinity.
   void transform(int j, const VectorRef& h, const MatrixRef& G);
@@ -158,8 +168,9 @@ class IncrementalGaussianMixture {
   int dimension() const { return d_; }
   /// The mean of component j (size D; j in [0, components())).
   VectorRef mean(int j) const;
-  /// The precision Lambda_j = C_j^{-1} of component j (D x D, symmetric).
-  MatrixRef precision(int j) const;
+  /// The precision Lambda_j = C_j^{-1} of component j (D x D, symmetric), formed from the
+  /// stored factors (allocates; not for the control loop).
+  Eigen::MatrixXd precision(int j) const;
   /// log|C_j| of component j.
   double log_determinant(int j) const;
   /// The prior p(j) = sp_j / sum sp of component j.
@@ -184,7 +195,7 @@ class IncrementalGaussianMixture {
  private:
   IncrementalGaussianMixtureOptions options_;
   int nx_, ny_, d_, max_;
-  int ld_ = 0, ldx_ = 0;  // D and inputs rounded up to a multiple of 8 (the padded storage)
+  int ld_ = 0;  // D rounded up to a multiple of 8 (the padded storage)
   int count_ = 0;
   double threshold_, min_age_, min_support_, forgetting_;
   double log_det_ini_;
@@ -201,13 +212,22 @@ class IncrementalGaussianMixture {
   Eigen::VectorXd e_;          // D
   Eigen::MatrixXd y_j_;        // n x K: component predictions
   Eigen::VectorXd t_;          // D
-  Eigen::MatrixXd m_, a_, gt_, k_;  // padded nx x n (three), padded nx x nx
-  Eigen::VectorXd h_, v_;      // n
+  // Slope S_j of component j's accumulated map (n x inputs): shears_.middleCols(j inputs,
+  // inputs); sheared_[j] is 0 while S_j = 0.
+  Eigen::MatrixXd shears_;
+  std::vector<unsigned char> sheared_;
+  Eigen::VectorXd h_;          // n
   Eigen::MatrixXd g_;          // n x nx
   Eigen::VectorXd solve_;      // n
   Eigen::MatrixXd inverse_yy_, chol_;  // n x n
 
   double* precision_data(int j) { return precisions_.data() + static_cast<std::ptrdiff_t>(j) * ld_ * d_; }
+  double* shear_data(int j) { return shears_.data() + static_cast<std::ptrdiff_t>(j) * ny_ * nx_; }
+  const double* shear_data(int j) const {
+    return shears_.data() + static_cast<std::ptrdiff_t>(j) * ny_ * nx_;
+  }
+  void shear_forward(int j, double* e) const;
+  void clear_shear(int j);
   bool factor_yy(int j);
   void check_index(const char* who, int j) const;
   void create(const VectorRef& z);
