@@ -247,16 +247,21 @@ IncrementalGaussianMixture::IncrementalGaussianMixture(const IncrementalGaussian
   distance_ = log_weight_ = Eigen::VectorXd::Zero(max_);
   e_ = t_ = Eigen::VectorXd::Zero(ld_);
   y_j_ = Eigen::MatrixXd::Zero(ny_, max_);
-  shears_ = Eigen::MatrixXd::Zero(ny_, static_cast<Eigen::Index>(nx_) * max_);
+  lds_ = padded(ny_);
+  shears_ = Eigen::MatrixXd::Zero(lds_, static_cast<Eigen::Index>(nx_) * max_);
+  shear_product_ = Eigen::VectorXd::Zero(lds_);
+  factors_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(ny_) * ny_, max_);
+  factor_state_.assign(static_cast<std::size_t>(max_), kFactorStale);
   sheared_.assign(static_cast<std::size_t>(max_), 0);
   g_ = Eigen::MatrixXd::Zero(ny_, nx_);
-  inverse_yy_ = chol_ = Eigen::MatrixXd::Zero(ny_, ny_);
+  inverse_yy_ = Eigen::MatrixXd::Zero(ny_, ny_);
   h_ = solve_ = Eigen::VectorXd::Zero(ny_);
 }
 
 void IncrementalGaussianMixture::reset() {
   count_ = 0;
   created_last_ = false;
+  updated_last_ = 0;
 }
 
 void IncrementalGaussianMixture::check_index(const char* who, int j) const {
@@ -274,7 +279,8 @@ Eigen::MatrixXd IncrementalGaussianMixture::precision(int j) const {
   check_index("IncrementalGaussianMixture::precision", j);
   // Lambda = T^-T Lambda~ T^-1 with T^-1 = [1 0; S 1].
   Eigen::MatrixXd Ti = Eigen::MatrixXd::Identity(d_, d_);
-  Ti.bottomLeftCorner(ny_, nx_) = Eigen::Map<const Eigen::MatrixXd>(shear_data(j), ny_, nx_);
+  Ti.bottomLeftCorner(ny_, nx_) =
+      shears_.block(0, static_cast<Eigen::Index>(j) * nx_, ny_, nx_);
   const Eigen::MatrixXd L = precisions_.block(0, static_cast<Eigen::Index>(j) * d_, d_, d_);
   return Ti.transpose() * L * Ti;
 }
@@ -303,9 +309,9 @@ std::size_t IncrementalGaussianMixture::memory_bytes() const {
   const std::size_t doubles = means_.size() + precisions_.size() + log_det_.size() + support_.size() +
                               age_.size() + u_.size() + distance_.size() + log_weight_.size() +
                               e_.size() + t_.size() + y_j_.size() + shears_.size() + g_.size() +
-                              inverse_yy_.size() + chol_.size() + h_.size() + solve_.size() +
+                              inverse_yy_.size() + factors_.size() + shear_product_.size() + h_.size() + solve_.size() +
                               precision_ini_.size();
-  const std::size_t flags = sheared_.capacity();
+  const std::size_t flags = sheared_.capacity() + factor_state_.capacity();
   return sizeof(*this) + doubles * sizeof(double) + flags;
 }
 
@@ -328,6 +334,7 @@ void IncrementalGaussianMixture::create(const VectorRef& z) {
   L.diagonal() = precision_ini_;
   log_det_[j] = log_det_ini_;
   clear_shear(j);
+  factor_state_[j] = kFactorStale;
   created_last_ = true;
 }
 
@@ -341,6 +348,8 @@ void IncrementalGaussianMixture::remove(int j) {
     shears_.middleCols(static_cast<Eigen::Index>(j) * nx_, nx_) =
         shears_.middleCols(static_cast<Eigen::Index>(last) * nx_, nx_);
     sheared_[j] = sheared_[last];
+    factors_.col(j) = factors_.col(last);
+    factor_state_[j] = factor_state_[last];
     support_[j] = support_[last];
     age_[j] = age_[last];
   }
@@ -357,6 +366,7 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
   detail::check_size(who, "z", z, d_);
   detail::check_finite(who, "z", z);
   created_last_ = false;
+  updated_last_ = 0;
   if (count_ == 0) {
     create(z);
     return;
@@ -395,8 +405,12 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
     age_[j] += 1.0;
     const double sp = forgetting_ * support_[j] + posterior;
     support_[j] = sp;
-    if (!(posterior > 0.0)) continue;  // w = 0: the component is unchanged
     const double w = std::min(posterior / sp, 0.5);
+    // An update below the rounding of Lambda (w (1 + s) < 2^-56) is skipped: it would change
+    // nothing but cost D^2 products on subnormal numbers.
+    if (!(w * (1.0 + distance_[j]) > 0x1p-56)) continue;
+    ++updated_last_;
+    factor_state_[j] = kFactorStale;
     double* __restrict mu = means_.col(j).data();
     for (int r = 0; r < d_; ++r) mu[r] += w * (zp[r] - mu[r]);
     // Lambda <- [Lambda - w u u^T / (1 + w s)] / (1 - w), one pass over the columns (the same
@@ -415,12 +429,15 @@ void IncrementalGaussianMixture::learn(const VectorRef& z) {
   prune();
 }
 
-bool IncrementalGaussianMixture::factor_yy(int j) {
-  const double* __restrict L = precision_data(j);
-  double* __restrict f = chol_.data();
-  for (int c = 0; c < ny_; ++c)
-    for (int r = c; r < ny_; ++r) f[r + c * ny_] = L[(nx_ + r) + static_cast<std::ptrdiff_t>(nx_ + c) * ld_];
-  return cholesky_in_place(f, ny_);
+const double* IncrementalGaussianMixture::factor_yy(int j) {
+  double* __restrict f = factors_.col(j).data();
+  if (factor_state_[j] == kFactorStale) {
+    const double* __restrict L = precision_data(j);
+    for (int c = 0; c < ny_; ++c)
+      for (int r = c; r < ny_; ++r) f[r + c * ny_] = L[(nx_ + r) + static_cast<std::ptrdiff_t>(nx_ + c) * ld_];
+    factor_state_[j] = cholesky_in_place(f, ny_) ? kFactorValid : kFactorFailed;
+  }
+  return factor_state_[j] == kFactorValid ? f : nullptr;
 }
 
 void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
@@ -451,15 +468,24 @@ void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
     multiply(precision_data(j), ld_, ld_, d_, dx, t);
     double q = 0.0;
     for (int r = 0; r < d_; ++r) q += dx[r] * t[r];
-    if (!factor_yy(j)) continue;
+    const double* __restrict factor = factor_yy(j);
+    if (!factor) continue;
     for (int r = 0; r < ny_; ++r) b[r] = t[nx_ + r];
-    solve_lower(chol_.data(), ny_, b);  // a = L^-1 Lambda_yx dx
-    double reduction = 0.0, log_det_yy = 0.0;
+    solve_lower(factor, ny_, b);  // a = L^-1 Lambda_yx dx
+    double reduction = 0.0, product = 1.0;
     for (int r = 0; r < ny_; ++r) {
       reduction += b[r] * b[r];
-      log_det_yy += std::log(chol_(r, r));
+      product *= factor[r + r * ny_];
     }
-    solve_lower_transpose(chol_.data(), ny_, b);  // Lambda_yy^-1 Lambda_yx dx
+    // log|Lambda_yy| / 2 = log prod L_ii: one logarithm unless the product leaves the normal
+    // range.
+    double log_det_yy = 0.0;
+    if (std::isnormal(product)) {
+      log_det_yy = std::log(product);
+    } else {
+      for (int r = 0; r < ny_; ++r) log_det_yy += std::log(factor[r + r * ny_]);
+    }
+    solve_lower_transpose(factor, ny_, b);  // Lambda_yy^-1 Lambda_yx dx
     double* __restrict yj = y_j_.col(j).data();
     for (int r = 0; r < ny_; ++r) yj[r] = mu[nx_ + r] - b[r];
     log_weight_[j] = std::log(support_[j]) - 0.5 * (q - reduction) - 0.5 * log_det_[j] - log_det_yy;
@@ -476,12 +502,12 @@ void IncrementalGaussianMixture::regress(const char* who, const VectorRef& x,
   for (int j = 0; j < count_; ++j) {
     if (!(log_weight_[j] > 0.0)) continue;
     const double w = log_weight_[j] / total;
-    factor_yy(j);
+    const double* __restrict factor = factor_yy(j);
     for (int c = 0; c < ny_; ++c) {  // column c of Lambda_yy^-1
       double* __restrict column = inverse_yy_.col(c).data();
       for (int r = 0; r < ny_; ++r) column[r] = r == c ? 1.0 : 0.0;
-      solve_lower(chol_.data(), ny_, column);
-      solve_lower_transpose(chol_.data(), ny_, column);
+      solve_lower(factor, ny_, column);
+      solve_lower_transpose(factor, ny_, column);
     }
     V += w * inverse_yy_;
     V.noalias() += w * y_j_.col(j) * y_j_.col(j).transpose();
@@ -498,14 +524,11 @@ void IncrementalGaussianMixture::predict(const VectorRef& x, Eigen::Ref<Eigen::V
   regress("IncrementalGaussianMixture::predict", x, y, &variance);
 }
 
-void IncrementalGaussianMixture::shear_forward(int j, double* __restrict e) const {
+void IncrementalGaussianMixture::shear_forward(int j, double* __restrict e) {
   if (!sheared_[j]) return;
-  const double* __restrict S = shear_data(j);
-  for (int r = 0; r < nx_; ++r) {
-    const double a = e[r];
-    const double* __restrict column = S + static_cast<std::ptrdiff_t>(r) * ny_;
-    for (int k = 0; k < ny_; ++k) e[nx_ + k] += column[k] * a;
-  }
+  double* __restrict s = shear_product_.data();
+  multiply(shear_data(j), lds_, lds_, nx_, e, s);  // S e_x, S's rows padded to lds_
+  for (int k = 0; k < ny_; ++k) e[nx_ + k] += s[k];
 }
 
 void IncrementalGaussianMixture::apply_transform(int j, const VectorRef& h, const MatrixRef& G) {
@@ -514,7 +537,7 @@ void IncrementalGaussianMixture::apply_transform(int j, const VectorRef& h, cons
   // T(S) T(G) = T(S + G): the maps compose by adding their slopes.
   double* __restrict S = shear_data(j);
   for (int r = 0; r < nx_; ++r)
-    for (int k = 0; k < ny_; ++k) S[k + static_cast<std::ptrdiff_t>(r) * ny_] += G(k, r);
+    for (int k = 0; k < ny_; ++k) S[k + static_cast<std::ptrdiff_t>(r) * lds_] += G(k, r);
   sheared_[j] = 1;
 }
 
@@ -564,6 +587,7 @@ void IncrementalGaussianMixture::insert(const VectorRef& mean, const MatrixRef& 
   L = (0.5 * (L + L.transpose())).eval();
   log_det_[j] = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   clear_shear(j);
+  factor_state_[j] = kFactorStale;
 }
 
 void IncrementalGaussianMixture::clear_shear(int j) {

@@ -85,7 +85,8 @@ struct IncrementalGaussianMixtureOptions {
 /// component, mu is the sample mean and C = (C_ini + sum (z_i - mu)(z_i - mu)^T) / n. (The
 /// printed FIGMN form (1 - w) C + w e* e*^T - dmu dmu^T with e* = z - mu_new is not, and can
 /// lose positive definiteness on a new component's first updates.) A sample either creates a
-/// component or updates the existing ones.
+/// component or updates the existing ones. A component whose update is below rounding
+/// (w (1 + d_j^2) < 2^-56, e.g. a posterior that underflows) keeps its mean and precision.
 ///
 /// predict() is Gaussian mixture regression with n x n solves only (n = outputs): per component
 /// y_j = mu_y - Lambda_yy^{-1} Lambda_yx (x - mu_x), weights p(j) N(x; mu_x, C_xx) with
@@ -187,6 +188,9 @@ class IncrementalGaussianMixture {
   double min_support() const { return min_support_; }
   /// Whether the last learn() created a component.
   bool created_last() const { return created_last_; }
+  /// Number of components whose mean and precision the last learn() changed (0 when it created
+  /// one).
+  int updated_last() const { return updated_last_; }
   /// The options as given at construction.
   const IncrementalGaussianMixtureOptions& options() const { return options_; }
   /// Bytes of the component storage (for max_components) and the scratch.
@@ -195,8 +199,8 @@ class IncrementalGaussianMixture {
  private:
   IncrementalGaussianMixtureOptions options_;
   int nx_, ny_, d_, max_;
-  int ld_ = 0;  // D rounded up to a multiple of 8 (the padded storage)
-  int count_ = 0;
+  int ld_ = 0, lds_ = 0;  // D and outputs rounded up to a multiple of 8 (padded storage)
+  int count_ = 0, updated_last_ = 0;
   double threshold_, min_age_, min_support_, forgetting_;
   double log_det_ini_;
   bool created_last_ = false;
@@ -212,23 +216,26 @@ class IncrementalGaussianMixture {
   Eigen::VectorXd e_;          // D
   Eigen::MatrixXd y_j_;        // n x K: component predictions
   Eigen::VectorXd t_;          // D
-  // Slope S_j of component j's accumulated map (n x inputs): shears_.middleCols(j inputs,
-  // inputs); sheared_[j] is 0 while S_j = 0.
+  // Slope S_j of component j's accumulated map (n x inputs, rows padded to lds_):
+  // shears_.middleCols(j inputs, inputs); sheared_[j] is 0 while S_j = 0.
   Eigen::MatrixXd shears_;
   std::vector<unsigned char> sheared_;
+  Eigen::VectorXd shear_product_;  // S e_x
+  // Cholesky factor of Lambda_yy,j (column j, n x n column-major), kept until learn() changes
+  // the component (transform() leaves Lambda_yy as it is).
+  Eigen::MatrixXd factors_;
+  std::vector<unsigned char> factor_state_;
+  static constexpr unsigned char kFactorStale = 0, kFactorValid = 1, kFactorFailed = 2;
   Eigen::VectorXd h_;          // n
   Eigen::MatrixXd g_;          // n x nx
   Eigen::VectorXd solve_;      // n
-  Eigen::MatrixXd inverse_yy_, chol_;  // n x n
+  Eigen::MatrixXd inverse_yy_;  // n x n
 
   double* precision_data(int j) { return precisions_.data() + static_cast<std::ptrdiff_t>(j) * ld_ * d_; }
-  double* shear_data(int j) { return shears_.data() + static_cast<std::ptrdiff_t>(j) * ny_ * nx_; }
-  const double* shear_data(int j) const {
-    return shears_.data() + static_cast<std::ptrdiff_t>(j) * ny_ * nx_;
-  }
-  void shear_forward(int j, double* e) const;
+  double* shear_data(int j) { return shears_.data() + static_cast<std::ptrdiff_t>(j) * lds_ * nx_; }
+  void shear_forward(int j, double* e);
   void clear_shear(int j);
-  bool factor_yy(int j);
+  const double* factor_yy(int j);
   void check_index(const char* who, int j) const;
   void create(const VectorRef& z);
   void remove(int j);
