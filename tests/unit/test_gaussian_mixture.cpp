@@ -797,6 +797,12 @@ TEST(IncrementalGaussianMixture, BadInputGivesTypedErrors) {
 
 // ---- no allocation ------------------------------------------------------------------------------
 
+void benchmark_sink(std::vector<double>* v) {
+  static volatile double keep = 0.0;
+  keep = keep + (*v)[0];
+  delete v;
+}
+
 TEST(IncrementalGaussianMixture, LearnPredictTransformDoNotAllocate) {
   std::mt19937 rng(11);
   const int nx = 21, ny = 7, p = 10;
@@ -838,6 +844,10 @@ TEST(IncrementalGaussianMixture, LearnPredictTransformDoNotAllocate) {
   });
   if (n >= 0) EXPECT_EQ(n, 0);
   EXPECT_GT(created, 4);
+  // The counter sees allocations in this executable (unless a sanitizer owns malloc).
+  const long control = allocations_during([] { benchmark_sink(new std::vector<double>(8)); });
+  if (n >= 0) EXPECT_GT(control, 0);
+  std::printf("allocations in %zu predict/learn/transform rounds: %ld\n", xs.size(), n);
 }
 
 }  // namespace
