@@ -49,6 +49,8 @@ add_library(ardl SHARED
   src/control/regressor_correction.cpp
   src/control/semi_parametric_controller.cpp
   src/io/urdf.cpp
+  src/learning/incremental_gaussian_mixture.cpp
+  src/learning/semi_parametric_gaussian_mixture.cpp
   src/model/check_inputs.cpp
   src/model/inertial_parameters.cpp
   src/model/model.cpp

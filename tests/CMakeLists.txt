@@ -84,6 +84,11 @@ gtest_discover_tests(ardl_no_allocation_tests DISCOVERY_TIMEOUT 60)
 add_executable(ardl_learning_tests unit/test_rbf_network.cpp unit/test_sobol_sequence.cpp)
 target_link_libraries(ardl_learning_tests PRIVATE ardl_test_support GTest::gtest_main)
 gtest_discover_tests(ardl_learning_tests DISCOVERY_TIMEOUT 60)
+# The Gaussian mixture (learning/): its own executable, with malloc interposed for the
+# no-allocation checks.
+add_executable(ardl_gmm_tests unit/test_gaussian_mixture.cpp)
+target_link_libraries(ardl_gmm_tests PRIVATE ardl_test_support GTest::gtest_main)
+gtest_discover_tests(ardl_gmm_tests DISCOVERY_TIMEOUT 60)
 
 # A consumer project built against the installed package (CMake and pkg-config), without
 # -march=native, run against a library built with whatever flags this build uses.
