@@ -15,7 +15,8 @@ namespace ardl::app {
 namespace {
 
 const std::vector<std::string> kControllers{"feedback", "computed_torque", "direct_adaptive",
-                                            "composite_adaptive", "semi_parametric_rbf_network"};
+                                            "composite_adaptive", "semi_parametric_rbf_network",
+                                            "semi_parametric_gaussian_mixture"};
 
 /// Option checks with one short message (CLI11's own range checks print the largest double).
 CLI::Validator number_check(bool allow_zero) {
@@ -70,6 +71,8 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   demo->add_option("--rbf-p0", o.rbf_p0, "semi-parametric RBF network: initial RLS gain P0 = rbf_p0 I")
       ->check(positive)->capture_default_str();
+  demo->add_option("--gmm-components", o.gmm_components, "semi-parametric Gaussian mixture: component cap")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   demo->add_flag("!--no-consistency", o.consistency,
                  "semi-parametric: do not correct the residual model when the parameters move");
   demo->add_option("--residual-input", o.residual_input,

@@ -1,6 +1,7 @@
 #include "demo_command.hpp"
 
 #include <ardl/ardl.hpp>
+#include <ardl/learning/semi_parametric_gaussian_mixture.hpp>
 #include <ardl/learning/semi_parametric_rbf_network.hpp>
 #include <ardl/sim/experiment.hpp>
 
@@ -77,6 +78,19 @@ void input_box(const ReferenceSamples& s, Eigen::VectorXd& lower, Eigen::VectorX
   }
 }
 
+/// The scale of the torque residual per joint for the Gaussian mixture's initial covariance:
+/// a tenth of the range of the model's torque along the reference (at least 0.01 N m).
+Eigen::VectorXd residual_range(const Model& model, const ReferenceSamples& s) {
+  Workspace ws(model);
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(model.nv(), 1e300), hi = -lo;
+  for (Eigen::Index k = 0; k < s.q.cols(); ++k) {
+    const Eigen::VectorXd& tau = inverse_dynamics(model, ws, s.q.col(k), s.qd.col(k), s.qdd.col(k));
+    lo = lo.cwiseMin(tau);
+    hi = hi.cwiseMax(tau);
+  }
+  return (0.1 * (hi - lo)).cwiseMax(0.01);
+}
+
 std::unique_ptr<control::Controller> make_controller(const std::string& name, const Model& model,
                                                      const ParameterLayout& layout,
                                                      const BaseParameters& base,
@@ -117,6 +131,21 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
     r.basis_count = o.rbf_count;
     r.p0 = o.rbf_p0;
     residual = std::make_unique<learning::SemiParametricRbfNetwork>(r, base.size(), o.consistency);
+  } else if (name == "semi_parametric_gaussian_mixture") {
+    learning::IncrementalGaussianMixtureOptions g;
+    const int n = model.nv();
+    g.inputs = 3 * n;
+    g.outputs = n;
+    Eigen::VectorXd lower, upper;
+    input_box(samples, lower, upper);
+    g.range.resize(4 * n);
+    g.range.head(3 * n) = upper - lower;
+    g.range.tail(n) = residual_range(model, samples);
+    g.max_components = o.gmm_components;
+    learning::SemiParametricGaussianMixtureOptions gs;
+    gs.consistency = o.consistency;
+    residual = std::make_unique<learning::SemiParametricGaussianMixture>(
+        g, base.size(), control::regressor_correction(model, layout, base), gs);
   } else {
     throw InvalidArgumentError("ardl demo: unknown controller '" + name + "'");
   }

@@ -10,7 +10,8 @@ namespace ardl::app {
 
 struct DemoOptions {
   std::vector<std::string> controllers{"feedback", "computed_torque", "direct_adaptive",
-                                       "composite_adaptive", "semi_parametric_rbf_network"};
+                                       "composite_adaptive", "semi_parametric_rbf_network",
+                                       "semi_parametric_gaussian_mixture"};
   std::string model;  ///< URDF for ARDL
   std::string mjcf;   ///< MJCF (or URDF) for MuJoCo
   std::string output = "ardl_demo_output";
@@ -23,6 +24,7 @@ struct DemoOptions {
   double p0 = 1.0, r = 1.0, lambda0 = 0.1, k0 = 10.0, cutoff_hz = 5.0;  ///< composite
   int rbf_count = 512;                   ///< basis functions of the semi-parametric RBF network
   double rbf_p0 = 1.0;                   ///< its initial RLS gain P0 = rbf_p0 I
+  int gmm_components = 50;               ///< component cap of the semi-parametric Gaussian mixture
   bool consistency = true;               ///< semi-parametric: apply the consistency transform
   std::string residual_input = "desired";  ///< semi-parametric: where the residual model is evaluated
   double period = 10.0;                  ///< reference period, s

@@ -3,6 +3,8 @@
 // (feedback only 0-2 s, learning 2-26 s, frozen 26-30 s) with the gains `ardl demo` designs: in
 // the frozen window they track better and need less feedback than composite adaptation alone
 // (the paper's finding, §4.1.3-4.1.4), and worse without the consistency transform.
+#include <ardl/control/regressor_correction.hpp>
+#include <ardl/learning/semi_parametric_gaussian_mixture.hpp>
 #include <ardl/learning/semi_parametric_rbf_network.hpp>
 #include <ardl/sim/experiment.hpp>
 
@@ -62,6 +64,34 @@ struct Setup {
     return std::make_unique<control::SemiParametricController>(
         model, layout, base, gains, std::make_unique<learning::SemiParametricRbfNetwork>(r, base.size(), consistency), o);
   }
+  std::unique_ptr<control::Controller> semi_parametric_gmm(bool consistency) const {
+    const int n = model.nv();
+    learning::IncrementalGaussianMixtureOptions g;
+    g.inputs = 3 * n;
+    g.outputs = n;
+    Eigen::VectorXd lower, upper;
+    input_box(lower, upper);
+    g.range.resize(4 * n);
+    g.range.head(3 * n) = upper - lower;
+    // A tenth of each joint's torque range along the reference, as ardl demo scales it.
+    Workspace ws(model);
+    Eigen::VectorXd lo = Eigen::VectorXd::Constant(n, 1e300), hi = -lo;
+    for (Eigen::Index k = 0; k < q.cols(); ++k) {
+      const Eigen::VectorXd& tau = inverse_dynamics(model, ws, q.col(k), qd.col(k), qdd.col(k));
+      lo = lo.cwiseMin(tau), hi = hi.cwiseMax(tau);
+    }
+    g.range.tail(n) = (0.1 * (hi - lo)).cwiseMax(0.01);
+    learning::SemiParametricGaussianMixtureOptions gs;
+    gs.consistency = consistency;
+    control::SemiParametricOptions o;
+    o.composite = composite_options();
+    o.control_input = control::ResidualInput::Desired;
+    return std::make_unique<control::SemiParametricController>(
+        model, layout, base, gains,
+        std::make_unique<learning::SemiParametricGaussianMixture>(
+            g, base.size(), control::regressor_correction(model, layout, base), gs),
+        o);
+  }
   sim::RunSummary run(control::Controller& c) const {
     sim::Simulation simulation(model, model_path("kuka_lwr4.xml"));  // damping and friction loss on
     sim::ExperimentOptions eo;
@@ -86,16 +116,17 @@ const sim::RunSummary& composite_run() {
   return r;
 }
 
-TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
+/// The frozen-window figures of a semi-parametric controller with and without the consistency
+/// transform against composite adaptation, printed and checked (at most `factor` of its errors).
+void compare(const char* what, control::Controller& with, control::Controller& without, double factor) {
   const sim::RunSummary& composite = composite_run();
   ASSERT_TRUE(composite.completed) << composite.status;
-  const auto with = setup().semi_parametric_rbf(true), without = setup().semi_parametric_rbf(false);
-  const sim::RunSummary consistent = setup().run(*with), inconsistent = setup().run(*without);
+  const sim::RunSummary consistent = setup().run(with), inconsistent = setup().run(without);
   ASSERT_TRUE(consistent.completed) << consistent.status;
   const sim::PhaseSummary &c = composite.phases.back(), &sp = consistent.phases.back();
   ASSERT_EQ(sp.name, "frozen");
   std::cout << "frozen window, RMS |e| [rad] / RMS tau_fb [N m]: composite " << c.rms_position_error_all << " / "
-            << c.rms_feedback_all << ", semi-parametric RBF network " << sp.rms_position_error_all << " / "
+            << c.rms_feedback_all << ", " << what << " " << sp.rms_position_error_all << " / "
             << sp.rms_feedback_all;
   if (inconsistent.completed)
     std::cout << ", without the consistency transform " << inconsistent.phases.back().rms_position_error_all
@@ -103,9 +134,19 @@ TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFr
   else
     std::cout << ", without the consistency transform: " << inconsistent.status;
   std::cout << "\n";
-  EXPECT_LT(sp.rms_feedback_all, 0.7 * c.rms_feedback_all);
-  EXPECT_LT(sp.rms_position_error_all, 0.7 * c.rms_position_error_all);
+  EXPECT_LT(sp.rms_feedback_all, factor * c.rms_feedback_all);
+  EXPECT_LT(sp.rms_position_error_all, factor * c.rms_position_error_all);
   if (inconsistent.completed) EXPECT_GT(inconsistent.phases.back().rms_feedback_all, sp.rms_feedback_all);
+}
+
+TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
+  const auto with = setup().semi_parametric_rbf(true), without = setup().semi_parametric_rbf(false);
+  compare("semi-parametric RBF network", *with, *without, 0.5);
+}
+
+TEST(SemiParametricInMujoco, GaussianMixtureTracksBetterThanCompositeAdaptationWithFriction) {
+  const auto with = setup().semi_parametric_gmm(true), without = setup().semi_parametric_gmm(false);
+  compare("semi-parametric Gaussian mixture", *with, *without, 0.9);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // The control-loop path does not allocate. malloc (which operator new and Eigen both use) is
 // interposed in this executable and counted while the algorithms run.
 #include "support/test_helpers.hpp"
+#include "ardl/control/regressor_correction.hpp"
+#include "ardl/learning/semi_parametric_gaussian_mixture.hpp"
+#include "ardl/learning/semi_parametric_rbf_network.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace ardl::test {
@@ -100,6 +103,49 @@ TEST(NoAllocation, DynamicsDerivativesDoNotAllocate) {
                                   G.middleCols(r.nv(), r.nv()), G.rightCols(r.nv()));
     });
     EXPECT_EQ(n, 0) << r.name();
+  }
+}
+
+TEST(NoAllocation, SemiParametricControllerStepsDoNotAllocate) {
+  const Model r = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  const ParameterLayout layout = ParameterLayout::inertial(r);
+  const BaseParameters base = compute_base_parameters(r, layout);
+  const control::TrackingGains gains = control::TrackingGains::uniform(r.nv(), 5.0, 10.0);
+  learning::RbfNetworkOptions rbf;
+  rbf.input_lower = Eigen::VectorXd::Constant(3 * r.nv(), -2.0);
+  rbf.input_upper = Eigen::VectorXd::Constant(3 * r.nv(), 2.0);
+  rbf.outputs = r.nv();
+  rbf.basis_count = 40;
+  learning::IncrementalGaussianMixtureOptions gmm;
+  gmm.inputs = 3 * r.nv();
+  gmm.outputs = r.nv();
+  gmm.range = Eigen::VectorXd::Constant(4 * r.nv(), 4.0);
+  gmm.max_components = 5;
+  control::SemiParametricController c_rbf(r, layout, base, gains,
+                                          std::make_unique<learning::SemiParametricRbfNetwork>(rbf, base.size()));
+  control::SemiParametricController c_gmm(
+      r, layout, base, gains,
+      std::make_unique<learning::SemiParametricGaussianMixture>(gmm, base.size(),
+                                                                control::regressor_correction(r, layout, base)));
+  std::mt19937 rng(54);
+  for (control::Controller* c : {static_cast<control::Controller*>(&c_rbf), static_cast<control::Controller*>(&c_gmm)}) {
+    // Varying states: the mixture creates and replaces components, the network folds its batch.
+    std::vector<Eigen::VectorXd> q, qd, q_d, qd_d, qdd_d, tau;
+    for (int k = 0; k < 12; ++k) {
+      q.push_back(random_configuration(r, rng)), qd.push_back(random_vector(rng, r.nv()));
+      q_d.push_back(random_configuration(r, rng)), qd_d.push_back(random_vector(rng, r.nv()));
+      qdd_d.push_back(random_vector(rng, r.nv())), tau.push_back(random_vector(rng, r.nv()));
+    }
+    const long n = allocations_during([&] {
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        c->compute(0.001 * static_cast<double>(k), q[k], qd[k], q_d[k], qd_d[k], qdd_d[k]);
+        c->learn(tau[k]);
+      }
+      c->set_learning(false);
+      c->compute(0.012, q[0], qd[0], q_d[0], qd_d[0], qdd_d[0]);
+      c->learn(tau[0]);
+    });
+    EXPECT_EQ(n, 0) << c->name();
   }
 }
 

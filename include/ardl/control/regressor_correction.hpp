@@ -2,10 +2,9 @@
 // h(x) = Y_b(x) dtheta and its Jacobian G = dh/dx (docs/algorithms.md §9.3).
 #pragma once
 
-#include <functional>
-
 #include <Eigen/Core>
 
+#include "ardl/learning/semi_parametric_gaussian_mixture.hpp"
 #include "ardl/model/model.hpp"
 #include "ardl/regressors/base_parameters.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
@@ -13,10 +12,9 @@
 namespace ardl::control {
 
 /// A function giving, for x = [q; qd; qdd] and a change dtheta of the base parameters,
-/// h = Y_b(x) dtheta (size nv) and G = dh/dx = [dh/dq, dh/dqd, dh/dqdd] (nv x (nq + 2 nv)).
-using RegressorCorrection =
-    std::function<void(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& dtheta,
-                       Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::MatrixXd> G)>;
+/// h = Y_b(x) dtheta (size nv) and G = dh/dx = [dh/dq, dh/dqd, dh/dqdd] (nv x (nq + 2 nv)):
+/// the learning::ParametricCorrection of a robot.
+using RegressorCorrection = learning::ParametricCorrection;
 
 /// The RegressorCorrection of a robot: h is inverse dynamics with the "parameters" E_b dtheta
 /// (gravity and the layout's joint columns included), G its analytical derivatives
