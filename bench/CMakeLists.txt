@@ -16,6 +16,8 @@
 #   bench_learning   Google Benchmark binary for one step of the semi-parametric RBF network.
 #   bench_gaussian_mixture one step (predict + transform + learn) of the semi-parametric Gaussian
 #                    mixture at the LWR IV shapes (D = 28) with 10, 50 and 200 components.
+#   bench_semi_parametric one control tick of SemiParametricController (RBF network, Gaussian
+#                    mixture) on the LWR IV, composite adaptation alongside.
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -82,5 +84,6 @@ ardl_add_benchmark(bench_regressors PINOCCHIO)
 ardl_add_benchmark(bench_controllers)
 ardl_add_benchmark(bench_learning)
 ardl_add_benchmark(bench_gaussian_mixture)
+ardl_add_benchmark(bench_semi_parametric)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).
