@@ -98,7 +98,7 @@ std::unique_ptr<ardl::control::Controller> gmm_controller(int components) {
   o.range.head(3 * n) = r.upper - r.lower;
   o.range.tail(n).setConstant(1.0);
   o.max_components = components;
-  o.delta = 0.05;  // narrow enough that the reference fills the cap
+  o.delta = 0.005;  // narrow enough that the reference fills the cap
   ardl::control::SemiParametricOptions s;
   s.composite = r.composite();
   s.control_input = ardl::control::ResidualInput::Desired;

@@ -5,7 +5,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(ardl_python MODULE NO_EXTRAS
   src/module.cpp src/bind_model.cpp src/bind_dynamics.cpp src/bind_regressors.cpp
-  src/bind_identification.cpp src/bind_control.cpp)
+  src/bind_identification.cpp src/bind_control.cpp src/bind_learning.cpp)
 set_target_properties(ardl_python PROPERTIES OUTPUT_NAME _ardl
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ardl)
 target_link_libraries(ardl_python PRIVATE ardl::ardl)

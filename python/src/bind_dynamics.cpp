@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "ardl/algorithms/dynamics.hpp"
+#include "ardl/algorithms/dynamics_derivatives.hpp"
 #include "ardl/algorithms/jacobian.hpp"
 #include "ardl/algorithms/kinematics.hpp"
 #include "arrays.hpp"
@@ -185,6 +186,32 @@ void bind_dynamics(py::module_& m) {
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("frame"),
       py::arg("reference") = ReferenceFrame::Local,
       "dJ/dt along (q, qd) (6, nv): the frame's acceleration is J qdd + Jdot qd.");
+  m.def(
+      "inverse_dynamics_derivatives",
+      [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qdd,
+         const Theta& theta) {
+        const char* fn = "inverse_dynamics_derivatives";
+        Eigen::MatrixXd dq(model.nv(), model.nq()), dqd(model.nv(), model.nv());
+        inverse_dynamics_derivatives(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                     vector_view(qdd, fn, "qdd"), parameters_or_model(model, theta, fn), dq, dqd);
+        return py::make_tuple(dq, dqd);
+      },
+      py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("theta") = py::none(),
+      "(dtau/dq, dtau/dqd) of inverse dynamics, analytical (Carpentier & Mansard 2018), O(n d); "
+      "dtau/dqdd is M(q).");
+  m.def(
+      "regressor_times_derivatives",
+      [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
+         const VectorArg& qdd, const VectorArg& theta) {
+        const char* fn = "regressor_times_derivatives";
+        Eigen::MatrixXd dq(model.nv(), model.nq()), dqd(model.nv(), model.nv()), dqdd(model.nv(), model.nv());
+        regressor_times_derivatives(model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
+                                    vector_view(qdd, fn, "qdd"), vector_view(theta, fn, "theta"), dq, dqd, dqdd);
+        return py::make_tuple(dq, dqd, dqdd);
+      },
+      py::arg("model"), py::arg("ws"), py::arg("layout"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("theta"),
+      "(d/dq, d/dqd, d/dqdd) of Y(q, qd, qdd) theta for a layout's parameters (joint columns included).");
+
 }
 
 }  // namespace ardl::python

@@ -63,6 +63,7 @@ PYBIND11_MODULE(_ardl, m) {
   ardl::python::bind_regressors(m);
   ardl::python::bind_identification(m);
   ardl::python::bind_control(m);
+  ardl::python::bind_learning(m);
 #ifdef ARDL_PYTHON_SIM
   ardl::python::bind_sim(m);
 #endif

@@ -361,6 +361,108 @@ class Control(unittest.TestCase):
         self.assertLess(p.bias_error, 1e-8)
 
 
+class Learning(unittest.TestCase):
+    """The learners and the semi-parametric controller from Python."""
+
+    def test_rbf_network_fits_a_smooth_function(self):
+        options = ardl.RbfNetworkOptions()
+        options.input_lower, options.input_upper = -np.ones(2), np.ones(2)
+        options.outputs, options.basis_count = 1, 128
+        net = ardl.RbfNetwork(options)
+        self.assertEqual(net.centres.shape, (2, 128))
+        rng = np.random.default_rng(3)
+        f = lambda x: np.array([np.sin(2 * x[0]) * np.cos(x[1])])  # noqa: E731
+        for _ in range(3000):
+            x = rng.uniform(-1, 1, 2)
+            net.learn(x, f(x))
+        test = rng.uniform(-0.8, 0.8, (200, 2))
+        rms = np.sqrt(np.mean([(net.predict(x) - f(x))[0] ** 2 for x in test]))
+        self.assertLess(rms, 0.05)
+        self.assertEqual(net.weights.shape, (1, 128))
+
+    def test_gaussian_mixture_regression_of_a_line(self):
+        options = ardl.IncrementalGaussianMixtureOptions()
+        options.inputs, options.outputs = 1, 1
+        options.range = np.array([2.0, 2.0])
+        mixture = ardl.IncrementalGaussianMixture(options)
+        rng = np.random.default_rng(4)
+        for _ in range(2000):
+            x = rng.uniform(-1, 1)
+            mixture.learn(np.array([x, 0.5 * x + 0.2]))
+        self.assertGreaterEqual(mixture.components, 1)
+        for x in (-0.5, 0.0, 0.5):
+            self.assertAlmostEqual(mixture.predict(np.array([x]))[0], 0.5 * x + 0.2, delta=0.02)
+
+    def test_derivatives_match_central_differences(self):
+        model = lwr()
+        ws = ardl.Workspace(model)
+        rng = np.random.default_rng(5)
+        q, qd, qdd = (rng.uniform(-1, 1, model.nv) for _ in range(3))
+        dq, dqd = ardl.inverse_dynamics_derivatives(model, ws, q, qd, qdd)
+        h = 1e-6
+        for j in range(model.nv):
+            e = np.zeros(model.nv)
+            e[j] = h
+            column_q = (ardl.inverse_dynamics(model, ws, q + e, qd, qdd) - ardl.inverse_dynamics(model, ws, q - e, qd, qdd)) / (2 * h)
+            column_qd = (ardl.inverse_dynamics(model, ws, q, qd + e, qdd) - ardl.inverse_dynamics(model, ws, q, qd - e, qdd)) / (2 * h)
+            np.testing.assert_allclose(dq[:, j], column_q, atol=1e-6 * max(1.0, np.abs(column_q).max()))
+            np.testing.assert_allclose(dqd[:, j], column_qd, atol=1e-6 * max(1.0, np.abs(column_qd).max()))
+
+    def test_semi_parametric_controller_learns_unmodelled_friction(self):
+        model = lwr()
+        n = model.nv
+        layout = ardl.ParameterLayout.inertial(model)
+        base = ardl.compute_base_parameters(model, layout)
+        dt = 1e-3
+        w = 2 * np.pi * (0.2 + 0.05 * np.arange(n))
+        phase = 0.9 * np.arange(n)
+        def reference(t):
+            return 0.4 * np.sin(w * t + phase), 0.4 * w * np.cos(w * t + phase), -0.4 * w * w * np.sin(w * t + phase)
+        samples = [reference(t) for t in np.linspace(0, 10, 200, endpoint=False)]
+        Q, Qd, Qdd = (np.column_stack([s[k] for s in samples]) for k in range(3))
+        gains = ardl.TrackingGains.uniform(n, 10.0, 1.0)
+        gains.kd = ardl.inertia_scaled_feedback_gains(model, Q, 20.0, dt)
+        X = np.vstack([Q, Qd, Qdd])
+        span = X.max(axis=1) - X.min(axis=1)
+        for kind in ("rbf_network", "gaussian_mixture"):
+            options = ardl.SemiParametricOptions()
+            composite = options.composite
+            composite.dt = dt
+            composite.p0_diagonal = ardl.mass_normalized_adaptation_gains(model, layout, base, Q, Qd, Qdd, 1.0)
+            composite.lambda0, composite.k0 = 0.1, 10.0 * composite.p0_diagonal.max()
+            options.composite = composite
+            options.control_input = ardl.ResidualInput.Desired
+            if kind == "rbf_network":
+                rbf = ardl.RbfNetworkOptions()
+                rbf.input_lower, rbf.input_upper = X.min(axis=1) - 0.5 * span, X.max(axis=1) + 0.5 * span
+                rbf.outputs, rbf.basis_count, rbf.p0 = n, 64, 1.0
+                controller = ardl.SemiParametricController.with_rbf_network(model, layout, base, gains, rbf, options)
+            else:
+                mixture = ardl.IncrementalGaussianMixtureOptions()
+                mixture.inputs, mixture.outputs = 3 * n, n
+                mixture.range = np.concatenate([2 * span, np.full(n, 1.0)])
+                controller = ardl.SemiParametricController.with_gaussian_mixture(model, layout, base, gains, mixture, options)
+            self.assertEqual(controller.name, "semi_parametric_" + kind)
+            self.assertEqual(controller.residual_model.name, kind)
+            ws = ardl.Workspace(model)
+            friction = np.array([0.8, 0.8, 0.5, 0.5, 0.05, 0.05, 0.01])
+            q, qd, _ = reference(0.0)
+            tau_previous = np.zeros(n)
+            feedback = []
+            for k in range(5000):
+                q_d, qd_d, qdd_d = reference(k * dt)
+                controller.learning = k >= 1000
+                tau = controller.compute(k * dt, q, qd, q_d, qd_d, qdd_d)
+                controller.learn(tau if k == 0 else tau_previous)
+                feedback.append(np.linalg.norm(controller.feedback))
+                tau_previous = tau
+                qd = qd + dt * ardl.forward_dynamics(model, ws, q, qd, tau - friction * qd)
+                q = q + dt * qd
+            first, last = np.sqrt(np.mean(np.square(feedback[:1000]))), np.sqrt(np.mean(np.square(feedback[-1000:])))
+            self.assertLess(last, 0.2 * first, kind)
+            self.assertEqual(controller.residual_prediction.shape, (n,))
+
+
 class Errors(unittest.TestCase):
     def setUp(self):
         self.model = lwr()
