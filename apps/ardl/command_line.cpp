@@ -73,6 +73,9 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
       ->check(positive)->capture_default_str();
   demo->add_option("--gmm-components", o.gmm_components, "semi-parametric Gaussian mixture: component cap")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  demo->add_option("--sample-cutoff", o.sample_cutoff_hz,
+                   "semi-parametric: low-pass cut-off of the learning samples against sensor noise [Hz] (0: none)")
+      ->check(non_negative)->capture_default_str();
   demo->add_flag("!--no-consistency", o.consistency,
                  "semi-parametric: do not correct the residual model when the parameters move");
   demo->add_option("--residual-input", o.residual_input,

@@ -122,6 +122,7 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
     return std::make_unique<control::CompositeAdaptiveController>(model, layout, base, gains, c);
   control::SemiParametricOptions sp;
   sp.composite = c;
+  sp.sample_cutoff_hz = o.sample_cutoff_hz;
   sp.control_input = o.residual_input == "measured" ? control::ResidualInput::Measured : control::ResidualInput::Desired;
   std::unique_ptr<learning::ResidualModel> residual;
   if (name == "semi_parametric_rbf_network") {

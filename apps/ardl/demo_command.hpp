@@ -26,6 +26,7 @@ struct DemoOptions {
   double rbf_p0 = 1.0;                   ///< its initial RLS gain P0 = rbf_p0 I
   int gmm_components = 50;               ///< component cap of the semi-parametric Gaussian mixture
   bool consistency = true;               ///< semi-parametric: apply the consistency transform
+  double sample_cutoff_hz = 0.0;         ///< semi-parametric: low-pass of the learning samples (0: none)
   std::string residual_input = "desired";  ///< semi-parametric: where the residual model is evaluated
   double period = 10.0;                  ///< reference period, s
   double amplitude = 0.5;                ///< largest |q_d - centre| per joint, rad

@@ -1,5 +1,7 @@
 #include "ardl/control/semi_parametric_controller.hpp"
 
+#include <cmath>
+
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
 
@@ -40,6 +42,13 @@ SemiParametricController::SemiParametricController(const Model& model, const Par
       residual_(checked(std::move(residual), model, base)),
       options_(options), layout_(layout), kept_(base.independent_columns()), ws_(model, layout) {
   const int nq = model.nq(), nv = model.nv();
+  if (!(options.sample_cutoff_hz >= 0.0 && std::isfinite(options.sample_cutoff_hz)))
+    throw_invalid("options.sample_cutoff_hz is " + std::to_string(options.sample_cutoff_hz) +
+                      ", expected >= 0 and finite",
+                  model);
+  sample_pole_ = options.sample_cutoff_hz > 0.0
+                     ? std::exp(-2.0 * M_PI * options.sample_cutoff_hz * options.composite.dt) : 0.0;
+  tau_sample_ = Eigen::VectorXd::Zero(nv);
   ws_.set_check_finite(false);  // compute() and learn() check their arguments
   residual_torque_ = Eigen::VectorXd::Zero(nv);
   x_ctrl_ = x_sample_ = Eigen::VectorXd::Zero(nq + 2 * nv);
@@ -57,6 +66,7 @@ void SemiParametricController::reset() {
   residual_torque_.setZero();
   pending_dtheta_.setZero();
   have_previous_ = false;
+  samples_filtered_ = 0;
 }
 
 const Eigen::VectorXd& SemiParametricController::compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -93,14 +103,23 @@ void SemiParametricController::learn(const Eigen::Ref<const Eigen::VectorXd>& ta
     pending_dtheta_ += parametric_.parameters() - theta_before_;
     if (have_previous_) {
       const int nq = model_.nq(), nv = model_.nv();
-      const double dt = options_.composite.dt;
-      x_sample_.head(nq) = q_previous_;
-      x_sample_.segment(nq, nv) = qd_previous_;
-      x_sample_.tail(nv) = (qd_ - qd_previous_) / dt;
+      const double dt = options_.composite.dt, a = sample_pole_;
+      if (samples_filtered_ == 0 || a == 0.0) {  // the raw sample (or the filter's start)
+        x_sample_.head(nq) = q_previous_;
+        x_sample_.segment(nq, nv) = qd_previous_;
+        x_sample_.tail(nv) = (qd_ - qd_previous_) / dt;
+        tau_sample_ = tau_measured;
+      } else {
+        x_sample_.head(nq) = a * x_sample_.head(nq) + (1.0 - a) * q_previous_;
+        x_sample_.segment(nq, nv) = a * x_sample_.segment(nq, nv) + (1.0 - a) * qd_previous_;
+        x_sample_.tail(nv) = a * x_sample_.tail(nv) + ((1.0 - a) / dt) * (qd_ - qd_previous_);
+        tau_sample_ = a * tau_sample_ + (1.0 - a) * tau_measured;
+      }
+      ++samples_filtered_;
       const Eigen::MatrixXd& Y = inverse_dynamics_regressor(model_, ws_, layout_, x_sample_.head(nq),
                                                             x_sample_.segment(nq, nv), x_sample_.tail(nv));
       for (std::size_t i = 0; i < kept_.size(); ++i) Y_b_.col(static_cast<Eigen::Index>(i)) = Y.col(kept_[i]);
-      residual_->learn(x_sample_, tau_measured, Y_b_, parametric_.parameters(), pending_dtheta_);
+      residual_->learn(x_sample_, tau_sample_, Y_b_, parametric_.parameters(), pending_dtheta_);
       pending_dtheta_.setZero();
     }
   }
@@ -108,6 +127,7 @@ void SemiParametricController::learn(const Eigen::Ref<const Eigen::VectorXd>& ta
   q_previous_ = q_;
   qd_previous_ = qd_;
   have_previous_ = learning_;
+  if (!learning_) samples_filtered_ = 0;  // the filter starts again with the next sample
 }
 
 }  // namespace ardl::control

@@ -78,7 +78,7 @@ check(r.returncode == 0, f"short demo exit code {r.returncode}: {r.stderr}")
 summary = json.loads((out / "summary.json").read_text())
 runs = {run_["controller"]: run_ for run_ in summary["runs"]}
 check(sorted(runs) == ["composite_adaptive", "computed_torque", "direct_adaptive", "feedback",
-                      "semi_parametric_rbf_network"], f"runs {sorted(runs)}")
+                      "semi_parametric_gaussian_mixture", "semi_parametric_rbf_network"], f"runs {sorted(runs)}")
 for name, run_ in runs.items():
     check(run_["status"] == "completed", f"{name}: {run_['status']}")
     for png in (f"{name}_joint1.png", f"{name}_all_joints.png"):

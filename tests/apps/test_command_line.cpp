@@ -38,7 +38,7 @@ TEST(CommandLine, DemoWithoutOptionsRunsEveryControllerOnTheBundledModel) {
   ASSERT_EQ(c.command, CommandLine::Command::Demo);
   EXPECT_EQ(c.demo.controllers,
             (std::vector<std::string>{"feedback", "computed_torque", "direct_adaptive", "composite_adaptive",
-                                      "semi_parametric_rbf_network"}));
+                                      "semi_parametric_rbf_network", "semi_parametric_gaussian_mixture"}));
   EXPECT_THAT(c.demo.model, HasSubstr("kuka_lwr4.urdf"));
   EXPECT_THAT(c.demo.mjcf, HasSubstr("kuka_lwr4.xml"));
   EXPECT_EQ(c.demo.feedback_end, 16.0);

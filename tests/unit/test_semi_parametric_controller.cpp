@@ -138,6 +138,35 @@ TEST(SemiParametricController, NothingIsLearnedWithLearningOffAndTheFirstTickAft
   EXPECT_EQ(sp.parameters(), theta0);
 }
 
+TEST(SemiParametricController, SampleFilterLowPassesEverySignalOfTheSamplesAlike) {
+  // A zero residual leaves the loops identical: the filtered samples must be the first-order
+  // low-pass of the raw ones, started on the first.
+  const auto& s = lwr_control_setup();
+  auto raw_owned = recording(s), filtered_owned = recording(s);
+  RecordingResidual &raw = *raw_owned, &filtered = *filtered_owned;
+  control::SemiParametricOptions o = options(s);
+  control::SemiParametricController c_raw(s.model, s.layout, s.base, s.gains, std::move(raw_owned), o);
+  o.sample_cutoff_hz = 20.0;
+  control::SemiParametricController c_filtered(s.model, s.layout, s.base, s.gains, std::move(filtered_owned), o);
+  ClosedLoop loop_raw(s.model, s.reference), loop_filtered(s.model, s.reference);
+  loop_raw.run(c_raw, 60);
+  loop_filtered.run(c_filtered, 60);
+  ASSERT_EQ(raw.samples.size(), filtered.samples.size());
+  const double a = std::exp(-2.0 * M_PI * 20.0 * o.composite.dt);
+  Eigen::VectorXd x = raw.samples[0].x, tau = raw.samples[0].tau;
+  for (std::size_t k = 0; k < raw.samples.size(); ++k) {
+    if (k > 0) {
+      x = a * x + (1 - a) * raw.samples[k].x;
+      tau = a * tau + (1 - a) * raw.samples[k].tau;
+    }
+    EXPECT_LT((filtered.samples[k].x - x).norm(), 1e-12 * x.norm()) << k;
+    EXPECT_LT((filtered.samples[k].tau - tau).norm(), 1e-12 * std::max(1.0, tau.norm())) << k;
+  }
+  o.sample_cutoff_hz = -1.0;
+  EXPECT_THROW(control::SemiParametricController(s.model, s.layout, s.base, s.gains, recording(s), o),
+               InvalidArgumentError);
+}
+
 TEST(SemiParametricController, MismatchedResidualModelsAreRefused) {
   const auto& s = lwr_control_setup();
   const int nq = s.model.nq(), nv = s.model.nv(), b = s.base.size();

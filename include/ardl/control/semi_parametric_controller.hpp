@@ -26,6 +26,10 @@ struct SemiParametricOptions {
   CompositeAdaptiveOptions composite;
   /// Where the residual model is evaluated for the torque (ResidualInput).
   ResidualInput control_input = ResidualInput::Measured;
+  /// Cut-off [Hz] of a first-order low-pass applied alike to every signal of the learning
+  /// samples (q, qd, the velocity's difference quotient and the torque), against sensor noise,
+  /// which the difference quotient amplifies by 1/dt; 0 (the default): none, the exact pairing.
+  double sample_cutoff_hz = 0.0;
 };
 
 /// tau = Y_b(q, qd, qd_r, qdd_r) theta_hat + f(x_ctrl) - K_D s, where theta_hat follows the
@@ -37,7 +41,9 @@ struct SemiParametricOptions {
 /// simulator's explicit velocity step; with velocity noise the difference quotient amplifies
 /// it by 1/dt). The parametric step comes first; the residual model then receives the change of
 /// theta_hat since its last sample (its consistency transform) and the sample with the target
-/// computed from the new estimate, the order of docs/algorithms.md §8. The first learning tick
+/// computed from the new estimate, the order of docs/algorithms.md §8. With
+/// options.sample_cutoff_hz > 0 the sample's signals are low-pass filtered first (each with the
+/// same filter, so that their lags agree). The first learning tick
 /// after reset() or after learning was off has no previous state: only the parametric part
 /// learns, and its change is handed on with the next sample.
 class SemiParametricController : public Controller {
@@ -90,8 +96,11 @@ class SemiParametricController : public Controller {
   Workspace ws_;
   Eigen::VectorXd residual_torque_, x_ctrl_, x_sample_, theta_before_, pending_dtheta_;
   Eigen::VectorXd q_previous_, qd_previous_;
+  Eigen::VectorXd tau_sample_;  // the sample's torque (filtered with the sample)
+  double sample_pole_ = 0.0;    // a of y <- a y + (1 - a) u; 0 without the filter
   Eigen::MatrixXd Y_b_;
   bool have_previous_ = false;
+  long samples_filtered_ = 0;  // samples since the filter started
 };
 
 }  // namespace ardl::control
