@@ -3,7 +3,7 @@
 // 43 base parameters; 64 random samples in the box, cycling.
 //
 // Benchmarks are named ARDL/rbf_step/<variant>/k:
-//   dense        the exact step, P and D folded every update_batch = 8 steps (the default)
+//   dense        the exact step, P and D folded every update_batch = 4 steps (the default)
 //   dense_fold1  the exact step, folded at every step (P and D read and written every step)
 //   sparse       activation_threshold = 1e-3 (restricted update, an approximation)
 //   ref/stream_read/MB   a read-only pass over MB megabytes of doubles, for the bandwidth

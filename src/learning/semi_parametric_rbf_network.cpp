@@ -5,6 +5,10 @@
 
 #include "ardl/core/errors.hpp"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace ardl::learning {
 namespace {
 
@@ -23,6 +27,63 @@ void check_vector(const char* function, const char* name, const VectorRef& v, Ei
 // Columns of D visited together: one block of D[a]^T (p x 128 doubles) stays in L1/L2 while it is
 // updated and contracted twice.
 constexpr int kBlock = 128;
+
+#if defined(__AVX512F__)
+// The pass over D[a] (p x k, column b = D[a, b, :], contiguous, NV = ceil(p / 8) vectors) in one
+// read: when `fold`, column b += E_a G[b, :]^T (E_a p x m with leading dimension p, G(b, s) at
+// b + s ldg) and the column is written back; then w_b += dtheta . column (when `transform`) and
+// macc += column theta_b. The column lives in registers between the three.
+template <int NV>
+void d_pass(double* D, int p, int k, const double* theta, const double* dtheta, double* w, double* macc,
+            bool fold, const double* E, int m, const double* G, int ldg, bool transform) {
+  const __mmask8 last = static_cast<__mmask8>((p % 8 == 0) ? 0xFF : (1u << (p % 8)) - 1u);
+  auto mask = [&](int v) { return v == NV - 1 ? last : static_cast<__mmask8>(0xFF); };
+  __m512d dt[NV], acc[NV];
+  for (int v = 0; v < NV; ++v) {
+    dt[v] = _mm512_maskz_loadu_pd(mask(v), dtheta + 8 * v);
+    acc[v] = _mm512_setzero_pd();
+  }
+  for (int b = 0; b < k; ++b) {
+    double* c = D + static_cast<std::size_t>(b) * static_cast<std::size_t>(p);
+    _mm_prefetch(reinterpret_cast<const char*>(c + 1024), _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(c + 1024 + 8 * (NV - 1)), _MM_HINT_T0);
+    __m512d x[NV];
+    for (int v = 0; v < NV; ++v) x[v] = _mm512_maskz_loadu_pd(mask(v), c + 8 * v);
+    if (fold) {
+      for (int s = 0; s < m; ++s) {
+        const __m512d gs = _mm512_set1_pd(G[b + static_cast<std::size_t>(s) * ldg]);
+        const double* es = E + static_cast<std::size_t>(s) * p;
+        for (int v = 0; v < NV; ++v) x[v] = _mm512_fmadd_pd(_mm512_maskz_loadu_pd(mask(v), es + 8 * v), gs, x[v]);
+      }
+      for (int v = 0; v < NV; ++v) _mm512_mask_storeu_pd(c + 8 * v, mask(v), x[v]);
+    }
+    if (transform) {
+      __m512d d = _mm512_mul_pd(x[0], dt[0]);
+      for (int v = 1; v < NV; ++v) d = _mm512_fmadd_pd(x[v], dt[v], d);
+      w[b] += _mm512_reduce_add_pd(d);
+    }
+    const __m512d tb = _mm512_set1_pd(theta[b]);
+    for (int v = 0; v < NV; ++v) acc[v] = _mm512_fmadd_pd(x[v], tb, acc[v]);
+  }
+  for (int v = 0; v < NV; ++v) _mm512_mask_storeu_pd(macc + 8 * v, mask(v), acc[v]);
+}
+
+using DPass = void (*)(double*, int, int, const double*, const double*, double*, double*, bool, const double*, int,
+                       const double*, int, bool);
+DPass d_pass_for(int p) {
+  switch ((p + 7) / 8) {
+    case 1: return d_pass<1>;
+    case 2: return d_pass<2>;
+    case 3: return d_pass<3>;
+    case 4: return d_pass<4>;
+    case 5: return d_pass<5>;
+    case 6: return d_pass<6>;
+    case 7: return d_pass<7>;
+    case 8: return d_pass<8>;
+    default: return nullptr;
+  }
+}
+#endif
 
 }  // namespace
 
@@ -85,6 +146,20 @@ void SemiParametricRbfNetwork::pass_over_d(const VectorRef& dtheta, bool transfo
   Eigen::MatrixXd& W = network_.W_;
   const bool fold = pending_ == m;
   if (contract) M_.setZero();
+#if defined(__AVX512F__)
+  if (const DPass kernel = d_pass_for(parameters_)) {
+    // One read of D (and one write when folding): W row a is strided in W (column-major n x k),
+    // so its increments gather in row_ first.
+    for (int a = 0; a < n_; ++a) {
+      row_.setZero();
+      kernel(D_.data() + static_cast<std::size_t>(a) * k_ * parameters_, parameters_, k_, theta.data(), dtheta.data(),
+             row_.data(), M_.col(a).data(), fold, pending_e_.data() + static_cast<std::size_t>(a) * m * parameters_, m,
+             pending_g_.data(), k_, transform);
+      if (transform) W.row(a) += row_.transpose();
+    }
+    if (!contract) M_.setZero();
+  } else
+#endif
   for (int a = 0; a < n_; ++a) {
     const Eigen::Index base = static_cast<Eigen::Index>(a) * k_;
     const auto E_a = pending_e_.middleCols(static_cast<Eigen::Index>(a) * m, m);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <vector>
 
 #include <Eigen/Core>
@@ -10,6 +11,26 @@
 #include "ardl/learning/residual_model.hpp"
 
 namespace ardl::learning {
+
+namespace detail {
+/// std::allocator with 64-byte (cache line, AVX-512 vector) alignment, for the streamed buffers
+/// of RbfNetwork and SemiParametricRbfNetwork.
+template <class T>
+struct CacheAlignedAllocator {
+  using value_type = T;
+  CacheAlignedAllocator() = default;
+  template <class U>
+  CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const CacheAlignedAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const CacheAlignedAllocator<U>&) const noexcept { return false; }
+};
+/// A 64-byte aligned vector of doubles.
+using AlignedDoubles = std::vector<double, CacheAlignedAllocator<double>>;
+}  // namespace detail
 
 /// Settings of RbfNetwork.
 struct RbfNetworkOptions {
@@ -37,8 +58,10 @@ struct RbfNetworkOptions {
   double activation_threshold = 0.0;
   /// Rank-one gain updates held back before they are folded into the stored gain (>= 1): the
   /// dense step reads the stored P once per sample and writes it once per `update_batch`
-  /// samples (exact up to rounding). 1 folds every update at once.
-  int update_batch = 8;
+  /// samples (exact up to rounding). 1 folds every update at once. The default 4 was the fastest
+  /// at k = 2048 on the LWR IV shapes (bench/README.md): the fold costs update_batch
+  /// multiply-adds per stored entry, and the held-back terms of D cost n k update_batch per step.
+  int update_batch = 4;
 };
 
 /// y ~ W Theta(x): k Gaussian basis functions theta_j(x) = exp(-beta ||z - c_j||^2) of the
@@ -65,7 +88,10 @@ struct RbfNetworkOptions {
 /// sum_s rho^(N-s) ||y_s - W Theta_s||^2 + rho^N / p0 ||W||_F^2. P is kept as its upper triangle
 /// (packed) plus up to update_batch pending rank-one terms: u = P_stored Theta minus the pending
 /// terms, and the terms are folded into P_stored in the same pass over it that forms u (so a step
-/// reads the k(k+1)/2 doubles of P once, and writes them once per update_batch steps).
+/// reads the k(k+1)/2 doubles of P once, and writes them once per update_batch steps). Each
+/// packed column starts on a 64-byte boundary and is zero-padded to a multiple of 8 doubles
+/// (about 4 k extra doubles), so the pass (AVX-512 when compiled for it, four columns at a time)
+/// uses aligned loads only.
 ///
 /// With activation_threshold > 0 a step updates only the active set A = {j : theta_j >
 /// threshold}: P_AI = 0, u_A = P_AA Theta_A, W_A += e g_A^T, P_AA = (P_AA - g_A u_A^T) / rho,
@@ -134,9 +160,12 @@ class RbfNetwork {
   Eigen::VectorXd centre_norms_;     // ||c_j||^2
   double beta_ = 1.0;
   Eigen::MatrixXd W_;                // n x k
-  std::vector<double> P_;            // packed upper triangle, column j at j(j+1)/2
+  detail::AlignedDoubles P_;         // packed upper triangle, column j at P_offset_[j], padded
+  std::vector<std::size_t> P_offset_;  // k + 1 column offsets (multiples of 8)
+  int k_padded_ = 0;                 // k rounded up to a multiple of 8
   double scale_ = 1.0;               // P = scale_ (P_stored - sum_s alpha_s u_s u_s^T)
-  Eigen::MatrixXd pending_u_;        // k x update_batch
+  detail::AlignedDoubles pending_u_;  // k_padded x update_batch, column s at s k_padded (zero padded)
+  detail::AlignedDoubles theta_padded_, u_padded_, fold_scratch_;  // k_padded, aligned copies for the P pass
   Eigen::VectorXd pending_alpha_;    // update_batch
   int pending_ = 0;
   long samples_ = 0;
