@@ -39,6 +39,8 @@
 #include "ardl/algorithms/dynamics_derivatives.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
+#include "ardl/regressors/parameter_layout.hpp"
+#include "../src/algorithms/dynamics_derivatives_reference.hpp"
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
@@ -59,7 +61,7 @@ using ardl::bench::kStates;
 struct Problem {
   explicit Problem(int arms_, ardl::Model m)
       : arms(arms_), n(m.nv()), model(std::move(m)), ws(model), ws_nocheck(model),
-        kdl(ardl::bench::make_kdl_peer(model))
+        layout(ardl::ParameterLayout::inertial(model)), kdl(ardl::bench::make_kdl_peer(model))
 #ifdef ARDL_BENCH_PINOCCHIO
         , pin(chain_file(arms_), model.gravity().data())
 #endif
@@ -70,12 +72,14 @@ struct Problem {
   int n;
   ardl::Model model;
   ardl::Workspace ws, ws_nocheck;
+  ardl::ParameterLayout layout;  // inertial: regressor_times_derivatives of the model's theta
   ardl::bench::KdlPeer kdl;
 #ifdef ARDL_BENCH_PINOCCHIO
   ardl::bench::PinocchioPeer pin;  // reads the same URDF file with Pinocchio's parser
 #endif
   std::vector<VectorXd> q, qd, qdd, tau;
   MatrixXd dtau_dq = MatrixXd(n, n), dtau_dqd = MatrixXd(n, n);  // inverse_dynamics_derivatives
+  MatrixXd dtau_dqdd = MatrixXd(n, n);                             // regressor_times_derivatives
 };
 
 std::vector<std::unique_ptr<Problem>> g_problems;
@@ -185,6 +189,34 @@ void register_ardl(const std::string& lib, Problem* p, bool check) {
     benchmark::DoNotOptimize(pr.dtau_dq.data());
     benchmark::DoNotOptimize(pr.dtau_dqd.data());
   });
+  register_one(lib, "regressor_times_derivatives", p, [ws](Problem& pr, int k) {
+    ardl::regressor_times_derivatives(pr.model, ws(pr), pr.layout, pr.q[k], pr.qd[k], pr.qdd[k],
+                                      pr.model.parameters(), pr.dtau_dq, pr.dtau_dqd, pr.dtau_dqdd);
+    benchmark::DoNotOptimize(pr.dtau_dq.data());
+    benchmark::DoNotOptimize(pr.dtau_dqd.data());
+    benchmark::DoNotOptimize(pr.dtau_dqdd.data());
+  });
+}
+
+/// The reference implementation of the derivatives (6 x 6 composites of P; what the library ran
+/// before the fast pass), no argument checks: the before figure in the same run.
+void register_reference(Problem* p) {
+  register_one("ARDL-reference", "inverse_dynamics_derivatives", p, [](Problem& pr, int k) {
+    ardl::detail::rnea_derivatives_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.qd[k],
+                                             pr.qdd[k], pr.model.parameters().data(), pr.dtau_dq,
+                                             pr.dtau_dqd, nullptr);
+    benchmark::DoNotOptimize(pr.dtau_dq.data());
+    benchmark::DoNotOptimize(pr.dtau_dqd.data());
+  });
+  register_one("ARDL-reference", "regressor_times_derivatives", p, [](Problem& pr, int k) {
+    Eigen::Ref<MatrixXd> M(pr.dtau_dqdd);
+    ardl::detail::rnea_derivatives_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.qd[k],
+                                             pr.qdd[k], pr.model.parameters().data(), pr.dtau_dq,
+                                             pr.dtau_dqd, &M);
+    benchmark::DoNotOptimize(pr.dtau_dq.data());
+    benchmark::DoNotOptimize(pr.dtau_dqd.data());
+    benchmark::DoNotOptimize(pr.dtau_dqdd.data());
+  });
 }
 
 void register_kdl(Problem* p) {
@@ -260,6 +292,7 @@ int main(int argc, char** argv) {
   for (auto& p : g_problems) {
     register_ardl("ARDL", p.get(), true);
     register_ardl("ARDL-nocheck", p.get(), false);
+    register_reference(p.get());
     register_kdl(p.get());
 #ifdef ARDL_BENCH_PINOCCHIO
     register_pinocchio(p.get());

@@ -26,7 +26,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../detail/lane_sincos.hpp"
 #include "common.hpp"
+#include "dynamics_derivatives_reference.hpp"
 
 namespace ardl {
 
@@ -75,10 +77,14 @@ inline void set_row(Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i, const V&
   A.row(i) << x.angular.transpose(), x.linear.transpose();
 }
 
-/// The passes and the entries. M (when not null) receives M(q; theta).
-void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-                      const VectorRef& qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd> dq,
-                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M) {
+}  // namespace
+
+/// The reference: the passes and the entries with 6 x 6 composites. M (when not null) receives
+/// M(q; theta).
+void rnea_derivatives_reference(const Model& model, Scratch& s, const VectorRef& q,
+                                const VectorRef& qd, const VectorRef& qdd, const double* theta,
+                                Eigen::Ref<Eigen::MatrixXd> dq, Eigen::Ref<Eigen::MatrixXd> dqd,
+                                Eigen::Ref<Eigen::MatrixXd>* M) {
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   DerivativeScratch& d = s.derivatives;
@@ -209,6 +215,410 @@ void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const 
   }
 }
 
+// ---- The fast pass ---------------------------------------------------------------------------
+//
+// The same equations in plain scalars, with P in its reduced form. For a body with inertia
+// I = [Ibar, [c]x; -[c]x, m 1] (about the base origin), velocity v = (w, v0) and momentum
+// h = I v = (n, l), P = A + A^T + h bar x* with A = (v x*) I gives
+//   A + A^T = [T, [w x c + m v0]x; -[w x c + m v0]x, 0],
+//   T = [w]x Ibar - Ibar [w]x - c v0^T - v0 c^T + 2 (v0 . c) 1,
+// and since l = m v0 + w x c, P = [T - [n]x, 0; -2 [l]x, 0]: P x = (T xa + xa x n, 2 xa x l)
+// and P^T y = (T ya + n x ya + 2 l x yl, 0). A composite PC is then TC (6 numbers) and the
+// composite momentum (6), and PC^T S has no linear part.
+namespace {
+
+__attribute__((always_inline)) inline void cross3(const double* a, const double* b, double* r) {
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/// y = S x for S symmetric stored as xx, xy, yy, xz, yz, zz.
+__attribute__((always_inline)) inline void sym3(const double* s, const double* x, double* y) {
+  y[0] = s[0] * x[0] + s[1] * x[1] + s[3] * x[2];
+  y[1] = s[1] * x[0] + s[2] * x[1] + s[4] * x[2];
+  y[2] = s[3] * x[0] + s[4] * x[1] + s[5] * x[2];
+}
+
+/// R = G R_J(q) and z = G a for a revolute joint about a = sign e_k (as in base_frame_blocks.cpp).
+template <int kAxis>
+__attribute__((always_inline)) inline void turn_about_axis(const double (&G)[3][3], double c,
+                                                           double s, double sign,
+                                                           double (&R)[3][3], double* z) {
+  constexpr int k1 = (kAxis + 1) % 3, k2 = (kAxis + 2) % 3;
+  const double sk = sign * s;
+  for (int r = 0; r < 3; ++r) {
+    z[r] = sign * G[r][kAxis];
+    R[r][kAxis] = G[r][kAxis];
+    R[r][k1] = c * G[r][k1] + sk * G[r][k2];
+    R[r][k2] = c * G[r][k2] - sk * G[r][k1];
+  }
+}
+
+/// R = G R_J(q) for a general unit axis (Rodrigues).
+__attribute__((always_inline)) inline void turn_about(const Eigen::Vector3d& a,
+                                                      const double (&G)[3][3], double c, double s,
+                                                      double (&R)[3][3]) {
+  const double t = 1.0 - c;
+  const double RJ[3][3] = {
+      {c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y()},
+      {t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x()},
+      {t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z()}};
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col)
+      R[r][col] = G[r][0] * RJ[0][col] + G[r][1] * RJ[1][col] + G[r][2] * RJ[2][col];
+}
+
+/// y = IC x for a composite inertia (m, c, I): (I xa + c x xl, m xl - c x xa).
+__attribute__((always_inline)) inline void inertia_apply(const DerivativeComposite& C,
+                                                         const double* x, double* y) {
+  double t[3], cl[3], ca[3];
+  sym3(C.I, x, t);
+  cross3(C.c, x + 3, cl);
+  cross3(C.c, x, ca);
+  for (int r = 0; r < 3; ++r) y[r] = t[r] + cl[r], y[3 + r] = C.m * x[3 + r] - ca[r];
+}
+
+/// y = PC x = (T xa + xa x n, 2 xa x l).
+__attribute__((always_inline)) inline void p_apply(const DerivativeComposite& C, const double* x,
+                                                   double* y) {
+  double t[3], xn[3], xl[3];
+  sym3(C.T, x, t);
+  cross3(x, C.h, xn);
+  cross3(x, C.h + 3, xl);
+  for (int r = 0; r < 3; ++r) y[r] = t[r] + xn[r], y[3 + r] = 2.0 * xl[r];
+}
+
+/// One body of the forward pass: pose, axis, motion, u, w, and its own composite terms.
+__attribute__((always_inline)) inline void forward_body(const Body& b, const DerivativeKinematics& P,
+                                                        double q, double c, double s, double qd,
+                                                        double qdd, const double* pi,
+                                                        DerivativeKinematics& x,
+                                                        DerivativeJoint& J,
+                                                        DerivativeComposite& C) {
+  const Transform& XT = b.joint_placement;
+  double G[3][3];
+  for (int r = 0; r < 3; ++r) {
+    x.p[r] = P.p[r] + P.R[r][0] * XT.translation[0] + P.R[r][1] * XT.translation[1] +
+             P.R[r][2] * XT.translation[2];
+    for (int col = 0; col < 3; ++col)
+      G[r][col] = b.placement_rotates ? P.R[r][0] * XT.rotation(col, 0) +
+                                            P.R[r][1] * XT.rotation(col, 1) +
+                                            P.R[r][2] * XT.rotation(col, 2)
+                                      : P.R[r][col];
+  }
+  double z[3];
+  const bool revolute = b.joint_type != JointType::Prismatic;
+  switch (revolute ? b.axis_index : -2) {
+    case 0: turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z); break;
+    case 1: turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z); break;
+    case 2: turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z); break;
+    default:
+      for (int r = 0; r < 3; ++r)
+        z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
+      if (revolute) {
+        turn_about(b.axis, G, c, s, x.R);
+      } else {
+        for (int r = 0; r < 3; ++r)
+          for (int col = 0; col < 3; ++col) x.R[r][col] = G[r][col];
+        for (int k = 0; k < 3; ++k) x.p[k] += q * z[k];
+      }
+  }
+  double* Sa = J.S;
+  double* Sl = J.S + 3;
+  if (revolute) {
+    for (int k = 0; k < 3; ++k) Sa[k] = z[k];
+    cross3(x.p, z, Sl);
+  } else {
+    for (int k = 0; k < 3; ++k) Sa[k] = 0.0, Sl[k] = z[k];
+  }
+  // u = S x v_p; v = v_p + S qd; a = a_p + S qdd - u qd; w = u x v_p - S x a_p.
+  double t0[3], t1[3];
+  cross3(Sa, P.w, J.u);
+  cross3(Sa, P.v, t0);
+  cross3(Sl, P.w, t1);
+  for (int k = 0; k < 3; ++k) J.u[3 + k] = t0[k] + t1[k];
+  const double* ua = J.u;
+  const double* ul = J.u + 3;
+  {
+    double a[3], b2[3], c2[3], d[3], e[3];
+    cross3(ua, P.w, a);
+    cross3(Sa, P.al, b2);
+    cross3(ua, P.v, c2);
+    cross3(ul, P.w, d);
+    cross3(Sa, P.a0, e);
+    cross3(Sl, P.al, t0);
+    for (int k = 0; k < 3; ++k) {
+      J.w[k] = a[k] - b2[k];
+      J.w[3 + k] = (c2[k] + d[k]) - (e[k] + t0[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    x.w[k] = P.w[k] + Sa[k] * qd;
+    x.v[k] = P.v[k] + Sl[k] * qd;
+    x.al[k] = P.al[k] + Sa[k] * qdd - ua[k] * qd;
+    x.a0[k] = P.a0[k] + Sl[k] * qdd - ul[k] * qd;
+  }
+  // Inertia about the base origin: c = m p + R h_b, I = R Ibar_b R^T + 2 (p . cr) 1 - cr p^T -
+  // p cr^T + m ((p . p) 1 - p p^T), cr = R h_b.
+  const double m = pi[0];
+  const double* Ib = pi + 4;  // xx, xy, yy, xz, yz, zz
+  const double Ibf[3][3] = {{Ib[0], Ib[1], Ib[3]}, {Ib[1], Ib[2], Ib[4]}, {Ib[3], Ib[4], Ib[5]}};
+  double cr[3], B[3][3];
+  for (int r = 0; r < 3; ++r) {
+    cr[r] = x.R[r][0] * pi[1] + x.R[r][1] * pi[2] + x.R[r][2] * pi[3];
+    for (int col = 0; col < 3; ++col)
+      B[r][col] = x.R[r][0] * Ibf[0][col] + x.R[r][1] * Ibf[1][col] + x.R[r][2] * Ibf[2][col];
+  }
+  const double pc = x.p[0] * cr[0] + x.p[1] * cr[1] + x.p[2] * cr[2];
+  const double pp = x.p[0] * x.p[0] + x.p[1] * x.p[1] + x.p[2] * x.p[2];
+  static constexpr int kRow[6] = {0, 0, 1, 0, 1, 2}, kCol[6] = {0, 1, 1, 2, 2, 2};
+  C.m = m;
+  for (int k = 0; k < 3; ++k) C.c[k] = m * x.p[k] + cr[k];
+  for (int e = 0; e < 6; ++e) {
+    const int r = kRow[e], col = kCol[e];
+    double I = B[r][0] * x.R[col][0] + B[r][1] * x.R[col][1] + B[r][2] * x.R[col][2];
+    I -= cr[r] * x.p[col] + x.p[r] * cr[col] + m * x.p[r] * x.p[col];
+    if (r == col) I += 2.0 * pc + m * pp;
+    C.I[e] = I;
+  }
+  // Momentum h = I v, force f = I a + v x* h.
+  double* n = C.h;
+  double* l = C.h + 3;
+  {
+    double Iw[3], cv[3], wc[3];
+    sym3(C.I, x.w, Iw);
+    cross3(C.c, x.v, cv);
+    cross3(x.w, C.c, wc);
+    for (int k = 0; k < 3; ++k) n[k] = Iw[k] + cv[k], l[k] = m * x.v[k] + wc[k];
+  }
+  {
+    double Ia[3], ca[3], calpha[3], wn[3], vl[3], wl[3];
+    sym3(C.I, x.al, Ia);
+    cross3(C.c, x.a0, ca);
+    cross3(C.c, x.al, calpha);
+    cross3(x.w, n, wn);
+    cross3(x.v, l, vl);
+    cross3(x.w, l, wl);
+    for (int k = 0; k < 3; ++k) {
+      C.f[k] = (Ia[k] + ca[k]) + (wn[k] + vl[k]);
+      C.f[3 + k] = (m * x.a0[k] - calpha[k]) + wl[k];
+    }
+  }
+  // T = K + K^T - c v^T - v c^T + 2 (v . c) 1 with K = [w]x I.
+  {
+    const double Ifull[3][3] = {{C.I[0], C.I[1], C.I[3]},
+                                {C.I[1], C.I[2], C.I[4]},
+                                {C.I[3], C.I[4], C.I[5]}};
+    double K[3][3];
+    for (int col = 0; col < 3; ++col) {
+      const double ic[3] = {Ifull[0][col], Ifull[1][col], Ifull[2][col]};
+      double wi[3];
+      cross3(x.w, ic, wi);
+      for (int r = 0; r < 3; ++r) K[r][col] = wi[r];
+    }
+    const double vc = x.v[0] * C.c[0] + x.v[1] * C.c[1] + x.v[2] * C.c[2];
+    for (int e = 0; e < 6; ++e) {
+      const int r = kRow[e], col = kCol[e];
+      double T = (K[r][col] + K[col][r]) - (C.c[r] * x.v[col] + x.v[r] * C.c[col]);
+      if (r == col) T += 2.0 * vc;
+      C.T[e] = T;
+    }
+  }
+}
+
+/// Joint j of the backward pass (its composite complete): IC S, PC^T S, D, E.
+__attribute__((always_inline)) inline void backward_joint(const DerivativeComposite& C,
+                                                          DerivativeJoint& J, double* R2) {
+  const double* S = J.S;
+  inertia_apply(C, S, J.R1);
+  {
+    double t[3], ns[3], ls[3];
+    sym3(C.T, S, t);
+    cross3(C.h, S, ns);
+    cross3(C.h + 3, S + 3, ls);
+    for (int k = 0; k < 3; ++k) R2[k] = t[k] + ns[k] + 2.0 * ls[k];
+  }
+  double Iw[6], Pu[6], Iu[6], PS[6], sf[3], sl[3], saf[3];
+  inertia_apply(C, J.w, Iw);
+  p_apply(C, J.u, Pu);
+  inertia_apply(C, J.u, Iu);
+  p_apply(C, S, PS);
+  cross3(S, C.f, sf);
+  cross3(S + 3, C.f + 3, sl);
+  cross3(S, C.f + 3, saf);
+  for (int k = 0; k < 3; ++k) {
+    J.D[k] = (sf[k] + sl[k]) + Iw[k] - Pu[k];
+    J.D[3 + k] = saf[k] + Iw[3 + k] - Pu[3 + k];
+  }
+  for (int k = 0; k < 6; ++k) J.E[k] = PS[k] - 2.0 * Iu[k];
+}
+
+__attribute__((always_inline)) inline void add_composite(const DerivativeComposite& from,
+                                                         DerivativeComposite& to) {
+  const double* a = &from.m;
+  double* b = &to.m;
+  for (int e = 0; e < 28; ++e) b[e] += a[e];
+}
+
+/// The passes and the entries (kM: M(q; theta) into *M too).
+template <bool kM>
+void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, const double* qd,
+                           const double* qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd>& dq,
+                           Eigen::Ref<Eigen::MatrixXd>& dqd, Eigen::Ref<Eigen::MatrixXd>* M) {
+  static_assert(sizeof(DerivativeComposite) == 28 * sizeof(double), "composite layout");
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  DerivativeScratch& d = s.derivatives;
+  const Eigen::Index n = d.stride;
+  double* cols = d.columns.data();
+  double* colS = cols;            // 6 columns
+  double* colR1 = cols + 6 * n;   // 6 columns
+  double* colR2 = cols + 12 * n;  // 3 columns
+
+  bool chain = true;
+  for (int i = 0; i < nb; ++i) {
+    d.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
+    chain = chain && bodies[i].parent == i - 1;
+  }
+  for (Eigen::Index i = 0; i < n; i += 8) {
+    Lanes sin_q, cos_q;
+    lane_sincos(Eigen::Map<const Lanes>(d.angle.data() + i), sin_q, cos_q);
+    Eigen::Map<Lanes>(d.sin_angle.data() + i) = sin_q;
+    Eigen::Map<Lanes>(d.cos_angle.data() + i) = cos_q;
+  }
+
+  DerivativeKinematics base{};
+  for (int k = 0; k < 3; ++k) base.R[k][k] = 1.0, base.a0[k] = -model.gravity()[k];
+  for (int i = 0; i < nb; ++i) {
+    const Body& b = bodies[i];
+    const int v = b.v_index;
+    const DerivativeKinematics& P = b.parent >= 0 ? d.kinematics[b.parent] : base;
+    forward_body(b, P, q[b.q_index], d.cos_angle[i], d.sin_angle[i], qd[v], qdd[v], theta + 10 * i,
+                 d.kinematics[i], d.joint[i], d.composite[i]);
+    for (int c = 0; c < 6; ++c) colS[c * n + i] = d.joint[i].S[c];
+    d.last[i] = i;
+  }
+  for (int j = nb - 1; j >= 0; --j) {
+    DerivativeJoint& J = d.joint[j];
+    double R2[3];
+    backward_joint(d.composite[j], J, R2);
+    for (int c = 0; c < 6; ++c) colR1[c * n + j] = J.R1[c];
+    for (int c = 0; c < 3; ++c) colR2[c * n + j] = R2[c];
+    const int p = bodies[j].parent;
+    if (p >= 0) {
+      add_composite(d.composite[j], d.composite[p]);
+      d.last[p] = std::max(d.last[p], d.last[j]);
+    }
+  }
+
+  if (chain) {
+    // Every entry is written: rows j >= k from the composites of j, rows j < k from those of k,
+    // eight rows at a time (the padding rows of the columns are zero and are not stored).
+    for (int k = 0; k < nb; ++k) {
+      const DerivativeJoint& J = d.joint[k];
+      double* cq = dq.col(k).data();
+      double* cqd = dqd.col(k).data();
+      double* cm = kM ? M->col(k).data() : nullptr;
+      for (Eigen::Index j0 = 0; j0 < nb; j0 += 8) {
+        Lanes aq, aqd, am, bq, bqd, bm;
+        const bool below = j0 + 7 >= k, above = j0 < k;
+        if (below) {
+          aq = Lanes::Zero(), aqd = Lanes::Zero(), am = Lanes::Zero();
+          for (int c = 0; c < 6; ++c) {
+            const Lanes r1 = Eigen::Map<const Lanes>(colR1 + c * n + j0);
+            aq += r1 * J.w[c];
+            aqd -= r1 * (2.0 * J.u[c]);
+            if (kM) am += r1 * J.S[c];
+          }
+          for (int c = 0; c < 3; ++c) {
+            const Lanes r2 = Eigen::Map<const Lanes>(colR2 + c * n + j0);
+            aq -= r2 * J.u[c];
+            aqd += r2 * J.S[c];
+          }
+        }
+        if (above) {
+          bq = Lanes::Zero(), bqd = Lanes::Zero(), bm = Lanes::Zero();
+          for (int c = 0; c < 6; ++c) {
+            const Lanes sc = Eigen::Map<const Lanes>(colS + c * n + j0);
+            bq += sc * J.D[c];
+            bqd += sc * J.E[c];
+            if (kM) bm += sc * J.R1[c];
+          }
+        }
+        if (below && above) {
+          Lanes mask;
+          for (int l = 0; l < 8; ++l) mask[l] = j0 + l >= k ? 1.0 : 0.0;
+          aq = mask * aq + (1.0 - mask) * bq;
+          aqd = mask * aqd + (1.0 - mask) * bqd;
+          if (kM) am = mask * am + (1.0 - mask) * bm;
+        } else if (above) {
+          aq = bq, aqd = bqd;
+          if (kM) am = bm;
+        }
+        const Eigen::Index rows = std::min<Eigen::Index>(8, nb - j0);
+        if (rows == 8) {
+          Eigen::Map<Lanes>(cq + j0) = aq;
+          Eigen::Map<Lanes>(cqd + j0) = aqd;
+          if (kM) Eigen::Map<Lanes>(cm + j0) = am;
+        } else {
+          for (Eigen::Index l = 0; l < rows; ++l) {
+            cq[j0 + l] = aq[l];
+            cqd[j0 + l] = aqd[l];
+            if (kM) cm[j0 + l] = am[l];
+          }
+        }
+      }
+    }
+    return;
+  }
+
+  // Trees: the rows of subtree(k), then the ancestors of k; the rest is zero.
+  dq.setZero();
+  dqd.setZero();
+  if (kM) M->setZero();
+  for (int k = 0; k < nb; ++k) {
+    const DerivativeJoint& J = d.joint[k];
+    double* cq = dq.col(k).data();
+    double* cqd = dqd.col(k).data();
+    double* cm = kM ? M->col(k).data() : nullptr;
+    const int last = d.last[k];
+    for (int j = k; j <= last; ++j) {
+      double a = 0, b = 0, mm = 0;
+      for (int c = 0; c < 6; ++c) {
+        const double r1 = colR1[c * n + j];
+        a += r1 * J.w[c];
+        b -= r1 * (2.0 * J.u[c]);
+        if (kM) mm += r1 * J.S[c];
+      }
+      for (int c = 0; c < 3; ++c) {
+        const double r2 = colR2[c * n + j];
+        a -= r2 * J.u[c];
+        b += r2 * J.S[c];
+      }
+      cq[j] = a;
+      cqd[j] = b;
+      if (kM) cm[j] = mm;
+    }
+    for (int j = bodies[k].parent; j >= 0; j = bodies[j].parent) {
+      double a = 0, b = 0, mm = 0;
+      for (int c = 0; c < 6; ++c) {
+        const double sc = colS[c * n + j];
+        a += sc * J.D[c];
+        b += sc * J.E[c];
+        if (kM) mm += sc * J.R1[c];
+      }
+      cq[j] = a;
+      cqd[j] = b;
+      if (kM) cm[j] = mm;
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
 /// The argument checks both entry points share (theta is checked by the caller).
 void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                              const VectorRef& qd, const VectorRef& qdd,
@@ -220,6 +630,16 @@ void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, 
   check_v(fn, "qdd", qdd, model, ws);
   check_output(fn, "dtau_dq", dq.rows(), dq.cols(), model.nv(), model.nv(), model);
   check_output(fn, "dtau_dqd", dqd.rows(), dqd.cols(), model.nv(), model.nv(), model);
+}
+
+/// The fast pass; M (when not null) receives M(q; theta).
+void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                      const VectorRef& qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd> dq,
+                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M) {
+  if (M)
+    rnea_derivatives_fast<true>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M);
+  else
+    rnea_derivatives_fast<false>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M);
 }
 
 }  // namespace

@@ -32,12 +32,34 @@ struct BodyForceBlocks {
   Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles of the bodies, sin and cos
 };
 
+/// Fast inverse-dynamics derivatives: a body's pose and motion about the base origin, in base
+/// coordinates (R: body -> base, p: body origin; velocity (w, v), acceleration (al, a0)).
+struct DerivativeKinematics {
+  double R[3][3];
+  double p[3], w[3], v[3], al[3], a0[3];
+};
+
+/// Fast inverse-dynamics derivatives: what a body adds to the composites of its ancestors, in base
+/// coordinates about the base origin: inertia (m, first moment c, rotational inertia I as xx, xy,
+/// yy, xz, yz, zz), force f and momentum h ([angular, linear]), and the symmetric 3 x 3 block T
+/// (same order as I) of P = [T - [h_angular]x, 0; -2 [h_linear]x, 0].
+struct DerivativeComposite {
+  double m, c[3], I[6], f[6], h[6], T[6];
+};
+
+/// Fast inverse-dynamics derivatives: per joint k, S_k, u_k, w_k, IC_k S_k, D_k and E_k.
+struct DerivativeJoint {
+  double S[6], u[6], w[6], R1[6], D[6], E[6];
+};
+
 /// Inverse-dynamics derivatives (src/algorithms/dynamics_derivatives.cpp): per-body quantities in
 /// base coordinates. The nv x 6 arrays hold one 6-vector [angular, linear] per row (joint).
 struct DerivativeScratch {
   explicit DerivativeScratch(int nb)
       : v(nb), a(nb), S(nb, 6), U(nb, 6), W(nb, 6), R1(nb, 6), R2(nb, 6), D(nb, 6), E(nb, 6),
-        P(nb), last(nb) {}
+        P(nb), last(nb), stride((nb + 7) / 8 * 8), kinematics(nb), composite(nb), joint(nb),
+        columns(Eigen::VectorXd::Zero(15 * stride)), angle(Eigen::VectorXd::Zero(stride)),
+        sin_angle(stride), cos_angle(stride) {}
   std::vector<Motion> v, a;  // body velocities and accelerations (a from the base acceleration -a_g)
   Eigen::Matrix<double, Eigen::Dynamic, 6> S;  // joint axes
   Eigen::Matrix<double, Eigen::Dynamic, 6> U;  // u_k = S_k x v_parent
@@ -48,6 +70,15 @@ struct DerivativeScratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> E;   // PC_k S_k - 2 IC_k u_k
   std::vector<Matrix6d> P;   // composite PC of P_i = v_i x* I_i - I_i v_i x + (I_i v_i) bar x*
   std::vector<int> last;     // last body of each subtree (bodies are numbered depth-first)
+  // The fast pass (the members above are the reference's).
+  Eigen::Index stride;       // nb padded to a multiple of 8
+  std::vector<DerivativeKinematics> kinematics;
+  std::vector<DerivativeComposite> composite;  // own, then (backward pass) subtree sums
+  std::vector<DerivativeJoint> joint;
+  /// Column-major over the joints, stride apart: S (6 columns), IC_j S_j (6), PC_j^T S_j (3: its
+  /// linear part is zero); the padding rows stay zero.
+  Eigen::VectorXd columns;
+  Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles (0 for prismatic), sin, cos
 };
 
 struct Scratch {

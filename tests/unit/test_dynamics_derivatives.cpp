@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "support/test_helpers.hpp"
+#include "../../src/algorithms/dynamics_derivatives_reference.hpp"
 
 namespace ardl::test {
 namespace {
@@ -148,6 +149,48 @@ TEST_P(DynamicsDerivatives, RegressorTimesDerivativesWithEveryJointColumn) {
   inverse_dynamics_derivatives(m, ws, q, qd, qdd, theta.head(m.num_parameters()), dq1, dqd1);
   EXPECT_EQ(dq0, dq1);
   EXPECT_EQ(dqd0, dqd1);
+}
+
+/// Largest |a - b| over the entries, relative to the largest |b| (1 when b is zero).
+double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
+  return (a - b).cwiseAbs().maxCoeff() / scale;
+}
+
+// The fast pass (reduced P, scalar recursion, eight rows at a time) against the reference (one
+// 6 x 6 P per body, Eigen spatial types), entry by entry, with a physical and a non-physical theta.
+TEST_P(DynamicsDerivatives, FastPassMatchesReferenceEntryByEntry) {
+  const Model& m = robot().model;
+  Workspace ws(m), ref_ws(m);
+  std::mt19937 rng(16);
+  const int n = m.nv();
+  const ParameterLayout inertial = ParameterLayout::inertial(m);
+  double worst = 0;
+  for (int t = 0; t < 3; ++t) {
+    const Eigen::VectorXd theta =
+        t == 0 ? Eigen::VectorXd(m.parameters()) : random_vector(rng, m.num_parameters(), 2.0);
+    const Eigen::VectorXd q = random_configuration(m, rng), qd = random_vector(rng, n),
+                          qdd = random_vector(rng, n);
+    Eigen::MatrixXd dq(n, n), dqd(n, n), M(n, n), dq_ref(n, n), dqd_ref(n, n), M_ref(n, n);
+    regressor_times_derivatives(m, ws, inertial, q, qd, qdd, theta, dq, dqd, M);
+    Eigen::Ref<Eigen::MatrixXd> M_ref_ref(M_ref);
+    detail::rnea_derivatives_reference(m, ref_ws.scratch(), q, qd, qdd, theta.data(), dq_ref,
+                                       dqd_ref, &M_ref_ref);
+    for (const auto& [a, b] : {std::pair<const Eigen::MatrixXd*, const Eigen::MatrixXd*>{&dq, &dq_ref},
+                               {&dqd, &dqd_ref}, {&M, &M_ref}}) {
+      const double e = entrywise_error(*a, *b);
+      EXPECT_LT(e, 1e-12) << robot().label;
+      worst = std::max(worst, e);
+    }
+    // Zero exactly where the reference is (joints on different branches).
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        if (dq_ref(j, k) == 0.0 && dqd_ref(j, k) == 0.0 && M_ref(j, k) == 0.0)
+          EXPECT_TRUE(dq(j, k) == 0.0 && dqd(j, k) == 0.0 && M(j, k) == 0.0)
+              << robot().label << " (" << j << ", " << k << ")";
+  }
+  std::printf("[ %s ] fast vs reference, worst entry / largest entry: %.2e\n",
+              robot().label.c_str(), worst);
 }
 
 TEST_P(DynamicsDerivatives, VelocityIdentities) {
