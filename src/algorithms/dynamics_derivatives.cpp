@@ -25,6 +25,9 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
 
 #include "../detail/lane_sincos.hpp"
 #include "common.hpp"
@@ -289,6 +292,31 @@ __attribute__((always_inline)) inline void p_apply(const DerivativeComposite& C,
   for (int r = 0; r < 3; ++r) y[r] = t[r] + xn[r], y[3 + r] = 2.0 * xl[r];
 }
 
+/// Lanes l >= first from `from`, the others from `to` (0 <= first < 8).
+__attribute__((always_inline)) inline Lanes blend_lanes(const Lanes& from, const Lanes& to,
+                                                        int first) {
+#ifdef __AVX512F__
+  const __mmask8 m = static_cast<__mmask8>(0xFFu << first);
+  Lanes r;
+  _mm512_storeu_pd(r.data(), _mm512_mask_blend_pd(m, _mm512_loadu_pd(to.data()),
+                                                  _mm512_loadu_pd(from.data())));
+  return r;
+#else
+  Lanes r = to;
+  for (int l = first; l < 8; ++l) r[l] = from[l];
+  return r;
+#endif
+}
+
+/// p[0 .. rows) = x[0 .. rows) (rows <= 8).
+__attribute__((always_inline)) inline void store_lanes(double* p, const Lanes& x, Eigen::Index rows) {
+#ifdef __AVX512F__
+  _mm512_mask_storeu_pd(p, static_cast<__mmask8>((1u << rows) - 1u), _mm512_loadu_pd(x.data()));
+#else
+  for (Eigen::Index l = 0; l < rows; ++l) p[l] = x[l];
+#endif
+}
+
 /// One body of the forward pass: pose, axis, motion, u, w, and its own composite terms.
 __attribute__((always_inline)) inline void forward_body(const Body& b, const DerivativeKinematics& P,
                                                         double q, double c, double s, double qd,
@@ -547,11 +575,10 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
           }
         }
         if (below && above) {
-          Lanes mask;
-          for (int l = 0; l < 8; ++l) mask[l] = j0 + l >= k ? 1.0 : 0.0;
-          aq = mask * aq + (1.0 - mask) * bq;
-          aqd = mask * aqd + (1.0 - mask) * bqd;
-          if (kM) am = mask * am + (1.0 - mask) * bm;
+          const int first = static_cast<int>(k - j0);
+          aq = blend_lanes(aq, bq, first);
+          aqd = blend_lanes(aqd, bqd, first);
+          if (kM) am = blend_lanes(am, bm, first);
         } else if (above) {
           aq = bq, aqd = bqd;
           if (kM) am = bm;
@@ -562,11 +589,9 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
           Eigen::Map<Lanes>(cqd + j0) = aqd;
           if (kM) Eigen::Map<Lanes>(cm + j0) = am;
         } else {
-          for (Eigen::Index l = 0; l < rows; ++l) {
-            cq[j0 + l] = aq[l];
-            cqd[j0 + l] = aqd[l];
-            if (kM) cm[j0 + l] = am[l];
-          }
+          store_lanes(cq + j0, aq, rows);
+          store_lanes(cqd + j0, aqd, rows);
+          if (kM) store_lanes(cm + j0, am, rows);
         }
       }
     }
