@@ -9,6 +9,8 @@
 // Benchmarks are named LIB/FUNCTION/DOF:
 //   ARDL          the public API with its default argument checks (sizes, finiteness)
 //   ARDL-nocheck  the same with ws.set_check_finite(false) (sizes are still checked)
+//   ARDL-reference  the previous implementation of the derivatives
+//                 (detail::rnea_derivatives_reference, 6 x 6 composites, no checks)
 //   KDL           ChainIdSolver_RNE::CartToJnt (inverse_dynamics), ChainDynParam::JntToMass
 //                 (mass_matrix), ::JntToCoriolis (coriolis_times_velocity), ::JntToGravity
 //                 (gravity_torques); the KDL states are preloaded as KDL::JntArray, so no copies

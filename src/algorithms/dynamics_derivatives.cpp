@@ -21,6 +21,11 @@
 // One forward pass (v, a, u, w, f, P), one backward pass (the composites and the four vectors
 // per joint), then O(1) per pair of a joint and an ancestor. Bodies are numbered depth-first
 // (Model), so subtree(k) is the index range [k, last_k], and v_index is the body index.
+//
+// Two implementations of these equations: rnea_derivatives_reference (Eigen spatial types, one
+// 6 x 6 P per body; the first one, kept for the tests to compare with entry by entry and for
+// bench_dynamics' ARDL-reference rows) and the fast pass the entry points run (P in a reduced
+// form, plain scalars; see "The fast pass" below).
 #include "ardl/algorithms/dynamics_derivatives.hpp"
 
 #include <algorithm>
