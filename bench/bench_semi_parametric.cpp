@@ -98,7 +98,8 @@ std::unique_ptr<ardl::control::Controller> gmm_controller(int components) {
   o.range.head(3 * n) = r.upper - r.lower;
   o.range.tail(n).setConstant(1.0);
   o.max_components = components;
-  o.delta = 0.005;  // narrow enough that the reference fills the cap
+  o.delta = 0.005;         // narrow enough that the reference fills the cap
+  o.min_support = 1e-300;  // no pruning: the cap stays full, the cost measured is the cap's
   ardl::control::SemiParametricOptions s;
   s.composite = r.composite();
   s.control_input = ardl::control::ResidualInput::Desired;
@@ -117,16 +118,26 @@ void tick(ardl::control::Controller& c, int k) {
 }
 
 /// Registers a benchmark of `c` after `warm_up` ticks; the timed ticks continue along the states.
+/// The mixture's component count, for the counter of the timed ticks (0 for other models).
+int components_of(const ardl::control::Controller& c) {
+  const auto* sp = dynamic_cast<const ardl::control::SemiParametricController*>(&c);
+  const auto* g = sp ? dynamic_cast<const ardl::learning::SemiParametricGaussianMixture*>(&sp->residual_model()) : nullptr;
+  return g ? g->mixture().components() : 0;
+}
+
 void add(const std::string& name, std::shared_ptr<ardl::control::Controller> c, int warm_up,
          const std::string& label = {}) {
   benchmark::RegisterBenchmark(name.c_str(), [c, warm_up, label](benchmark::State& state) {
     c->reset();
     int k = 0;
     for (; k < warm_up; ++k) tick(*c, k);
+    double components = 0.0;
     for (auto _ : state) {
       tick(*c, k);
+      components += components_of(*c);
       if (++k == kStates) k = warm_up;  // a jump back in time: rare, part of the average
     }
+    if (components > 0.0) state.counters["mean_components"] = components / static_cast<double>(state.iterations());
     const auto* sp = dynamic_cast<const ardl::control::SemiParametricController*>(c.get());
     if (sp) state.counters["memory_MB"] = static_cast<double>(sp->residual_model().memory_bytes()) / 1e6;
     if (!label.empty()) state.SetLabel(label);
