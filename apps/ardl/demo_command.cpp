@@ -143,6 +143,9 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
     g.range.head(3 * n) = upper - lower;
     g.range.tail(n) = residual_range(model, samples);
     g.max_components = o.gmm_components;
+    // Initial component widths of a fifth of each range: 0.1 (the FIGMN default) left the LWR
+    // IV's runs sensitive to rounding and diverged on two of four reference seeds, 0.2 did not.
+    g.delta = 0.2;
     learning::SemiParametricGaussianMixtureOptions gs;
     gs.consistency = o.consistency;
     residual = std::make_unique<learning::SemiParametricGaussianMixture>(

@@ -536,6 +536,9 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
     DerivativeJoint& J = d.joint[j];
     double R2[3];
     backward_joint(d.composite[j], J, R2);
+    double torque = 0.0;  // S_j^T f_j of the subtree: the joint torque, as RNEA gives it
+    for (int c = 0; c < 6; ++c) torque += J.S[c] * d.composite[j].f[c];
+    d.tau[j] = torque;
     for (int c = 0; c < 6; ++c) colR1[c * n + j] = J.R1[c];
     for (int c = 0; c < 3; ++c) colR2[c * n + j] = R2[c];
     const int p = bodies[j].parent;
@@ -694,8 +697,8 @@ void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const Vecto
 
 void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                  const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
-                                 const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
-                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dq, Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
   const char* fn = "regressor_times_derivatives";
   detail::check_workspace(fn, model, ws);
@@ -705,19 +708,40 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
   detail::check_state_and_outputs(fn, model, ws, q, qd, qdd, dtau_dq, dtau_dqd);
   detail::check_output(fn, "dtau_dqdd", dtau_dqdd.rows(), dtau_dqdd.cols(), model.nv(), model.nv(),
                        model);
+  if (tau.size() != model.nv())
+    detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
                            &dtau_dqdd);
+  const Eigen::VectorXd& body_torque = ws.scratch().derivatives.tau;
+  for (int j = 0; j < model.nv(); ++j) tau[model.body(j).v_index] = body_torque[j];
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.body(j).v_index;
-    if (int c = layout.joint_column(j, "Fv"); c >= 0) dtau_dqd(v, v) += theta[c];
+    if (int c = layout.joint_column(j, "Fv"); c >= 0) {
+      dtau_dqd(v, v) += theta[c];
+      tau[v] += theta[c] * qd[v];
+    }
     if (int c = layout.joint_column(j, "Fc"); c >= 0) {
       const double width = layout.coulomb_width(j), t = std::tanh(qd[v] / width);
       dtau_dqd(v, v) += theta[c] * (1.0 - t * t) / width;
+      tau[v] += theta[c] * t;
     }
-    if (int c = layout.joint_column(j, "Ia"); c >= 0) dtau_dqdd(v, v) += theta[c];
+    if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(j, "Ia"); c >= 0) {
+      dtau_dqdd(v, v) += theta[c];
+      tau[v] += theta[c] * qdd[v];
+    }
   }
+}
+
+void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
+  Eigen::VectorXd& tau = ws.scratch().derivatives.tau_out;
+  regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, tau, dtau_dq, dtau_dqd, dtau_dqdd);
 }
 
 }  // namespace ardl

@@ -5,7 +5,6 @@
 #include "ardl/algorithms/dynamics_derivatives.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
-#include "ardl/regressors/regressors.hpp"
 
 namespace ardl::control {
 
@@ -28,8 +27,7 @@ struct CorrectionState {
     const int nq = model.nq(), nv = model.nv();
     for (std::size_t i = 0; i < kept.size(); ++i) theta[kept[i]] = dtheta[static_cast<Eigen::Index>(i)];
     const auto q = x.head(nq), qd = x.segment(nq, nv), qdd = x.tail(nv);
-    h = inverse_dynamics_regressor_times(model, ws, layout, q, qd, qdd, theta);
-    regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, G.leftCols(nq), G.middleCols(nq, nv),
+    regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, h, G.leftCols(nq), G.middleCols(nq, nv),
                                 G.rightCols(nv));
   }
 };

@@ -59,7 +59,7 @@ struct DerivativeScratch {
       : v(nb), a(nb), S(nb, 6), U(nb, 6), W(nb, 6), R1(nb, 6), R2(nb, 6), D(nb, 6), E(nb, 6),
         P(nb), last(nb), stride((nb + 7) / 8 * 8), kinematics(nb), composite(nb), joint(nb),
         columns(Eigen::VectorXd::Zero(15 * stride)), angle(Eigen::VectorXd::Zero(stride)),
-        sin_angle(stride), cos_angle(stride) {}
+        sin_angle(stride), cos_angle(stride), tau(Eigen::VectorXd::Zero(nb)), tau_out(Eigen::VectorXd::Zero(nb)) {}
   std::vector<Motion> v, a;  // body velocities and accelerations (a from the base acceleration -a_g)
   Eigen::Matrix<double, Eigen::Dynamic, 6> S;  // joint axes
   Eigen::Matrix<double, Eigen::Dynamic, 6> U;  // u_k = S_k x v_parent
@@ -79,6 +79,8 @@ struct DerivativeScratch {
   /// linear part is zero); the padding rows stay zero.
   Eigen::VectorXd columns;
   Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles (0 for prismatic), sin, cos
+  Eigen::VectorXd tau;      // per body: S_j^T f_j of the fast pass (the joint torque)
+  Eigen::VectorXd tau_out;  // the torque of regressor_times_derivatives when the caller wants none
 };
 
 struct Scratch {

@@ -2,7 +2,8 @@
 // (what a rigid-body model cannot represent), on a shortened protocol of the paper's experiment
 // (feedback only 0-2 s, learning 2-26 s, frozen 26-30 s) with the gains `ardl demo` designs: in
 // the frozen window they track better and need less feedback than composite adaptation alone
-// (the paper's finding, §4.1.3-4.1.4), and worse without the consistency transform.
+// (the paper's finding, §4.1.3-4.1.4), and worse without the consistency transform. The Gaussian
+// mixture runs the paper's whole protocol (16 / 96 / 112 s).
 #include <ardl/control/regressor_correction.hpp>
 #include <ardl/learning/semi_parametric_gaussian_mixture.hpp>
 #include <ardl/learning/semi_parametric_rbf_network.hpp>
@@ -81,6 +82,7 @@ struct Setup {
       lo = lo.cwiseMin(tau), hi = hi.cwiseMax(tau);
     }
     g.range.tail(n) = (0.1 * (hi - lo)).cwiseMax(0.01);
+    g.delta = 0.2;  // as ardl demo sets it
     learning::SemiParametricGaussianMixtureOptions gs;
     gs.consistency = consistency;
     control::SemiParametricOptions o;
@@ -92,12 +94,13 @@ struct Setup {
             g, base.size(), control::regressor_correction(model, layout, base), gs),
         o);
   }
-  sim::RunSummary run(control::Controller& c) const {
+  /// The shortened protocol, or the paper's (16 / 96 / 112 s) with `full`.
+  sim::RunSummary run(control::Controller& c, bool full = false) const {
     sim::Simulation simulation(model, model_path("kuka_lwr4.xml"));  // damping and friction loss on
     sim::ExperimentOptions eo;
-    eo.feedback_end = 2.0;
-    eo.learning_end = 26.0;
-    eo.end = 30.0;
+    eo.feedback_end = full ? 16.0 : 2.0;
+    eo.learning_end = full ? 96.0 : 26.0;
+    eo.end = full ? 112.0 : 30.0;
     return sim::run_experiment(simulation, c, reference, eo);
   }
 };
@@ -107,21 +110,27 @@ const Setup& setup() {
   return s;
 }
 
-const sim::RunSummary& composite_run() {
-  static const sim::RunSummary r = [] {
+const sim::RunSummary& composite_run(bool full) {
+  static const sim::RunSummary short_run = [] {
     control::CompositeAdaptiveController c(setup().model, setup().layout, setup().base, setup().gains,
                                            setup().composite_options());
-    return setup().run(c);
+    return setup().run(c, false);
   }();
-  return r;
+  static const sim::RunSummary full_run = [] {
+    control::CompositeAdaptiveController c(setup().model, setup().layout, setup().base, setup().gains,
+                                           setup().composite_options());
+    return setup().run(c, true);
+  }();
+  return full ? full_run : short_run;
 }
 
 /// The frozen-window figures of a semi-parametric controller with and without the consistency
 /// transform against composite adaptation, printed and checked (at most `factor` of its errors).
-void compare(const char* what, control::Controller& with, control::Controller& without, double factor) {
-  const sim::RunSummary& composite = composite_run();
+void compare(const char* what, control::Controller& with, control::Controller& without, double factor,
+             bool full) {
+  const sim::RunSummary& composite = composite_run(full);
   ASSERT_TRUE(composite.completed) << composite.status;
-  const sim::RunSummary consistent = setup().run(with), inconsistent = setup().run(without);
+  const sim::RunSummary consistent = setup().run(with, full), inconsistent = setup().run(without, full);
   ASSERT_TRUE(consistent.completed) << consistent.status;
   const sim::PhaseSummary &c = composite.phases.back(), &sp = consistent.phases.back();
   ASSERT_EQ(sp.name, "frozen");
@@ -141,12 +150,15 @@ void compare(const char* what, control::Controller& with, control::Controller& w
 
 TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
   const auto with = setup().semi_parametric_rbf(true), without = setup().semi_parametric_rbf(false);
-  compare("semi-parametric RBF network", *with, *without, 0.5);
+  compare("semi-parametric RBF network", *with, *without, 0.5, false);
 }
 
+// The mixture on the paper's whole protocol (80 s of learning), as `ardl demo` runs it: its runs
+// are sensitive to small changes (docs/adaptive_control.md), and 24 s of learning is not enough
+// for it to settle.
 TEST(SemiParametricInMujoco, GaussianMixtureTracksBetterThanCompositeAdaptationWithFriction) {
   const auto with = setup().semi_parametric_gmm(true), without = setup().semi_parametric_gmm(false);
-  compare("semi-parametric Gaussian mixture", *with, *without, 0.9);
+  compare("semi-parametric Gaussian mixture", *with, *without, 0.9, true);
 }
 
 }  // namespace

@@ -149,6 +149,20 @@ TEST_P(DynamicsDerivatives, RegressorTimesDerivativesWithEveryJointColumn) {
   inverse_dynamics_derivatives(m, ws, q, qd, qdd, theta.head(m.num_parameters()), dq1, dqd1);
   EXPECT_EQ(dq0, dq1);
   EXPECT_EQ(dqd0, dqd1);
+  // The torque of the same pass is Y theta, every joint column included; the derivatives are
+  // those of the form without it.
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd dq2(n, n), dqd2(n, n), dqdd2(n, n);
+  regressor_times_derivatives(m, ws, layout, q, qd, qdd, theta, tau, dq2, dqd2, dqdd2);
+  const Eigen::VectorXd expected = inverse_dynamics_regressor_times(m, fd_ws, layout, q, qd, qdd, theta);
+  EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, expected.cwiseAbs().maxCoeff()))
+      << robot().label;
+  EXPECT_EQ(dq2, dq);
+  EXPECT_EQ(dqd2, dqd);
+  EXPECT_EQ(dqdd2, dqdd);
+  Eigen::VectorXd short_tau(n - 1);
+  EXPECT_THROW(regressor_times_derivatives(m, ws, layout, q, qd, qdd, theta, short_tau, dq2, dqd2, dqdd2),
+               DimensionError);
 }
 
 /// Largest |a - b| over the entries, relative to the largest |b| (1 when b is zero).

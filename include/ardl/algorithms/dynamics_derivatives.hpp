@@ -41,13 +41,15 @@ void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const Vecto
                                   Eigen::Ref<Eigen::MatrixXd> dtau_dqd);
 ///@}
 
+///@{
 /// Partial derivatives of tau = Y(q, qd, qdd) theta for the columns of `layout`
 /// (inverse_dynamics_regressor_times): the inertial part as inverse_dynamics_derivatives(), plus
 /// the per-joint columns, Fv + Fc (1 - tanh^2(qd / width)) / width on the diagonal of
 /// d tau / d qd and Ia on the diagonal of d tau / d qdd = M(q; theta) + diag(Ia). These are the
 /// blocks G = [d/dq, d/dqd, d/dqdd] of (Y theta) that the semi-parametric Gaussian mixture's
 /// consistency transform uses. O(n d), no allocation; every entry is
-/// written. The three outputs must be different matrices.
+/// written. The three outputs must be different matrices. The second form also writes tau = Y
+/// theta itself (size model.nv()), a by-product of the same pass.
 ///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); theta: layout.size() (need not be physical);
 /// dtau_dq, dtau_dqd, dtau_dqdd: model.nv() x model.nv() (dtau_dq as in
@@ -61,5 +63,11 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
                                  const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqdd);
+void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dq, Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd);
+///@}
 
 }  // namespace ardl

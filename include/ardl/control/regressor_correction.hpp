@@ -17,8 +17,8 @@ namespace ardl::control {
 using RegressorCorrection = learning::ParametricCorrection;
 
 /// The RegressorCorrection of a robot: h is inverse dynamics with the "parameters" E_b dtheta
-/// (gravity and the layout's joint columns included), G its analytical derivatives
-/// (regressor_times_derivatives), O(n^2) per call. The function owns copies of the model,
+/// (gravity and the layout's joint columns included) and G its analytical derivatives, both from
+/// one pass of regressor_times_derivatives, O(n d) per call. The function owns copies of the model,
 /// layout and base parameters and its workspace, which copies of the function share; a call
 /// does not allocate, and calls must not overlap (one thread per function and its copies).
 /// @throws InvalidArgumentError if the layout or the base parameters were made for another model.
