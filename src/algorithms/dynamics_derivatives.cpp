@@ -34,6 +34,7 @@
 #include <immintrin.h>
 #endif
 
+#include "../detail/joint_rotation.hpp"
 #include "../detail/lane_sincos.hpp"
 #include "common.hpp"
 #include "dynamics_derivatives_reference.hpp"
@@ -248,35 +249,6 @@ __attribute__((always_inline)) inline void sym3(const double* s, const double* x
   y[2] = s[3] * x[0] + s[4] * x[1] + s[5] * x[2];
 }
 
-/// R = G R_J(q) and z = G a for a revolute joint about a = sign e_k (as in base_frame_blocks.cpp).
-template <int kAxis>
-__attribute__((always_inline)) inline void turn_about_axis(const double (&G)[3][3], double c,
-                                                           double s, double sign,
-                                                           double (&R)[3][3], double* z) {
-  constexpr int k1 = (kAxis + 1) % 3, k2 = (kAxis + 2) % 3;
-  const double sk = sign * s;
-  for (int r = 0; r < 3; ++r) {
-    z[r] = sign * G[r][kAxis];
-    R[r][kAxis] = G[r][kAxis];
-    R[r][k1] = c * G[r][k1] + sk * G[r][k2];
-    R[r][k2] = c * G[r][k2] - sk * G[r][k1];
-  }
-}
-
-/// R = G R_J(q) for a general unit axis (Rodrigues).
-__attribute__((always_inline)) inline void turn_about(const Eigen::Vector3d& a,
-                                                      const double (&G)[3][3], double c, double s,
-                                                      double (&R)[3][3]) {
-  const double t = 1.0 - c;
-  const double RJ[3][3] = {
-      {c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y()},
-      {t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x()},
-      {t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z()}};
-  for (int r = 0; r < 3; ++r)
-    for (int col = 0; col < 3; ++col)
-      R[r][col] = G[r][0] * RJ[0][col] + G[r][1] * RJ[1][col] + G[r][2] * RJ[2][col];
-}
-
 /// y = IC x for a composite inertia (m, c, I): (I xa + c x xl, m xl - c x xa).
 __attribute__((always_inline)) inline void inertia_apply(const DerivativeComposite& C,
                                                          const double* x, double* y) {
@@ -343,14 +315,14 @@ __attribute__((always_inline)) inline void forward_body(const Body& b, const Der
   double z[3];
   const bool revolute = b.joint_type != JointType::Prismatic;
   switch (revolute ? b.axis_index : -2) {
-    case 0: turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z); break;
-    case 1: turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z); break;
-    case 2: turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z); break;
+    case 0: detail::turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z); break;
+    case 1: detail::turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z); break;
+    case 2: detail::turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z); break;
     default:
       for (int r = 0; r < 3; ++r)
         z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
       if (revolute) {
-        turn_about(b.axis, G, c, s, x.R);
+        detail::turn_about(b.axis, G, c, s, x.R);
       } else {
         for (int r = 0; r < 3; ++r)
           for (int col = 0; col < 3; ++col) x.R[r][col] = G[r][col];
