@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ardl/ardl.hpp"
 #include "ardl/control/controller.hpp"
 #include "ardl/sim/sim.hpp"
 #include "support/mujoco_oracle.hpp"
@@ -157,5 +158,40 @@ inline CsvTable read_csv(const std::string& path) {
   }
   return t;
 }
+
+/// The LWR IV experiment as `ardl demo` sets it up: base parameters of the inertial layout, the
+/// demo's reference (amplitude 0.5 rad), one period of it sampled, K_D from a 20 rad/s bandwidth
+/// (Lambda 10), mass-normalised adaptation gains at rate 1 and the demo's composite options.
+struct LwrDemoSetup {
+  Model model = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  ParameterLayout layout = ParameterLayout::inertial(model);
+  BaseParameters base = compute_base_parameters(model, layout);
+  Eigen::VectorXd theta_true = base.project(layout.parameters(model));
+  sim::FourierTrajectory reference{model, [] {
+                                     sim::FourierTrajectoryOptions o;
+                                     o.max_amplitude = 0.5;
+                                     return o;
+                                   }()};
+  Eigen::MatrixXd q, qd, qdd;  // one period of the reference
+  control::TrackingGains gains;
+
+  LwrDemoSetup() {
+    const int n = model.nv(), samples = 200;
+    q.resize(n, samples), qd.resize(n, samples), qdd.resize(n, samples);
+    for (int k = 0; k < samples; ++k) reference.evaluate(10.0 * k / samples, q.col(k), qd.col(k), qdd.col(k));
+    gains = control::TrackingGains::uniform(n, 10.0, 1.0);
+    gains.kd = control::inertia_scaled_feedback_gains(model, q, 20.0, 1e-3);
+  }
+  Eigen::VectorXd adaptation_gains() const {
+    return control::mass_normalized_adaptation_gains(model, layout, base, q, qd, qdd, 1.0);
+  }
+  control::CompositeAdaptiveOptions composite_options() const {
+    control::CompositeAdaptiveOptions o;
+    o.p0_diagonal = adaptation_gains();
+    o.lambda0 = 0.1;
+    o.k0 = 10.0 * o.p0_diagonal.maxCoeff();
+    return o;
+  }
+};
 
 }  // namespace ardl::test

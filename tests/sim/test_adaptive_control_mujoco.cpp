@@ -10,40 +10,14 @@
 namespace ardl::test {
 namespace {
 
-struct Setup {
-  Model model = io::load_urdf(model_path("kuka_lwr4.urdf"));
-  ParameterLayout layout = ParameterLayout::inertial(model);
-  BaseParameters base = compute_base_parameters(model, layout);
-  Eigen::VectorXd theta_true = base.project(layout.parameters(model));
-  sim::FourierTrajectory reference{model, [] {
-                                     sim::FourierTrajectoryOptions o;
-                                     o.max_amplitude = 0.5;
-                                     return o;
-                                   }()};
-  Eigen::MatrixXd q, qd, qdd;  // one period of the reference
-  control::TrackingGains gains;
-
-  Setup() {
-    const int n = model.nv(), samples = 200;
-    q.resize(n, samples), qd.resize(n, samples), qdd.resize(n, samples);
-    for (int k = 0; k < samples; ++k) reference.evaluate(10.0 * k / samples, q.col(k), qd.col(k), qdd.col(k));
-    gains = control::TrackingGains::uniform(n, 10.0, 1.0);
-    gains.kd = control::inertia_scaled_feedback_gains(model, q, 20.0, 1e-3);
-  }
-  Eigen::VectorXd adaptation_gains() const {
-    return control::mass_normalized_adaptation_gains(model, layout, base, q, qd, qdd, 1.0);
-  }
+struct Setup : LwrDemoSetup {
   std::unique_ptr<control::Controller> direct() const {
     control::DirectAdaptiveOptions o;
     o.gamma_diagonal = adaptation_gains();
     return std::make_unique<control::DirectAdaptiveController>(model, layout, base, gains, o);
   }
   std::unique_ptr<control::Controller> composite() const {
-    control::CompositeAdaptiveOptions o;
-    o.p0_diagonal = adaptation_gains();
-    o.lambda0 = 0.1;
-    o.k0 = 10.0 * o.p0_diagonal.maxCoeff();
-    return std::make_unique<control::CompositeAdaptiveController>(model, layout, base, gains, o);
+    return std::make_unique<control::CompositeAdaptiveController>(model, layout, base, gains, composite_options());
   }
   sim::RunSummary run(control::Controller& c, bool friction) const {
     sim::SimulationOptions so;

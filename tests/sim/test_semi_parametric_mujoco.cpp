@@ -16,32 +16,7 @@
 namespace ardl::test {
 namespace {
 
-struct Setup {
-  Model model = io::load_urdf(model_path("kuka_lwr4.urdf"));
-  ParameterLayout layout = ParameterLayout::inertial(model);
-  BaseParameters base = compute_base_parameters(model, layout);
-  sim::FourierTrajectory reference{model, [] {
-                                     sim::FourierTrajectoryOptions o;
-                                     o.max_amplitude = 0.5;
-                                     return o;
-                                   }()};
-  Eigen::MatrixXd q, qd, qdd;  // one period of the reference
-  control::TrackingGains gains;
-
-  Setup() {
-    const int n = model.nv(), samples = 200;
-    q.resize(n, samples), qd.resize(n, samples), qdd.resize(n, samples);
-    for (int k = 0; k < samples; ++k) reference.evaluate(10.0 * k / samples, q.col(k), qd.col(k), qdd.col(k));
-    gains = control::TrackingGains::uniform(n, 10.0, 1.0);
-    gains.kd = control::inertia_scaled_feedback_gains(model, q, 20.0, 1e-3);
-  }
-  control::CompositeAdaptiveOptions composite_options() const {
-    control::CompositeAdaptiveOptions o;
-    o.p0_diagonal = control::mass_normalized_adaptation_gains(model, layout, base, q, qd, qdd, 1.0);
-    o.lambda0 = 0.1;
-    o.k0 = 10.0 * o.p0_diagonal.maxCoeff();
-    return o;
-  }
+struct Setup : LwrDemoSetup {
   /// Each input's range along the reference, widened by half of it on either side.
   void input_box(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
     const Eigen::Index n = q.rows();
