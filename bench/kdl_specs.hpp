@@ -21,7 +21,7 @@ inline std::vector<KdlBodySpec> kdl_specs_from_model(const Model& model) {
   std::vector<KdlBodySpec> specs(model.num_bodies());
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = model.body(i);
-    if (b.parent != i - 1 || b.v_index != i || b.q_index != i)
+    if (b.parent != i - 1 || model.joint_model(i).idx_v() != i || model.joint_model(i).idx_q() != i)
       throw std::invalid_argument("kdl_specs_from_model: model \"" + model.name() +
                                   "\" is not a serial chain in body order (body " +
                                   std::to_string(i) + ")");

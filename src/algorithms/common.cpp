@@ -29,10 +29,11 @@ void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<con
   const Motion a0 = base_acceleration(model);
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
-    s.X[i] = joint_transform(b, q[b.q_index]);
-    s.S[i] = motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
-    const Motion wJ = qd_r ? s.S[i] * qd_r[b.v_index] : vJ;
+    const JointModel& J = model.joint_model(i);
+    s.X[i] = J.transform(q.data());
+    s.S[i] = J.motion_subspace();
+    const Motion vJ = s.S[i] * qd[J.idx_v()];
+    const Motion wJ = qd_r ? s.S[i] * qd_r[J.idx_v()] : vJ;
     const int p = b.parent;
     if (p >= 0) {
       s.v[i] = s.X[i].apply(s.v[p]) + vJ;
@@ -43,7 +44,7 @@ void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<con
       s.w[i] = wJ;
       s.a[i] = s.X[i].apply(a0);
     }
-    s.a[i] += s.S[i] * qdd[b.v_index] + cross(s.v[i], wJ);
+    s.a[i] += s.S[i] * qdd[J.idx_v()] + cross(s.v[i], wJ);
   }
 }
 
@@ -53,10 +54,10 @@ void base_frame_axes(const Model& model, Scratch& s, bool velocity_axes) {
     const int p = bodies[i].parent;
     s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
     const Motion Sw = s.Xw[i].apply_inverse(s.S[i]);
-    s.Sw.row(bodies[i].v_index) << Sw.angular.transpose(), Sw.linear.transpose();
+    s.Sw.row(model.joint_model(i).idx_v()) << Sw.angular.transpose(), Sw.linear.transpose();
     if (velocity_axes) {
       const Motion Sdw = s.Xw[i].apply_inverse(cross(s.v[i], s.S[i]));
-      s.Sdw.row(bodies[i].v_index) << Sdw.angular.transpose(), Sdw.linear.transpose();
+      s.Sdw.row(model.joint_model(i).idx_v()) << Sdw.angular.transpose(), Sdw.linear.transpose();
     }
   }
 }

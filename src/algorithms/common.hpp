@@ -41,34 +41,13 @@ void check_output(const char* function, const char* argument, Eigen::Index rows,
                   Eigen::Index expected_rows, Eigen::Index expected_cols, const Model& model);
 int check_frame(const char* function, const Model& model, int frame);
 
-/// Joint motion subspace of a body in its own coordinates.
-inline Motion motion_subspace(const Body& b) {
-  if (b.joint_type == JointType::Prismatic) return {Eigen::Vector3d::Zero(), b.axis};
-  return {b.axis, Eigen::Vector3d::Zero()};
-}
-
-/// X_i(q) = X_J(q) X_T: parent body -> body i. For a rotation by angle q about the unit axis a,
-/// the body axes in joint axes are R = c 1 + s [a]x + (1 - c) a a^T (Rodrigues), and E = R^T E_T.
-__attribute__((always_inline)) inline Transform joint_transform(const Body& b, double q) {
-  const Transform& XT = b.joint_placement;
-  if (b.joint_type == JointType::Prismatic)
-    return {XT.rotation, XT.translation + XT.rotation.transpose() * (q * b.axis)};
-  const double c = std::cos(q), s = std::sin(q), t = 1.0 - c;
-  const Eigen::Vector3d& a = b.axis;
-  Eigen::Matrix3d Rt;  // R^T
-  Rt << c + t * a.x() * a.x(), t * a.x() * a.y() + s * a.z(), t * a.x() * a.z() - s * a.y(),
-      t * a.x() * a.y() - s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() + s * a.x(),
-      t * a.x() * a.z() + s * a.y(), t * a.y() * a.z() - s * a.x(), c + t * a.z() * a.z();
-  return {Rt * XT.rotation, XT.translation};
-}
-
-/// Fills scratch.X and scratch.S for all bodies.
+/// Fills scratch.X (X_i(q) = X_J(q) X_T) and scratch.S (the motion subspaces) for all bodies.
 inline void update_joint_transforms(const Model& model, Scratch& s,
                                     const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const auto& bodies = model.bodies();
+  const auto& joints = model.joint_models();
   for (int i = 0; i < model.num_bodies(); ++i) {
-    s.X[i] = joint_transform(bodies[i], q[bodies[i].q_index]);
-    s.S[i] = motion_subspace(bodies[i]);
+    s.X[i] = joints[i].transform(q.data());
+    s.S[i] = joints[i].motion_subspace();
   }
 }
 

@@ -58,7 +58,7 @@ void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, 
     const Force f2 = detail::inertia_times(ICj, s.S[j]);
     const Force f3(s.BCtop[j].transpose() * s.S[j].angular + s.BCbottom[j].transpose() * s.S[j].linear,
                    Eigen::Vector3d::Zero());
-    const int vj = bodies[j].v_index;
+    const int vj = model.joint_model(j).idx_v();
     C(vj, vj) = dot(s.S[j], f1);
     if (bodies[j].parent < 0) continue;
     double F1[6], F2[6], F3[6];
@@ -73,7 +73,7 @@ void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, 
       for (int i = 0; i < j; ++i) C(vj, i) = row[i] + row3[i];
     } else {
       for (int i = bodies[j].parent; i >= 0; i = bodies[i].parent) {
-        const int vi = bodies[i].v_index;
+        const int vi = model.joint_model(i).idx_v();
         C(vi, vj) = detail::axis_dot(s.Sw, vi, F1);
         C(vj, vi) = detail::axis_dot(s.Sdw, vi, F2) + detail::axis_dot(s.Sw, vi, F3);
       }
@@ -81,7 +81,7 @@ void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, 
   }
   for (int j = 0; j < nb; ++j)
     for (int i = bodies[j].subtree_end; i < nb; ++i)
-      C(bodies[i].v_index, bodies[j].v_index) = C(bodies[j].v_index, bodies[i].v_index) = 0.0;
+      C(model.joint_model(i).idx_v(), model.joint_model(j).idx_v()) = C(model.joint_model(j).idx_v(), model.joint_model(i).idx_v()) = 0.0;
 }
 
 }  // namespace
@@ -103,16 +103,69 @@ const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const 
   return coriolis_matrix(model, ws, q, qd, model.parameters());
 }
 
-const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
-                                               const VectorRef& q, const VectorRef& qd,
-                                               const VectorRef& theta) {
-  const char* fn = "coriolis_times_velocity";
+void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> C) {
+  checked_coriolis_matrix("coriolis_matrix_into", model, ws, q, qd, model.parameters(), C);
+}
+
+namespace {
+
+/// coriolis_times_velocity_into() with the checks naming `fn`.
+void checked_coriolis_times_velocity(const char* fn, const Model& model, Workspace& ws,
+                                     const VectorRef& q, const VectorRef& qd,
+                                     const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> out) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
-  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, detail::results(ws).tau);
+  detail::check_output(fn, "out", out.size(), 1, model.nv(), 1, model);
+  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, out);
+}
+
+/// coriolis_transpose_times_velocity_into() with the checks naming `fn`:
+/// (C^T qd)_j = (v_j x S_j) . sum over the subtree of j of the momenta I_k v_k.
+void checked_coriolis_transpose_times_velocity(const char* fn, const Model& model, Workspace& ws,
+                                               const VectorRef& q, const VectorRef& qd,
+                                               const VectorRef& theta,
+                                               Eigen::Ref<Eigen::VectorXd> out) {
+  detail::check_workspace(fn, model, ws);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_theta(fn, theta, model, ws);
+  detail::check_output(fn, "out", out.size(), 1, model.nv(), 1, model);
+  auto& s = ws.scratch();
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  detail::update_joint_transforms(model, s, q);
+  detail::velocities(model, s, qd);
+  for (int i = 0; i < nb; ++i) s.f[i] = detail::inertia_times(theta.data() + 10 * i, s.v[i]);
+  for (int i = nb - 1; i >= 0; --i) {
+    out[model.joint_model(i).idx_v()] = dot(cross(s.v[i], s.S[i]), s.f[i]);
+    const int p = bodies[i].parent;
+    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+  }
+}
+
+}  // namespace
+
+const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
+                                               const VectorRef& q, const VectorRef& qd,
+                                               const VectorRef& theta) {
+  checked_coriolis_times_velocity("coriolis_times_velocity", model, ws, q, qd, theta,
+                                  detail::results(ws).tau);
   return ws.tau();
+}
+
+void coriolis_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, const VectorRef& theta,
+                                  Eigen::Ref<Eigen::VectorXd> out) {
+  checked_coriolis_times_velocity("coriolis_times_velocity_into", model, ws, q, qd, theta, out);
+}
+
+void coriolis_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> out) {
+  checked_coriolis_times_velocity("coriolis_times_velocity_into", model, ws, q, qd,
+                                  model.parameters(), out);
 }
 
 const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
@@ -123,24 +176,22 @@ const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,
                                                          const VectorRef& q, const VectorRef& qd,
                                                          const VectorRef& theta) {
-  // (C^T qd)_j = (v_j x S_j) . sum over the subtree of j of the momenta I_k v_k.
-  const char* fn = "coriolis_transpose_times_velocity";
-  detail::check_workspace(fn, model, ws);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_theta(fn, theta, model, ws);
-  auto& s = ws.scratch();
-  const auto& bodies = model.bodies();
-  const int nb = model.num_bodies();
-  detail::update_joint_transforms(model, s, q);
-  detail::velocities(model, s, qd);
-  for (int i = 0; i < nb; ++i) s.f[i] = detail::inertia_times(theta.data() + 10 * i, s.v[i]);
-  for (int i = nb - 1; i >= 0; --i) {
-    detail::results(ws).ctqd[bodies[i].v_index] = dot(cross(s.v[i], s.S[i]), s.f[i]);
-    const int p = bodies[i].parent;
-    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
-  }
+  checked_coriolis_transpose_times_velocity("coriolis_transpose_times_velocity", model, ws, q, qd,
+                                            theta, detail::results(ws).ctqd);
   return ws.ctqd();
+}
+
+void coriolis_transpose_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                            const VectorRef& qd, const VectorRef& theta,
+                                            Eigen::Ref<Eigen::VectorXd> out) {
+  checked_coriolis_transpose_times_velocity("coriolis_transpose_times_velocity_into", model, ws,
+                                            q, qd, theta, out);
+}
+
+void coriolis_transpose_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                            const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> out) {
+  checked_coriolis_transpose_times_velocity("coriolis_transpose_times_velocity_into", model, ws,
+                                            q, qd, model.parameters(), out);
 }
 
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,

@@ -20,7 +20,8 @@
 //                               M_jk             = S_j . (IC_k S_k).
 // One forward pass (v, a, u, w, f, P), one backward pass (the composites and the four vectors
 // per joint), then O(1) per pair of a joint and an ancestor. Bodies are numbered depth-first
-// (Model), so subtree(k) is the index range [k, last_k], and v_index is the body index.
+// (Model), so subtree(k) is the index range [k, last_k], and each joint has one
+// velocity coordinate at its body index (idx_v = i).
 //
 // Two implementations of these equations: rnea_derivatives_reference (Eigen spatial types, one
 // 6 x 6 P per body; the first one, kept for the tests to compare with entry by entry and for
@@ -103,15 +104,16 @@ void rnea_derivatives_reference(const Model& model, Scratch& s, const VectorRef&
   // Forward pass: kinematics, body forces and P_i in base coordinates.
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
+    const JointModel& J = model.joint_model(i);
     const int p = b.parent;
-    s.X[i] = joint_transform(b, q[b.q_index]);
+    s.X[i] = J.transform(q.data());
     s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
-    const Motion S = s.Xw[i].apply_inverse(motion_subspace(b));
+    const Motion S = s.Xw[i].apply_inverse(J.motion_subspace());
     const Motion vp = p >= 0 ? d.v[p] : Motion{};
     const Motion& ap = p >= 0 ? d.a[p] : a0;
-    const double qdi = qd[b.v_index];
+    const double qdi = qd[J.idx_v()];
     d.v[i] = vp + S * qdi;
-    d.a[i] = ap + S * qdd[b.v_index] + cross(d.v[i], S) * qdi;
+    d.a[i] = ap + S * qdd[J.idx_v()] + cross(d.v[i], S) * qdi;
     const Motion u = cross(S, vp);
     const Motion w = cross(u, vp) - cross(S, ap);
     set_row(d.S, i, S);
@@ -158,9 +160,8 @@ void rnea_derivatives_reference(const Model& model, Scratch& s, const VectorRef&
     R2[c] = d.R2.col(c).data();
     Sc[c] = d.S.col(c).data();
   }
-  bool prefix_chain = true;  // the ancestors of k are exactly 0 .. k-1
   for (int k = 0; k < nb; ++k) {
-    prefix_chain = prefix_chain && bodies[k].parent == k - 1;
+    const bool prefix_chain = k < model.chain_prefix();  // the ancestors of k are exactly 0 .. k-1
     double w[6], u[6], u2[6], sk[6], Dk[6], Ek[6], R1k[6];
     for (int c = 0; c < 6; ++c) {
       w[c] = d.W(k, c);
@@ -295,40 +296,15 @@ __attribute__((always_inline)) inline void store_lanes(double* p, const Lanes& x
 }
 
 /// One body of the forward pass: pose, axis, motion, u, w, and its own composite terms.
-__attribute__((always_inline)) inline void forward_body(const Body& b, const DerivativeKinematics& P,
+__attribute__((always_inline)) inline void forward_body(const JointModel& joint, const DerivativeKinematics& P,
                                                         double q, double c, double s, double qd,
                                                         double qdd, const double* pi,
                                                         DerivativeKinematics& x,
                                                         DerivativeJoint& J,
                                                         DerivativeComposite& C) {
-  const Transform& XT = b.joint_placement;
-  double G[3][3];
-  for (int r = 0; r < 3; ++r) {
-    x.p[r] = P.p[r] + P.R[r][0] * XT.translation[0] + P.R[r][1] * XT.translation[1] +
-             P.R[r][2] * XT.translation[2];
-    for (int col = 0; col < 3; ++col)
-      G[r][col] = b.placement_rotates ? P.R[r][0] * XT.rotation(col, 0) +
-                                            P.R[r][1] * XT.rotation(col, 1) +
-                                            P.R[r][2] * XT.rotation(col, 2)
-                                      : P.R[r][col];
-  }
   double z[3];
-  const bool revolute = b.joint_type != JointType::Prismatic;
-  switch (revolute ? b.axis_index : -2) {
-    case 0: detail::turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z); break;
-    case 1: detail::turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z); break;
-    case 2: detail::turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z); break;
-    default:
-      for (int r = 0; r < 3; ++r)
-        z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
-      if (revolute) {
-        detail::turn_about(b.axis, G, c, s, x.R);
-      } else {
-        for (int r = 0; r < 3; ++r)
-          for (int col = 0; col < 3; ++col) x.R[r][col] = G[r][col];
-        for (int k = 0; k < 3; ++k) x.p[k] += q * z[k];
-      }
-  }
+  detail::compose_joint_pose(joint, P.R, P.p, q, c, s, x.R, x.p, z);
+  const bool revolute = joint.rotational();
   double* Sa = J.S;
   double* Sl = J.S + 3;
   if (revolute) {
@@ -481,25 +457,16 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
   double* colR1 = cols + 6 * n;   // 6 columns
   double* colR2 = cols + 12 * n;  // 3 columns
 
-  bool chain = true;
-  for (int i = 0; i < nb; ++i) {
-    d.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
-    chain = chain && bodies[i].parent == i - 1;
-  }
-  for (Eigen::Index i = 0; i < n; i += 8) {
-    Lanes sin_q, cos_q;
-    lane_sincos(Eigen::Map<const Lanes>(d.angle.data() + i), sin_q, cos_q);
-    Eigen::Map<Lanes>(d.sin_angle.data() + i) = sin_q;
-    Eigen::Map<Lanes>(d.cos_angle.data() + i) = cos_q;
-  }
+  compute_joint_sines(model, s.sines, q);
 
   DerivativeKinematics base{};
   for (int k = 0; k < 3; ++k) base.R[k][k] = 1.0, base.a0[k] = -model.gravity()[k];
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
-    const int v = b.v_index;
+    const JointModel& J = model.joint_model(i);
+    const int v = J.idx_v();
     const DerivativeKinematics& P = b.parent >= 0 ? d.kinematics[b.parent] : base;
-    forward_body(b, P, q[b.q_index], d.cos_angle[i], d.sin_angle[i], qd[v], qdd[v], theta + 10 * i,
+    forward_body(J, P, q[J.idx_q()], s.sines.cos[i], s.sines.sin[i], qd[v], qdd[v], theta + 10 * i,
                  d.kinematics[i], d.joint[i], d.composite[i]);
     for (int c = 0; c < 6; ++c) colS[c * n + i] = d.joint[i].S[c];
     d.last[i] = i;
@@ -520,7 +487,7 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
     }
   }
 
-  if (chain) {
+  if (model.is_chain()) {
     // Every entry is written: rows j >= k from the composites of j, rows j < k from those of k,
     // eight rows at a time (the padding rows of the columns are zero and are not stored).
     for (int k = 0; k < nb; ++k) {
@@ -686,10 +653,10 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
   detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
                            &dtau_dqdd);
   const Eigen::VectorXd& body_torque = ws.scratch().derivatives.tau;
-  for (int j = 0; j < model.nv(); ++j) tau[model.body(j).v_index] = body_torque[j];
+  for (int j = 0; j < model.nv(); ++j) tau[model.joint_model(j).idx_v()] = body_torque[j];
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.body(j).v_index;
+    const int v = model.joint_model(j).idx_v();
     if (int c = layout.joint_column(j, "Fv"); c >= 0) {
       dtau_dqd(v, v) += theta[c];
       tau[v] += theta[c] * qd[v];

@@ -67,9 +67,10 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
   // Pass 1: velocities, velocity-product accelerations c_i (in s.a), bias forces p_i (in s.f).
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
-    s.X[i] = detail::joint_transform(b, q[b.q_index]);
-    s.S[i] = detail::motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
+    const JointModel& J = model.joint_model(i);
+    s.X[i] = J.transform(q.data());
+    s.S[i] = J.motion_subspace();
+    const Motion vJ = s.S[i] * qd[J.idx_v()];
     const int p = b.parent;
     s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
     s.a[i] = cross(s.v[i], vJ);
@@ -90,7 +91,7 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
     s.D[i] = dot(s.S[i], s.U[i]);
     if (!(s.D[i] > kSingularRatio * (s.D[i] + s.D_removed[i])))
       check_not_singular(fn, model, s, i);
-    s.u[i] = tau[bodies[i].v_index] - dot(s.S[i], s.f[i]);
+    s.u[i] = tau[model.joint_model(i).idx_v()] - dot(s.S[i], s.f[i]);
     const int p = bodies[i].parent;
     if (p < 0) continue;
     const double inverse_D = 1.0 / s.D[i];
@@ -113,7 +114,7 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
     const int p = bodies[i].parent;
     const Motion a = s.X[i].apply(p >= 0 ? s.a[p] : a0) + s.a[i];
     const double qddi = (s.u[i] - dot(a, s.U[i])) / s.D[i];
-    qdd[bodies[i].v_index] = qddi;
+    qdd[model.joint_model(i).idx_v()] = qddi;
     s.a[i] = a + s.S[i] * qddi;
   }
 }
@@ -136,6 +137,12 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau) {
   return forward_dynamics(model, ws, q, qd, tau, model.parameters());
+}
+
+void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& tau,
+                           Eigen::Ref<Eigen::VectorXd> qdd) {
+  checked_forward_dynamics("forward_dynamics_into", model, ws, q, qd, tau, model.parameters(), qdd);
 }
 
 }  // namespace ardl

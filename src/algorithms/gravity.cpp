@@ -20,7 +20,8 @@ void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, 
   const Eigen::Vector3d a0 = -model.gravity();
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
-    s.X[i] = detail::joint_transform(b, q[b.q_index]);
+    const JointModel& J = model.joint_model(i);
+    s.X[i] = J.transform(q.data());
     const int p = b.parent;
     // a_i = [0; E_i a_p]; f_i = I_i a_i = [h x a; m a].
     s.a[i].linear = s.X[i].rotation * (p >= 0 ? s.a[p].linear : a0);
@@ -28,7 +29,7 @@ void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, 
     s.f[i] = {Eigen::Vector3d(pi[1], pi[2], pi[3]).cross(s.a[i].linear), pi[0] * s.a[i].linear};
   }
   for (int i = nb - 1; i >= 0; --i) {
-    g[bodies[i].v_index] = dot(detail::motion_subspace(bodies[i]), s.f[i]);
+    g[model.joint_model(i).idx_v()] = dot(model.joint_model(i).motion_subspace(), s.f[i]);
     const int p = bodies[i].parent;
     if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
   }
@@ -49,6 +50,11 @@ const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const 
 
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q) {
   return gravity_torques(model, ws, q, model.parameters());
+}
+
+void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          Eigen::Ref<Eigen::VectorXd> g) {
+  checked_gravity_torques("gravity_torques_into", model, ws, q, model.parameters(), g);
 }
 
 }  // namespace ardl

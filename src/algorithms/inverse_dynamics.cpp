@@ -15,9 +15,10 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
   const Motion a0 = with_gravity ? base_acceleration(model) : Motion{};
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
-    s.X[i] = joint_transform(b, q[b.q_index]);
-    s.S[i] = motion_subspace(b);
-    const Motion vJ = s.S[i] * qd[b.v_index];
+    const JointModel& J = model.joint_model(i);
+    s.X[i] = J.transform(q.data());
+    s.S[i] = J.motion_subspace();
+    const Motion vJ = s.S[i] * qd[J.idx_v()];
     const int p = b.parent;
     if (p >= 0) {
       s.v[i] = s.X[i].apply(s.v[p]) + vJ;
@@ -26,12 +27,12 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
       s.v[i] = vJ;
       s.a[i] = s.X[i].apply(a0);
     }
-    if (qdd) s.a[i] += s.S[i] * qdd[b.v_index];
+    if (qdd) s.a[i] += s.S[i] * qdd[J.idx_v()];
     const double* pi = theta + 10 * i;
     s.f[i] = inertia_times(pi, s.a[i]) + cross(s.v[i], inertia_times(pi, s.v[i]));
   }
   for (int i = nb - 1; i >= 0; --i) {
-    tau[bodies[i].v_index] = dot(s.S[i], s.f[i]);
+    tau[model.joint_model(i).idx_v()] = dot(s.S[i], s.f[i]);
     const int p = bodies[i].parent;
     if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
   }
@@ -53,7 +54,7 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
              (cross(s.v[i], Iw) - inertia_times(pi, cross(s.v[i], s.w[i])) + cross(s.w[i], Iv)) * 0.5;
   }
   for (int i = nb - 1; i >= 0; --i) {
-    tau[bodies[i].v_index] = dot(s.S[i], s.f[i]);
+    tau[model.joint_model(i).idx_v()] = dot(s.S[i], s.f[i]);
     const int p = bodies[i].parent;
     if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
   }
@@ -96,18 +97,50 @@ const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const
   return inverse_dynamics(model, ws, q, qd, qdd, model.parameters());
 }
 
-const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
-                                          const VectorRef& qd, const VectorRef& qd_r,
-                                          const VectorRef& qdd_r, const VectorRef& theta) {
-  const char* fn = "slotine_li_torques";
+void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& qdd,
+                           Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_inverse_dynamics("inverse_dynamics_into", model, ws, q, qd, qdd, model.parameters(), tau);
+}
+
+namespace {
+
+/// slotine_li_torques_into() with the checks naming `fn`.
+void checked_slotine_li_torques(const char* fn, const Model& model, Workspace& ws,
+                                const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
+                                const VectorRef& qdd_r, const VectorRef& theta,
+                                Eigen::Ref<Eigen::VectorXd> tau) {
   detail::check_workspace(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qd_r", qd_r, model, ws);
   detail::check_v(fn, "qdd_r", qdd_r, model, ws);
   detail::check_theta(fn, theta, model, ws);
-  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), detail::results(ws).tau);
+  detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), tau);
+}
+
+}  // namespace
+
+const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
+                                          const VectorRef& qd, const VectorRef& qd_r,
+                                          const VectorRef& qdd_r, const VectorRef& theta) {
+  checked_slotine_li_torques("slotine_li_torques", model, ws, q, qd, qd_r, qdd_r, theta,
+                             detail::results(ws).tau);
   return ws.tau();
+}
+
+void slotine_li_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+                             const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_slotine_li_torques("slotine_li_torques_into", model, ws, q, qd, qd_r, qdd_r, theta, tau);
+}
+
+void slotine_li_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+                             Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_slotine_li_torques("slotine_li_torques_into", model, ws, q, qd, qd_r, qdd_r,
+                             model.parameters(), tau);
 }
 
 const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,

@@ -19,7 +19,7 @@ void world_column(const Model& model, const detail::Scratch& s, int j, const Eig
                   Eigen::Ref<Eigen::MatrixXd> J) {
   const Body& b = model.bodies()[j];
   const Eigen::Vector3d z = s.world[j].rotation * b.axis;
-  const int c = b.v_index;
+  const int c = model.joint_model(j).idx_v();
   if (b.joint_type == JointType::Prismatic) {
     J.col(c).head<3>().setZero();
     J.col(c).tail<3>() = z;
@@ -105,7 +105,7 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
     const Body& b = model.bodies()[j];
     const Eigen::Vector3d z = s.world[j].rotation * b.axis;
     const Eigen::Vector3d z_dot = omega(j).cross(z);
-    const int c = b.v_index;
+    const int c = model.joint_model(j).idx_v();
     if (b.joint_type == JointType::Prismatic) {
       Jdot.col(c).tail<3>() = z_dot;
     } else {
@@ -121,7 +121,7 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
     for (int j = f.body; j >= 0; j = model.bodies()[j].parent)
       world_column(model, s, j, Xf.translation, J);
     for (int j = f.body; j >= 0; j = model.bodies()[j].parent) {
-      const int c = model.bodies()[j].v_index;
+      const int c = model.joint_model(j).idx_v();
       Jdot.col(c).head<3>() -= wf.cross(J.col(c).head<3>().eval());
       Jdot.col(c).tail<3>() -= wf.cross(J.col(c).tail<3>().eval());
     }

@@ -28,7 +28,7 @@ void velocities(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::Ve
   const auto& bodies = model.bodies();
   for (int i = 0; i < model.num_bodies(); ++i) {
     const int p = bodies[i].parent;
-    s.v[i] = s.S[i] * qd[bodies[i].v_index];
+    s.v[i] = s.S[i] * qd[model.joint_model(i).idx_v()];
     if (p >= 0) s.v[i] += s.X[i].apply(s.v[p]);
   }
 }

@@ -33,21 +33,21 @@ void checked_mass_matrix(const char* fn, const Model& model, Workspace& ws, cons
     prefix_chain = prefix_chain && bodies[i].parent == i - 1;
     double F[6];
     detail::to_array(s.Xw[i].apply_transpose(detail::inertia_times(Ic + 10 * i, s.S[i])), F);
-    const int vi = bodies[i].v_index;
+    const int vi = model.joint_model(i).idx_v();
     if (prefix_chain) {
       double* col = &M(0, vi);
       detail::axis_dot_rows(s.Sw, 0, i + 1, F, col);
       for (int j = 0; j < i; ++j) M(vi, j) = col[j];
     } else {
       for (int j = i; j >= 0; j = bodies[j].parent)
-        M(bodies[j].v_index, vi) = M(vi, bodies[j].v_index) = detail::axis_dot(s.Sw, bodies[j].v_index, F);
+        M(model.joint_model(j).idx_v(), vi) = M(vi, model.joint_model(j).idx_v()) = detail::axis_dot(s.Sw, model.joint_model(j).idx_v(), F);
     }
   }
   // Entries of bodies in different branches are zero. Bodies are numbered depth-first, so the
   // subtree of j is [j, subtree_end); for a chain there is nothing to do.
   for (int j = 0; j < nb; ++j)
     for (int i = bodies[j].subtree_end; i < nb; ++i)
-      M(bodies[i].v_index, bodies[j].v_index) = M(bodies[j].v_index, bodies[i].v_index) = 0.0;
+      M(model.joint_model(i).idx_v(), model.joint_model(j).idx_v()) = M(model.joint_model(j).idx_v(), model.joint_model(i).idx_v()) = 0.0;
 }
 
 }  // namespace
@@ -65,6 +65,11 @@ const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const Vect
 
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q) {
   return mass_matrix(model, ws, q, model.parameters());
+}
+
+void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
+                      Eigen::Ref<Eigen::MatrixXd> M) {
+  checked_mass_matrix("mass_matrix_into", model, ws, q, model.parameters(), M);
 }
 
 }  // namespace ardl

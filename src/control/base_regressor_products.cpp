@@ -4,6 +4,7 @@
 
 #include "../algorithms/common.hpp"
 #include "ardl/core/errors.hpp"
+#include "../detail/workspace_results.hpp"
 #include "../regressors/regressor_internal.hpp"
 
 namespace ardl::control {
@@ -49,7 +50,8 @@ const Eigen::VectorXd& BaseRegressorProducts::times(const Eigen::Ref<const Eigen
   detail::check_size(fn, "theta_b", theta_b.size(), base_.size(), "base.size()", model_);
   if (ws_.check_finite()) detail::check_finite(fn, "theta_b", theta_b, model_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
-  ardl::detail::slotine_li_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_);
+  ardl::detail::slotine_li_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, theta_full_,
+                                           ardl::detail::results(ws_).tau);
   return ws_.tau();
 }
 
@@ -60,7 +62,8 @@ const Eigen::VectorXd& BaseRegressorProducts::transpose_times(
   const char* fn = "BaseRegressorProducts::transpose_times";
   check_state(fn, model_, ws_, q, qd, qd_r, qdd_r);
   ardl::detail::check_v(fn, "s", s, model_, ws_);
-  ardl::detail::slotine_li_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, s);
+  ardl::detail::slotine_li_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r, s,
+                                                     ardl::detail::results(ws_).regressor_product);
   const Eigen::VectorXd& full = ws_.regressor_product();
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
   return transpose_b_;
@@ -77,7 +80,9 @@ const Eigen::VectorXd& BaseRegressorProducts::times_and_transpose_times(
   ardl::detail::check_v(fn, "s", s, model_, ws_);
   for (std::size_t k = 0; k < kept_.size(); ++k) theta_full_[kept_[k]] = theta_b[static_cast<Eigen::Index>(k)];
   ardl::detail::slotine_li_times_and_transpose_times_unchecked(model_, ws_, layout_, q, qd, qd_r, qdd_r,
-                                                               theta_full_, s);
+                                                               theta_full_, s,
+                                                               ardl::detail::results(ws_).tau,
+                                                               ardl::detail::results(ws_).regressor_product);
   const Eigen::VectorXd& full = ws_.regressor_product();
   for (std::size_t k = 0; k < kept_.size(); ++k) transpose_b_[static_cast<Eigen::Index>(k)] = full[kept_[k]];
   return ws_.tau();

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "ardl/spatial/spatial.hpp"
+#include "joint_sines.hpp"
 
 namespace ardl::detail {
 
@@ -18,8 +19,7 @@ struct BodyForceBlocks {
   explicit BodyForceBlocks(int nb)
       : stride((nb + 7) / 8 * 8),
         kinematics(Eigen::VectorXd::Zero(kKinematicsRows * stride)),
-        K(Eigen::VectorXd::Zero(kBlockRows * stride)),
-        angle(Eigen::VectorXd::Zero(stride)), sin_angle(stride), cos_angle(stride) {}
+        K(Eigen::VectorXd::Zero(kBlockRows * stride)) {}
   /// R (9, column-major), p, V (angular, linear), W (angular), A (angular, linear) (3 each):
   /// see src/regressors/base_frame_blocks.cpp.
   static constexpr int kKinematicsRows = 27;
@@ -29,7 +29,6 @@ struct BodyForceBlocks {
   Eigen::Index stride;
   Eigen::VectorXd kinematics;
   Eigen::VectorXd K;
-  Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles of the bodies, sin and cos
 };
 
 /// Fast inverse-dynamics derivatives: a body's pose and motion about the base origin, in base
@@ -58,8 +57,7 @@ struct DerivativeScratch {
   explicit DerivativeScratch(int nb)
       : v(nb), a(nb), S(nb, 6), U(nb, 6), W(nb, 6), R1(nb, 6), R2(nb, 6), D(nb, 6), E(nb, 6),
         P(nb), last(nb), stride((nb + 7) / 8 * 8), kinematics(nb), composite(nb), joint(nb),
-        columns(Eigen::VectorXd::Zero(15 * stride)), angle(Eigen::VectorXd::Zero(stride)),
-        sin_angle(stride), cos_angle(stride), tau(Eigen::VectorXd::Zero(nb)), tau_out(Eigen::VectorXd::Zero(nb)) {}
+        columns(Eigen::VectorXd::Zero(15 * stride)), tau(Eigen::VectorXd::Zero(nb)), tau_out(Eigen::VectorXd::Zero(nb)) {}
   std::vector<Motion> v, a;  // body velocities and accelerations (a from the base acceleration -a_g)
   Eigen::Matrix<double, Eigen::Dynamic, 6> S;  // joint axes
   Eigen::Matrix<double, Eigen::Dynamic, 6> U;  // u_k = S_k x v_parent
@@ -78,7 +76,6 @@ struct DerivativeScratch {
   /// Column-major over the joints, stride apart: S (6 columns), IC_j S_j (6), PC_j^T S_j (3: its
   /// linear part is zero); the padding rows stay zero.
   Eigen::VectorXd columns;
-  Eigen::VectorXd angle, sin_angle, cos_angle;  // joint angles (0 for prismatic), sin, cos
   Eigen::VectorXd tau;      // per body: S_j^T f_j of the fast pass (the joint torque)
   Eigen::VectorXd tau_out;  // the torque of regressor_times_derivatives when the caller wants none
 };
@@ -88,7 +85,7 @@ struct Scratch {
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -108,6 +105,7 @@ struct Scratch {
   BodyForceBlocks blocks;        // regressors: body force blocks in base coordinates
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   DerivativeScratch derivatives; // inverse-dynamics derivatives
+  JointSines sines;              // sin and cos of the joint angles, for the pass that fills them
 };
 
 }  // namespace ardl::detail

@@ -135,6 +135,28 @@ Eigen::VectorXd Model::friction() const {
   return per_joint(bodies_, [](const Body& b) { return b.dynamics.friction; });
 }
 
+void Model::index_joints() {
+  const std::size_t nb = bodies_.size();
+  joints_.clear();
+  idx_qs_.assign(nb, 0), idx_vs_.assign(nb, 0), nqs_.assign(nb, 0), nvs_.assign(nb, 0);
+  parents_.assign(nb, -1), depths_.assign(nb, 0), subtree_ends_.assign(nb, 0);
+  nq_ = nv_ = 0;
+  chain_prefix_ = 0;
+  bool chain = true;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Body& b = bodies_[i];
+    joints_.emplace_back(b.joint_type, b.axis, b.joint_placement, nq_, nv_);
+    const JointModel& J = joints_.back();
+    idx_qs_[i] = J.idx_q(), idx_vs_[i] = J.idx_v(), nqs_[i] = J.nq(), nvs_[i] = J.nv();
+    nq_ += J.nq(), nv_ += J.nv();
+    parents_[i] = b.parent;
+    depths_[i] = b.parent >= 0 ? depths_[static_cast<std::size_t>(b.parent)] + 1 : 0;
+    subtree_ends_[i] = b.subtree_end;
+    chain = chain && b.parent == static_cast<int>(i) - 1;
+    if (chain) chain_prefix_ = static_cast<int>(i) + 1;
+  }
+}
+
 double Model::total_mass() const {
   double m = 0.0;
   for (int i = 0; i < num_bodies(); ++i) m += parameters_[10 * i];

@@ -232,9 +232,6 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
       b.parent = host;
       b.joint_placement = Transform::from_pose(joint_pose.rotation, joint_pose.translation);
       b.axis = j.axis.normalized();
-      for (int k = 0; k < 3; ++k)
-        if (std::abs(b.axis[k]) == 1.0) b.axis_index = k, b.axis_sign = b.axis[k];
-      b.placement_rotates = !b.joint_placement.rotation.isIdentity(0.0);
       b.limits = j.limits;
       if (j.type == JointType::Continuous) {
         b.limits.lower = -std::numeric_limits<double>::infinity();
@@ -242,7 +239,6 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
       }
       b.dynamics = j.dynamics;
       const int index = static_cast<int>(model.bodies_.size());
-      b.q_index = b.v_index = index;
       model.bodies_.push_back(b);
       params.push_back(Vector10d::Zero());
       if (host >= 0) model.bodies_[host].children.push_back(index);
@@ -274,6 +270,7 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
            "dynamics raises; regressors and identification work)");
   }
   model.diagnostics_ = std::move(diagnostics);
+  model.index_joints();
 
   model.parameters_.resize(10 * static_cast<Eigen::Index>(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i)

@@ -50,42 +50,17 @@ struct BodyState {
 /// v_j x S_j to row v of Sdw for kMomentum. Every index is a compile-time constant (the axis by
 /// a switch), so that on a chain the state stays in registers from one body to the next.
 template <BlockKind kKind>
-__attribute__((always_inline)) inline void step(const Body& b, const BodyState& parent, double q,
+__attribute__((always_inline)) inline void step(const JointModel& J, const BodyState& parent, double q,
                                                 double c, double s, double qd, double qd_r,
                                                 double qdd_r, BodyState& x, Scratch& scratch) {
   constexpr bool kMomentum = kKind == BlockKind::kMomentum;
-  // Pose: R = G R_J(q), G = R_parent E_T^T; p = p_parent + R_parent r_T (+ q z, prismatic).
-  const Transform& XT = b.joint_placement;
-  double G[3][3];
-  for (int r = 0; r < 3; ++r) {
-    x.p[r] = parent.p[r];
-    for (int k = 0; k < 3; ++k) x.p[r] += parent.R[r][k] * XT.translation[k];
-    for (int col = 0; col < 3; ++col)
-      G[r][col] = b.placement_rotates ? parent.R[r][0] * XT.rotation(col, 0) +
-                                            parent.R[r][1] * XT.rotation(col, 1) +
-                                            parent.R[r][2] * XT.rotation(col, 2)
-                                      : parent.R[r][col];  // URDF joints usually have rpy = 0
-  }
-  // Joint axis in base coordinates (the rotation about it leaves it alone).
+  // Pose: R = R_parent E_T^T R_J(q); p = p_parent + R_parent r_T (+ q z, prismatic).
   Vec z;
-  const bool revolute = b.joint_type != JointType::Prismatic;
-  switch (revolute ? b.axis_index : -2) {
-    case 0: detail::turn_about_axis<0>(G, c, s, b.axis_sign, x.R, z.data()); break;
-    case 1: detail::turn_about_axis<1>(G, c, s, b.axis_sign, x.R, z.data()); break;
-    case 2: detail::turn_about_axis<2>(G, c, s, b.axis_sign, x.R, z.data()); break;
-    default:
-      for (int r = 0; r < 3; ++r) z[r] = G[r][0] * b.axis[0] + G[r][1] * b.axis[1] + G[r][2] * b.axis[2];
-      if (revolute) {
-        detail::turn_about(b.axis, G, c, s, x.R);
-      } else {
-        for (int r = 0; r < 3; ++r)
-          for (int col = 0; col < 3; ++col) x.R[r][col] = G[r][col];
-        for (int k = 0; k < 3; ++k) x.p[k] += q * z[k];
-      }
-  }
+  detail::compose_joint_pose(J, parent.R, parent.p.data(), q, c, s, x.R, x.p.data(), z.data());
+  const bool revolute = J.rotational();
   const Vec zero{0.0, 0.0, 0.0};
   const Vec S_angular = revolute ? z : zero, S_linear = revolute ? cross3(x.p, z) : z;
-  const int v = b.v_index;
+  const int v = J.idx_v();
   for (int k = 0; k < 3; ++k) scratch.Sw(v, k) = S_angular[k], scratch.Sw(v, 3 + k) = S_linear[k];
 
   // Velocities and reference acceleration about the base origin: no frame changes needed.
@@ -148,22 +123,23 @@ void recursion(const Model& model, Scratch& s, const double* q, const double* qd
   BodyState previous = base, parent;
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
-    const int v = b.v_index;
+    const JointModel& J = model.joint_model(i);
+    const int v = J.idx_v();
     const double qd_ref = kKind == BlockKind::kSlotineLi ? qd_r[v] : qd[v];
     const double qdd_ref = kKind == BlockKind::kMomentum ? 0.0 : qdd_r[v];
     // The two branches stay apart: one step() through a reference to either state made GCC keep
     // a chain's state in memory (7 DOF Y 277 -> 409 ns).
     if constexpr (kChain) {
       BodyState x;
-      step<kKind>(b, previous, q[b.q_index], blocks.cos_angle[i], blocks.sin_angle[i], qd[v],
+      step<kKind>(J, previous, q[J.idx_q()], s.sines.cos[i], s.sines.sin[i], qd[v],
                   qd_ref, qdd_ref, x, s);
       store_state<kKind>(x, kin, n, i);
       previous = x;
     } else {
       if (b.parent >= 0) load_state<kKind>(parent, kin, n, b.parent);
       BodyState x;
-      step<kKind>(b, b.parent >= 0 ? parent : base, q[b.q_index], blocks.cos_angle[i],
-                  blocks.sin_angle[i], qd[v], qd_ref, qdd_ref, x, s);
+      step<kKind>(J, b.parent >= 0 ? parent : base, q[J.idx_q()], s.sines.cos[i],
+                  s.sines.sin[i], qd[v], qd_ref, qdd_ref, x, s);
       store_state<kKind>(x, kin, n, i);
     }
   }
@@ -172,26 +148,13 @@ void recursion(const Model& model, Scratch& s, const double* q, const double* qd
 template <BlockKind kKind>
 void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
                   const double* qd_r, const double* qdd_r) {
-  const auto& bodies = model.bodies();
-  BodyForceBlocks& blocks = s.blocks;
   // The velocities are first read only after the sines: ask for them now, so that inputs not in
   // cache arrive together (a controller's are hot; a benchmark cycling over many states' not).
   const int nv = model.nv();
   for (const double* x : {qd, qd_r, qdd_r})
     if (x != nullptr && nv > 0) __builtin_prefetch(x), __builtin_prefetch(x + nv - 1);
-  // sin and cos of every joint angle at once, eight lanes at a time.
-  bool chain = true;
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    blocks.angle[i] = bodies[i].joint_type == JointType::Prismatic ? 0.0 : q[bodies[i].q_index];
-    chain = chain && bodies[i].parent == i - 1;
-  }
-  for (Eigen::Index i = 0; i < blocks.stride; i += 8) {
-    Lanes sin_q, cos_q;
-    lane_sincos(Eigen::Map<const Lanes>(blocks.angle.data() + i), sin_q, cos_q);
-    Eigen::Map<Lanes>(blocks.sin_angle.data() + i) = sin_q;
-    Eigen::Map<Lanes>(blocks.cos_angle.data() + i) = cos_q;
-  }
-  if (chain)
+  compute_joint_sines(model, s.sines, q);
+  if (model.is_chain())
     recursion<kKind, true>(model, s, q, qd, qd_r, qdd_r);
   else
     recursion<kKind, false>(model, s, q, qd, qd_r, qdd_r);

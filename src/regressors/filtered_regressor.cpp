@@ -39,9 +39,7 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
 /// and on short chains (nv <= 16), where whole short columns run faster than ranges.
 void FilteredRegressor::set_columns(const std::vector<int>& source) {
   const int n = model_.nv(), ni = layout_.num_inertial();
-  bool chain = true;
-  for (int i = 0; i < model_.num_bodies(); ++i) chain = chain && model_.body(i).parent == i - 1;
-  chain = chain && n > 16;
+  const bool chain = model_.is_chain() && n > 16;
   std::vector<int> joint_of(layout_.size(), -1);
   for (int j = 0; j < n; ++j)
     for (const char* kind : {"Fv", "Fc", "Fo", "Ia"})

@@ -22,18 +22,21 @@ void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, con
                          bool write_zeros);
 
 /// The Slotine-Li products of regressors.hpp without their argument checks, for callers that
-/// checked the same arguments already (BaseRegressorProducts): Y theta into ws.tau, Y^T s into
-/// ws.regressor_product. ws must be made for model and layout.
+/// checked the same arguments already (BaseRegressorProducts, the _into forms): Y theta into tau
+/// (size nv), Y^T s into ys (size layout.size()). ws must be made for model and layout.
 void slotine_li_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
-                                const VectorRef& qdd_r, const VectorRef& theta);
+                                const VectorRef& qdd_r, const VectorRef& theta,
+                                Eigen::Ref<Eigen::VectorXd> tau);
 void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                           const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
-                                          const VectorRef& qdd_r, const VectorRef& s);
+                                          const VectorRef& qdd_r, const VectorRef& s,
+                                          Eigen::Ref<Eigen::VectorXd> ys);
 void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspace& ws,
                                                     const ParameterLayout& layout, const VectorRef& q,
                                                     const VectorRef& qd, const VectorRef& qd_r,
                                                     const VectorRef& qdd_r, const VectorRef& theta,
-                                                    const VectorRef& s);
+                                                    const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
+                                                    Eigen::Ref<Eigen::VectorXd> ys);
 
 }  // namespace ardl::detail

@@ -30,27 +30,18 @@ void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const V
 
 namespace {
 
-/// Body i's parent is body i - 1 for every i: the ancestors of i are exactly 0..i.
-bool model_is_prefix_chain(const Model& model) {
-  for (int i = 0; i < model.num_bodies(); ++i)
-    if (model.bodies()[i].parent != i - 1) return false;
-  return true;
-}
-
 /// Inertial columns of Y: block (j, i) = axes.row(j) K_i for j an ancestor of i (or i), else 0.
 /// write_zeros = false leaves the structural zeros as they are (ws.Y: zero since construction).
 void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForceBlocks& blocks,
                      Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros = true) {
   const auto& bodies = model.bodies();
   const int nv = model.nv();
-  if (nv <= 8 && model.num_bodies() == nv && model_is_prefix_chain(model) &&
+  if (nv <= 8 && model.num_bodies() == nv && model.is_chain() &&
       short_chain(axes, blocks, nv, Y.data(), Y.outerStride()))
     return;
-  bool prefix_chain = true;  // ancestors of i are exactly 0..i
   for (int i = 0; i < model.num_bodies(); ++i) {
     const BodyBlock K(blocks, i);
-    prefix_chain = prefix_chain && bodies[i].parent == i - 1;
-    if (prefix_chain) {
+    if (i < model.chain_prefix()) {  // ancestors of i are exactly 0..i
       chain_block(axes, i + 1, nv, K, Y.col(10 * i).data(), Y.outerStride(), write_zeros);
       continue;
     }
@@ -58,7 +49,7 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForce
       auto y = Y.col(10 * i + c);
       if (write_zeros) y.setZero();
       for (int j = i; j >= 0; j = bodies[j].parent)
-        y[bodies[j].v_index] = block_entry(axes, bodies[j].v_index, K, c);
+        y[model.joint_model(j).idx_v()] = block_entry(axes, model.joint_model(j).idx_v(), K, c);
     }
   }
 }
@@ -79,7 +70,7 @@ void joint_columns(const Model& model, const ParameterLayout& layout, const doub
   if (write_zeros) Y.rightCols(layout.size() - layout.num_inertial()).setZero();
   const int base = layout.num_inertial();
   for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.body(j).v_index;
+    const int v = model.joint_model(j).idx_v();
     if (int c = layout.joint_column(j, "Fv"); c >= 0) Y(v, c) = x[v];
     if (int c = layout.joint_column(j, "Fc"); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(j));
     if (int c = layout.joint_column(j, "Fo"); c >= 0) Y(v, c) = 1.0;
@@ -93,7 +84,7 @@ void add_joint_torques(const Model& model, const ParameterLayout& layout, const 
                        const double* xdd, const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.body(j).v_index;
+    const int v = model.joint_model(j).idx_v();
     if (int c = layout.joint_column(j, "Fv"); c >= 0) tau[v] += theta[c] * x[v];
     if (int c = layout.joint_column(j, "Fc"); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / layout.coulomb_width(j));
     if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
@@ -105,7 +96,7 @@ void add_joint_transpose(const Model& model, const ParameterLayout& layout, cons
                          const double* xdd, const VectorRef& s, Eigen::Ref<Eigen::VectorXd> out) {
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.body(j).v_index;
+    const int v = model.joint_model(j).idx_v();
     if (int c = layout.joint_column(j, "Fv"); c >= 0) out[c] = x[v] * s[v];
     if (int c = layout.joint_column(j, "Fc"); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
     if (int c = layout.joint_column(j, "Fo"); c >= 0) out[c] = s[v];
@@ -119,7 +110,7 @@ void inertial_transpose(const Model& model, Scratch& s, bool slotine_li, const V
   const auto& bodies = model.bodies();
   for (int i = 0; i < model.num_bodies(); ++i) {
     const int p = bodies[i].parent;
-    const Motion uJ = s.S[i] * sv[bodies[i].v_index];
+    const Motion uJ = s.S[i] * sv[model.joint_model(i).idx_v()];
     // s.f2 is free here; keep u_i as a motion in s.Sd.
     s.Sd[i] = p >= 0 ? s.X[i].apply(s.Sd[p]) + uJ : uJ;
     const Motion& u = s.Sd[i];
@@ -238,55 +229,146 @@ const Eigen::MatrixXd& slotine_li_regressor(const Model& model, Workspace& ws,
   return ws.Y();
 }
 
-const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Workspace& ws,
-                                                        const ParameterLayout& layout,
-                                                        const VectorRef& q, const VectorRef& qd,
-                                                        const VectorRef& qdd, const VectorRef& theta) {
-  const char* fn = "inverse_dynamics_regressor_times";
+namespace {
+
+/// The standard regressor's Y theta into tau, with the checks naming `fn`.
+void checked_regressor_times(const char* fn, const Model& model, Workspace& ws,
+                             const ParameterLayout& layout, const VectorRef& q, const VectorRef& qd,
+                             const VectorRef& qdd, const VectorRef& theta,
+                             Eigen::Ref<Eigen::VectorXd> tau) {
   detail::check_layout(fn, model, ws, layout);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, detail::results(ws).tau);
-  detail::add_joint_torques(model, layout, qd.data(), qdd.data(), theta, detail::results(ws).tau);
+  detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
+  detail::add_joint_torques(model, layout, qd.data(), qdd.data(), theta, tau);
+}
+
+/// The standard regressor's Y^T s into ys, with the checks naming `fn`.
+void checked_regressor_transpose_times(const char* fn, const Model& model, Workspace& ws,
+                                       const ParameterLayout& layout, const VectorRef& q,
+                                       const VectorRef& qd, const VectorRef& qdd,
+                                       const VectorRef& s, Eigen::Ref<Eigen::VectorXd> ys) {
+  detail::check_layout(fn, model, ws, layout);
+  detail::check_q(fn, q, model, ws);
+  detail::check_v(fn, "qd", qd, model, ws);
+  detail::check_v(fn, "qdd", qdd, model, ws);
+  detail::check_v(fn, "s", s, model, ws);
+  detail::check_output(fn, "ys", ys.size(), 1, layout.size(), 1, model);
+  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
+  detail::inertial_transpose(model, ws.scratch(), false, s, ys);
+  detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, ys);
+}
+
+/// The Slotine-Li regressor's Y theta into tau, with the checks naming `fn`.
+void checked_slotine_li_times(const char* fn, const Model& model, Workspace& ws,
+                              const ParameterLayout& layout, const VectorRef& q,
+                              const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+                              const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta, tau);
+}
+
+/// The Slotine-Li regressor's Y^T s into ys, with the checks naming `fn`.
+void checked_slotine_li_transpose_times(const char* fn, const Model& model, Workspace& ws,
+                                        const ParameterLayout& layout, const VectorRef& q,
+                                        const VectorRef& qd, const VectorRef& qd_r,
+                                        const VectorRef& qdd_r, const VectorRef& s,
+                                        Eigen::Ref<Eigen::VectorXd> ys) {
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
+  detail::check_v(fn, "s", s, model, ws);
+  detail::check_output(fn, "ys", ys.size(), 1, layout.size(), 1, model);
+  detail::slotine_li_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, s, ys);
+}
+
+/// Both Slotine-Li products from one forward pass, with the checks naming `fn`.
+void checked_slotine_li_times_and_transpose_times(
+    const char* fn, const Model& model, Workspace& ws, const ParameterLayout& layout,
+    const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+    const VectorRef& theta, const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
+    Eigen::Ref<Eigen::VectorXd> ys) {
+  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::check_v(fn, "s", s, model, ws);
+  detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::check_output(fn, "ys", ys.size(), 1, layout.size(), 1, model);
+  detail::slotine_li_times_and_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r,
+                                                         theta, s, tau, ys);
+}
+
+}  // namespace
+
+const Eigen::VectorXd& inverse_dynamics_regressor_times(const Model& model, Workspace& ws,
+                                                        const ParameterLayout& layout,
+                                                        const VectorRef& q, const VectorRef& qd,
+                                                        const VectorRef& qdd, const VectorRef& theta) {
+  checked_regressor_times("inverse_dynamics_regressor_times", model, ws, layout, q, qd, qdd, theta,
+                          detail::results(ws).tau);
   return ws.tau();
+}
+
+void inverse_dynamics_regressor_times_into(const Model& model, Workspace& ws,
+                                           const ParameterLayout& layout, const VectorRef& q,
+                                           const VectorRef& qd, const VectorRef& qdd,
+                                           const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_regressor_times("inverse_dynamics_regressor_times_into", model, ws, layout, q, qd, qdd,
+                          theta, tau);
 }
 
 const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace& ws,
                                                   const ParameterLayout& layout, const VectorRef& q,
                                                   const VectorRef& qd, const VectorRef& qd_r,
                                                   const VectorRef& qdd_r, const VectorRef& theta) {
-  const char* fn = "slotine_li_regressor_times";
-  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
-  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
+  checked_slotine_li_times("slotine_li_regressor_times", model, ws, layout, q, qd, qd_r, qdd_r,
+                           theta, detail::results(ws).tau);
   return ws.tau();
+}
+
+void slotine_li_regressor_times_into(const Model& model, Workspace& ws,
+                                     const ParameterLayout& layout, const VectorRef& q,
+                                     const VectorRef& qd, const VectorRef& qd_r,
+                                     const VectorRef& qdd_r, const VectorRef& theta,
+                                     Eigen::Ref<Eigen::VectorXd> tau) {
+  checked_slotine_li_times("slotine_li_regressor_times_into", model, ws, layout, q, qd, qd_r, qdd_r,
+                           theta, tau);
 }
 
 const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qdd, const VectorRef& s) {
-  const char* fn = "inverse_dynamics_regressor_transpose_times";
-  detail::check_layout(fn, model, ws, layout);
-  detail::check_q(fn, q, model, ws);
-  detail::check_v(fn, "qd", qd, model, ws);
-  detail::check_v(fn, "qdd", qdd, model, ws);
-  detail::check_v(fn, "s", s, model, ws);
-  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
-  detail::inertial_transpose(model, ws.scratch(), false, s, detail::results(ws).regressor_product);
-  detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, detail::results(ws).regressor_product);
+  checked_regressor_transpose_times("inverse_dynamics_regressor_transpose_times", model, ws, layout,
+                                    q, qd, qdd, s, detail::results(ws).regressor_product);
   return ws.regressor_product();
+}
+
+void inverse_dynamics_regressor_transpose_times_into(const Model& model, Workspace& ws,
+                                                     const ParameterLayout& layout,
+                                                     const VectorRef& q, const VectorRef& qd,
+                                                     const VectorRef& qdd, const VectorRef& s,
+                                                     Eigen::Ref<Eigen::VectorXd> ys) {
+  checked_regressor_transpose_times("inverse_dynamics_regressor_transpose_times_into", model, ws,
+                                    layout, q, qd, qdd, s, ys);
 }
 
 const Eigen::VectorXd& slotine_li_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s) {
-  const char* fn = "slotine_li_regressor_transpose_times";
-  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
-  detail::check_v(fn, "s", s, model, ws);
-  detail::slotine_li_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, s);
+  checked_slotine_li_transpose_times("slotine_li_regressor_transpose_times", model, ws, layout, q,
+                                     qd, qd_r, qdd_r, s, detail::results(ws).regressor_product);
   return ws.regressor_product();
+}
+
+void slotine_li_regressor_transpose_times_into(const Model& model, Workspace& ws,
+                                               const ParameterLayout& layout, const VectorRef& q,
+                                               const VectorRef& qd, const VectorRef& qd_r,
+                                               const VectorRef& qdd_r, const VectorRef& s,
+                                               Eigen::Ref<Eigen::VectorXd> ys) {
+  checked_slotine_li_transpose_times("slotine_li_regressor_transpose_times_into", model, ws, layout,
+                                     q, qd, qd_r, qdd_r, s, ys);
 }
 
 void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspace& ws,
@@ -294,40 +376,50 @@ void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspac
                                                     const VectorRef& qd, const VectorRef& qd_r,
                                                     const VectorRef& qdd_r, const VectorRef& theta,
                                                     const VectorRef& s) {
-  const char* fn = "slotine_li_regressor_times_and_transpose_times";
-  detail::check_slotine_li_state(fn, model, ws, layout, q, qd, qd_r, qdd_r);
-  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::check_v(fn, "s", s, model, ws);
-  detail::slotine_li_times_and_transpose_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta, s);
+  checked_slotine_li_times_and_transpose_times(
+      "slotine_li_regressor_times_and_transpose_times", model, ws, layout, q, qd, qd_r, qdd_r,
+      theta, s, detail::results(ws).tau, detail::results(ws).regressor_product);
+}
+
+void slotine_li_regressor_times_and_transpose_times_into(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& theta,
+    const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau, Eigen::Ref<Eigen::VectorXd> ys) {
+  checked_slotine_li_times_and_transpose_times(
+      "slotine_li_regressor_times_and_transpose_times_into", model, ws, layout, q, qd, qd_r, qdd_r,
+      theta, s, tau, ys);
 }
 
 namespace detail {
 
 void slotine_li_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
-                                const VectorRef& qdd_r, const VectorRef& theta) {
-  slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), detail::results(ws).tau);
-  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, detail::results(ws).tau);
+                                const VectorRef& qdd_r, const VectorRef& theta,
+                                Eigen::Ref<Eigen::VectorXd> tau) {
+  slotine_li_rnea(model, ws.scratch(), q, qd, qd_r, qdd_r, theta.data(), tau);
+  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, tau);
 }
 
 void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                           const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
-                                          const VectorRef& qdd_r, const VectorRef& s) {
+                                          const VectorRef& qdd_r, const VectorRef& s,
+                                          Eigen::Ref<Eigen::VectorXd> ys) {
   reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
-  inertial_transpose(model, ws.scratch(), true, s, detail::results(ws).regressor_product);
-  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, detail::results(ws).regressor_product);
+  inertial_transpose(model, ws.scratch(), true, s, ys);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ys);
 }
 
 void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspace& ws,
                                                     const ParameterLayout& layout, const VectorRef& q,
                                                     const VectorRef& qd, const VectorRef& qd_r,
                                                     const VectorRef& qdd_r, const VectorRef& theta,
-                                                    const VectorRef& s) {
+                                                    const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
+                                                    Eigen::Ref<Eigen::VectorXd> ys) {
   // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
   // transpose product reads exactly those (and writes only its own u in s.Sd).
-  slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta);
-  inertial_transpose(model, ws.scratch(), true, s, detail::results(ws).regressor_product);
-  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, detail::results(ws).regressor_product);
+  slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta, tau);
+  inertial_transpose(model, ws.scratch(), true, s, ys);
+  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ys);
 }
 
 }  // namespace detail

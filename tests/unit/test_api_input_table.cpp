@@ -58,24 +58,35 @@ const std::vector<std::string>& public_functions() {
       "inverse_dynamics",
       "inverse_dynamics(theta)",
       "inverse_dynamics_into",
+      "inverse_dynamics_into(theta)",
       "mass_matrix",
       "mass_matrix(theta)",
       "mass_matrix_into",
+      "mass_matrix_into(theta)",
       "coriolis_matrix",
       "coriolis_matrix(theta)",
       "coriolis_matrix_into",
+      "coriolis_matrix_into(theta)",
       "coriolis_times_velocity",
       "coriolis_times_velocity(theta)",
+      "coriolis_times_velocity_into",
+      "coriolis_times_velocity_into(theta)",
       "coriolis_transpose_times_velocity",
       "coriolis_transpose_times_velocity(theta)",
+      "coriolis_transpose_times_velocity_into",
+      "coriolis_transpose_times_velocity_into(theta)",
       "gravity_torques",
       "gravity_torques(theta)",
       "gravity_torques_into",
+      "gravity_torques_into(theta)",
       "slotine_li_torques",
       "slotine_li_torques(theta)",
+      "slotine_li_torques_into",
+      "slotine_li_torques_into(theta)",
       "forward_dynamics",
       "forward_dynamics(theta)",
       "forward_dynamics_into",
+      "forward_dynamics_into(theta)",
       "kinetic_energy",
       "kinetic_energy(theta)",
       "potential_energy",
@@ -103,6 +114,11 @@ const std::vector<std::string>& public_functions() {
       "inverse_dynamics_regressor_transpose_times",
       "slotine_li_regressor_transpose_times",
       "slotine_li_regressor_times_and_transpose_times",
+      "inverse_dynamics_regressor_times_into",
+      "slotine_li_regressor_times_into",
+      "inverse_dynamics_regressor_transpose_times_into",
+      "slotine_li_regressor_transpose_times_into",
+      "slotine_li_regressor_times_and_transpose_times_into",
       // regressors/base_parameters.hpp
       "compute_base_parameters",
       "BaseParameters::project",
@@ -267,12 +283,12 @@ void add_dynamics_rows(std::vector<Row>& rows, Setup& s) {
   add_vector_rows(rows, "inverse_dynamics(theta)", "inverse_dynamics", {"q", "qd", "qdd", "theta"},
                   {q, qd, qdd, theta},
                   [&s](const Args& a) { inverse_dynamics(s.m, s.ws, a[0], a[1], a[2], a[3]); });
-  add_vector_rows(rows, "inverse_dynamics_into", {"q", "qd", "qdd", "theta"}, {q, qd, qdd, theta},
+  add_vector_rows(rows, "inverse_dynamics_into(theta)", "inverse_dynamics_into", {"q", "qd", "qdd", "theta"}, {q, qd, qdd, theta},
                   [&s](const Args& a) {
                     Eigen::VectorXd tau(s.n);
                     inverse_dynamics_into(s.m, s.ws, a[0], a[1], a[2], a[3], tau);
                   });
-  rows.push_back({"inverse_dynamics_into",
+  rows.push_back({"inverse_dynamics_into(theta)",
                   [&s] {
                     Eigen::VectorXd tau(s.n - 1);
                     inverse_dynamics_into(s.m, s.ws, s.q, s.qd, s.qdd, s.theta, tau);
@@ -283,11 +299,11 @@ void add_dynamics_rows(std::vector<Row>& rows, Setup& s) {
                   [&s](const Args& a) { mass_matrix(s.m, s.ws, a[0]); });
   add_vector_rows(rows, "mass_matrix(theta)", "mass_matrix", {"q", "theta"}, {q, theta},
                   [&s](const Args& a) { mass_matrix(s.m, s.ws, a[0], a[1]); });
-  add_vector_rows(rows, "mass_matrix_into", {"q", "theta"}, {q, theta}, [&s](const Args& a) {
+  add_vector_rows(rows, "mass_matrix_into(theta)", "mass_matrix_into", {"q", "theta"}, {q, theta}, [&s](const Args& a) {
     Eigen::MatrixXd M(s.n, s.n);
     mass_matrix_into(s.m, s.ws, a[0], a[1], M);
   });
-  rows.push_back({"mass_matrix_into",
+  rows.push_back({"mass_matrix_into(theta)",
                   [&s] {
                     Eigen::MatrixXd M(s.n, s.n - 1);
                     mass_matrix_into(s.m, s.ws, s.q, s.theta, M);
@@ -299,12 +315,12 @@ void add_dynamics_rows(std::vector<Row>& rows, Setup& s) {
   add_vector_rows(rows, "coriolis_matrix(theta)", "coriolis_matrix", {"q", "qd", "theta"},
                   {q, qd, theta},
                   [&s](const Args& a) { coriolis_matrix(s.m, s.ws, a[0], a[1], a[2]); });
-  add_vector_rows(rows, "coriolis_matrix_into", {"q", "qd", "theta"}, {q, qd, theta},
+  add_vector_rows(rows, "coriolis_matrix_into(theta)", "coriolis_matrix_into", {"q", "qd", "theta"}, {q, qd, theta},
                   [&s](const Args& a) {
                     Eigen::MatrixXd C(s.n, s.n);
                     coriolis_matrix_into(s.m, s.ws, a[0], a[1], a[2], C);
                   });
-  rows.push_back({"coriolis_matrix_into",
+  rows.push_back({"coriolis_matrix_into(theta)",
                   [&s] {
                     Eigen::MatrixXd C(s.n - 1, s.n);
                     coriolis_matrix_into(s.m, s.ws, s.q, s.qd, s.theta, C);
@@ -328,11 +344,11 @@ void add_dynamics_rows(std::vector<Row>& rows, Setup& s) {
                   [&s](const Args& a) { gravity_torques(s.m, s.ws, a[0]); });
   add_vector_rows(rows, "gravity_torques(theta)", "gravity_torques", {"q", "theta"}, {q, theta},
                   [&s](const Args& a) { gravity_torques(s.m, s.ws, a[0], a[1]); });
-  add_vector_rows(rows, "gravity_torques_into", {"q", "theta"}, {q, theta}, [&s](const Args& a) {
+  add_vector_rows(rows, "gravity_torques_into(theta)", "gravity_torques_into", {"q", "theta"}, {q, theta}, [&s](const Args& a) {
     Eigen::VectorXd g(s.n);
     gravity_torques_into(s.m, s.ws, a[0], a[1], g);
   });
-  rows.push_back({"gravity_torques_into",
+  rows.push_back({"gravity_torques_into(theta)",
                   [&s] {
                     Eigen::VectorXd g(s.n + 1);
                     gravity_torques_into(s.m, s.ws, s.q, s.theta, g);
@@ -352,17 +368,91 @@ void add_dynamics_rows(std::vector<Row>& rows, Setup& s) {
   add_vector_rows(rows, "forward_dynamics(theta)", "forward_dynamics", {"q", "qd", "tau", "theta"},
                   {q, qd, tau, theta},
                   [&s](const Args& a) { forward_dynamics(s.m, s.ws, a[0], a[1], a[2], a[3]); });
-  add_vector_rows(rows, "forward_dynamics_into", {"q", "qd", "tau", "theta"}, {q, qd, tau, theta},
+  add_vector_rows(rows, "forward_dynamics_into(theta)", "forward_dynamics_into", {"q", "qd", "tau", "theta"}, {q, qd, tau, theta},
                   [&s](const Args& a) {
                     Eigen::VectorXd qdd_out(s.n);
                     forward_dynamics_into(s.m, s.ws, a[0], a[1], a[2], a[3], qdd_out);
                   });
-  rows.push_back({"forward_dynamics_into",
+  rows.push_back({"forward_dynamics_into(theta)",
                   [&s] {
                     Eigen::VectorXd qdd_out(s.n - 1);
                     forward_dynamics_into(s.m, s.ws, s.q, s.qd, s.qd, s.theta, qdd_out);
                   },
                   Expect::Dimension, "forward_dynamics_into(): qdd is 6 x 1, expected 7 x 1"});
+
+  // The _into forms with the model's parameters, and the products' _into forms.
+  add_vector_rows(rows, "inverse_dynamics_into", {"q", "qd", "qdd"}, {q, qd, qdd},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    inverse_dynamics_into(s.m, s.ws, a[0], a[1], a[2], out);
+                  });
+  add_vector_rows(rows, "mass_matrix_into", {"q"}, {q}, [&s](const Args& a) {
+    Eigen::MatrixXd M(s.n, s.n);
+    mass_matrix_into(s.m, s.ws, a[0], M);
+  });
+  add_vector_rows(rows, "coriolis_matrix_into", {"q", "qd"}, {q, qd}, [&s](const Args& a) {
+    Eigen::MatrixXd C(s.n, s.n);
+    coriolis_matrix_into(s.m, s.ws, a[0], a[1], C);
+  });
+  add_vector_rows(rows, "gravity_torques_into", {"q"}, {q}, [&s](const Args& a) {
+    Eigen::VectorXd g(s.n);
+    gravity_torques_into(s.m, s.ws, a[0], g);
+  });
+  add_vector_rows(rows, "forward_dynamics_into", {"q", "qd", "tau"}, {q, qd, tau},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    forward_dynamics_into(s.m, s.ws, a[0], a[1], a[2], out);
+                  });
+  add_vector_rows(rows, "coriolis_times_velocity_into", {"q", "qd"}, {q, qd}, [&s](const Args& a) {
+    Eigen::VectorXd out(s.n);
+    coriolis_times_velocity_into(s.m, s.ws, a[0], a[1], out);
+  });
+  add_vector_rows(rows, "coriolis_times_velocity_into(theta)", "coriolis_times_velocity_into",
+                  {"q", "qd", "theta"}, {q, qd, theta}, [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    coriolis_times_velocity_into(s.m, s.ws, a[0], a[1], a[2], out);
+                  });
+  rows.push_back({"coriolis_times_velocity_into",
+                  [&s] {
+                    Eigen::VectorXd out(s.n - 1);
+                    coriolis_times_velocity_into(s.m, s.ws, s.q, s.qd, out);
+                  },
+                  Expect::Dimension, "coriolis_times_velocity_into(): out is 6 x 1, expected 7 x 1"});
+  add_vector_rows(rows, "coriolis_transpose_times_velocity_into", {"q", "qd"}, {q, qd},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    coriolis_transpose_times_velocity_into(s.m, s.ws, a[0], a[1], out);
+                  });
+  add_vector_rows(rows, "coriolis_transpose_times_velocity_into(theta)",
+                  "coriolis_transpose_times_velocity_into", {"q", "qd", "theta"}, {q, qd, theta},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    coriolis_transpose_times_velocity_into(s.m, s.ws, a[0], a[1], a[2], out);
+                  });
+  rows.push_back({"coriolis_transpose_times_velocity_into(theta)",
+                  [&s] {
+                    Eigen::VectorXd out(s.n + 1);
+                    coriolis_transpose_times_velocity_into(s.m, s.ws, s.q, s.qd, s.theta, out);
+                  },
+                  Expect::Dimension,
+                  "coriolis_transpose_times_velocity_into(): out is 8 x 1, expected 7 x 1"});
+  add_vector_rows(rows, "slotine_li_torques_into", {"q", "qd", "qd_r", "qdd_r"}, {q, qd, qd, qdd},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    slotine_li_torques_into(s.m, s.ws, a[0], a[1], a[2], a[3], out);
+                  });
+  add_vector_rows(rows, "slotine_li_torques_into(theta)", "slotine_li_torques_into",
+                  {"q", "qd", "qd_r", "qdd_r", "theta"}, {q, qd, qd, qdd, theta},
+                  [&s](const Args& a) {
+                    Eigen::VectorXd out(s.n);
+                    slotine_li_torques_into(s.m, s.ws, a[0], a[1], a[2], a[3], a[4], out);
+                  });
+  rows.push_back({"slotine_li_torques_into",
+                  [&s] {
+                    Eigen::VectorXd out(s.n - 1);
+                    slotine_li_torques_into(s.m, s.ws, s.q, s.qd, s.qd, s.qdd, out);
+                  },
+                  Expect::Dimension, "slotine_li_torques_into(): tau is 6 x 1, expected 7 x 1"});
 
   add_vector_rows(rows, "kinetic_energy", {"q", "qd"}, {q, qd},
                   [&s](const Args& a) { kinetic_energy(s.m, s.ws, a[0], a[1]); });
@@ -506,6 +596,63 @@ void add_regressor_rows(std::vector<Row>& rows, Setup& s) {
                     slotine_li_regressor_times_and_transpose_times(s.m, s.ws, s.layout, a[0], a[1],
                                                                    a[2], a[3], a[4], a[5]);
                   });
+  const int nl = static_cast<int>(s.layout.size());
+  add_vector_rows(rows, "inverse_dynamics_regressor_times_into", {"q", "qd", "qdd", "theta"},
+                  {q, qd, qdd, theta}, [&s](const Args& a) {
+                    Eigen::VectorXd tau(s.n);
+                    inverse_dynamics_regressor_times_into(s.m, s.ws, s.layout, a[0], a[1], a[2],
+                                                          a[3], tau);
+                  });
+  rows.push_back({"inverse_dynamics_regressor_times_into",
+                  [&s, &theta] {
+                    Eigen::VectorXd tau(s.n - 1);
+                    inverse_dynamics_regressor_times_into(s.m, s.ws, s.layout, s.q, s.qd, s.qdd,
+                                                          theta, tau);
+                  },
+                  Expect::Dimension,
+                  "inverse_dynamics_regressor_times_into(): tau is 6 x 1, expected 7 x 1"});
+  add_vector_rows(rows, "slotine_li_regressor_times_into", {"q", "qd", "qd_r", "qdd_r", "theta"},
+                  {q, qd, qd, qdd, theta}, [&s](const Args& a) {
+                    Eigen::VectorXd tau(s.n);
+                    slotine_li_regressor_times_into(s.m, s.ws, s.layout, a[0], a[1], a[2], a[3],
+                                                    a[4], tau);
+                  });
+  add_vector_rows(rows, "inverse_dynamics_regressor_transpose_times_into",
+                  {"q", "qd", "qdd", "s"}, {q, qd, qdd, sv}, [&s, nl](const Args& a) {
+                    Eigen::VectorXd ys(nl);
+                    inverse_dynamics_regressor_transpose_times_into(s.m, s.ws, s.layout, a[0], a[1],
+                                                                    a[2], a[3], ys);
+                  });
+  rows.push_back({"inverse_dynamics_regressor_transpose_times_into",
+                  [&s, sv, nl] {
+                    Eigen::VectorXd ys(nl + 1);
+                    inverse_dynamics_regressor_transpose_times_into(s.m, s.ws, s.layout, s.q, s.qd,
+                                                                    s.qdd, sv, ys);
+                  },
+                  Expect::Dimension,
+                  "inverse_dynamics_regressor_transpose_times_into(): ys is 71 x 1, expected 70 x 1"});
+  add_vector_rows(rows, "slotine_li_regressor_transpose_times_into",
+                  {"q", "qd", "qd_r", "qdd_r", "s"}, {q, qd, qd, qdd, sv},
+                  [&s, nl](const Args& a) {
+                    Eigen::VectorXd ys(nl);
+                    slotine_li_regressor_transpose_times_into(s.m, s.ws, s.layout, a[0], a[1], a[2],
+                                                              a[3], a[4], ys);
+                  });
+  add_vector_rows(rows, "slotine_li_regressor_times_and_transpose_times_into",
+                  {"q", "qd", "qd_r", "qdd_r", "theta", "s"}, {q, qd, qd, qdd, theta, sv},
+                  [&s, nl](const Args& a) {
+                    Eigen::VectorXd tau(s.n), ys(nl);
+                    slotine_li_regressor_times_and_transpose_times_into(
+                        s.m, s.ws, s.layout, a[0], a[1], a[2], a[3], a[4], a[5], tau, ys);
+                  });
+  rows.push_back({"slotine_li_regressor_times_and_transpose_times_into",
+                  [&s, &theta, sv, nl] {
+                    Eigen::VectorXd tau(s.n), ys(nl - 1);
+                    slotine_li_regressor_times_and_transpose_times_into(
+                        s.m, s.ws, s.layout, s.q, s.qd, s.qd, s.qdd, theta, sv, tau, ys);
+                  },
+                  Expect::Dimension,
+                  "slotine_li_regressor_times_and_transpose_times_into(): ys is 69 x 1, expected 70 x 1"});
 }
 
 void add_derivative_rows(std::vector<Row>& rows, Setup& s) {

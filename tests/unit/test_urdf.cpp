@@ -22,10 +22,10 @@ TEST(Urdf, LoadsKukaLwr4) {
   EXPECT_EQ(m.body(1).dynamics.damping, 0.2);
   EXPECT_EQ(m.body(1).dynamics.friction, 0.3);
   EXPECT_EQ(m.body(1).axis, Eigen::Vector3d(0, -1, 0));
-  // Derived for the fast paths: axis = -e_y, rpy = 0.
-  EXPECT_EQ(m.body(1).axis_index, 1);
-  EXPECT_EQ(m.body(1).axis_sign, -1.0);
-  EXPECT_FALSE(m.body(1).placement_rotates);
+  // The joint model: axis = -e_y, rpy = 0.
+  EXPECT_EQ(m.joint_model(1).alignment(), AxisAlignment::Y);
+  EXPECT_EQ(m.joint_model(1).axis_sign(), -1.0);
+  EXPECT_FALSE(m.joint_model(1).placement_rotates());
   EXPECT_EQ(m.frames().size(), 8u);
   EXPECT_EQ(m.parameter_names()[17], "lwr_link_2.Ixz");
   // Link 7: mass and first moment from the file (COM (0, 0, -0.0158...)).
@@ -54,11 +54,11 @@ TEST(Urdf, GeneralAxesAndRotatedPlacementsAreMarked) {
     <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/>
       <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
   </robot>)");
-  EXPECT_EQ(m.body(0).axis_index, -1);  // (0.6, 0.8, 0)
-  EXPECT_TRUE(m.body(0).placement_rotates);
-  EXPECT_EQ(m.body(1).axis_index, 0);
-  EXPECT_EQ(m.body(1).axis_sign, 1.0);
-  EXPECT_FALSE(m.body(1).placement_rotates);
+  EXPECT_EQ(m.joint_model(0).alignment(), AxisAlignment::General);  // (0.6, 0.8, 0)
+  EXPECT_TRUE(m.joint_model(0).placement_rotates());
+  EXPECT_EQ(m.joint_model(1).alignment(), AxisAlignment::X);
+  EXPECT_EQ(m.joint_model(1).axis_sign(), 1.0);
+  EXPECT_FALSE(m.joint_model(1).placement_rotates());
 }
 
 TEST(Urdf, ChainOfArmsMergesFixedJunctions) {

@@ -25,8 +25,8 @@ using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 /// regressor. O(n), no allocation.
 ///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); theta (model.parameters() in the first form):
-/// 10 * model.num_bodies(). The first two forms return ws.tau() (size nv); inverse_dynamics_into
-/// writes tau (size nv) instead and leaves ws.tau() as it was.
+/// 10 * model.num_bodies(). The first two forms return ws.tau() (size nv); the _into forms
+/// write tau (size nv) instead and leave ws.tau() as it was.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q, qd, qdd or a caller's theta
 ///         (unless ws.set_check_finite(false)).
@@ -35,6 +35,9 @@ const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& qdd,
                                         const VectorRef& theta);
+void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& qdd,
+                           Eigen::Ref<Eigen::VectorXd> tau);
 void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
                            const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
                            Eigen::Ref<Eigen::VectorXd> tau);
@@ -48,13 +51,15 @@ void inverse_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q
 /// entry is written (zero for bodies on different branches).
 ///
 /// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.M()
-/// (nv x nv); mass_matrix_into writes M (nv x nv) instead.
+/// (nv x nv); the _into forms write M (nv x nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
 ///         ws.set_check_finite(false)).
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q);
 const Eigen::MatrixXd& mass_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                    const VectorRef& theta);
+void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
+                      Eigen::Ref<Eigen::MatrixXd> M);
 void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& theta,
                       Eigen::Ref<Eigen::MatrixXd> M);
 ///@}
@@ -65,7 +70,7 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
 /// Wensing (2021, docs/algorithms.md §3.4), O(n d) for depth d, no allocation.
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies(). The first two forms
-/// return ws.C() (nv x nv); coriolis_matrix_into writes C (nv x nv) instead.
+/// return ws.C() (nv x nv); the _into forms write C (nv x nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q, qd or a caller's theta
 ///         (unless ws.set_check_finite(false)).
@@ -74,13 +79,16 @@ const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const 
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& qd, const VectorRef& theta);
 void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> C);
+void coriolis_matrix_into(const Model& model, Workspace& ws, const VectorRef& q,
                           const VectorRef& qd, const VectorRef& theta,
                           Eigen::Ref<Eigen::MatrixXd> C);
 ///@}
 
 ///@{
 /// C(q, qd) qd (Coriolis and centrifugal torques: Newton-Euler without gravity and with
-/// qdd = 0), O(n), no allocation. Result in ws.tau() (size nv).
+/// qdd = 0), O(n), no allocation. Result in ws.tau() (size nv); the _into forms write out (size
+/// nv) instead and leave ws.tau() as it was.
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -91,11 +99,17 @@ const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws
 const Eigen::VectorXd& coriolis_times_velocity(const Model& model, Workspace& ws,
                                                const VectorRef& q, const VectorRef& qd,
                                                const VectorRef& theta);
+void coriolis_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> out);
+void coriolis_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                  const VectorRef& qd, const VectorRef& theta,
+                                  Eigen::Ref<Eigen::VectorXd> out);
 ///@}
 
 ///@{
 /// C(q, qd)^T qd = d/dq (qd^T M qd / 2), O(n), no allocation; the same for every C with
-/// dM/dt = C + C^T. Result in ws.ctqd() (size nv).
+/// dM/dt = C + C^T. Result in ws.ctqd() (size nv); the _into forms write out (size nv) instead
+/// and leave ws.ctqd() as it was.
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -106,19 +120,26 @@ const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Wor
 const Eigen::VectorXd& coriolis_transpose_times_velocity(const Model& model, Workspace& ws,
                                                          const VectorRef& q, const VectorRef& qd,
                                                          const VectorRef& theta);
+void coriolis_transpose_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                            const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> out);
+void coriolis_transpose_times_velocity_into(const Model& model, Workspace& ws, const VectorRef& q,
+                                            const VectorRef& qd, const VectorRef& theta,
+                                            Eigen::Ref<Eigen::VectorXd> out);
 ///@}
 
 ///@{
 /// Gravity torques g(q) = inverse dynamics at qd = qdd = 0, O(n), no allocation.
 ///
 /// Shapes: q: model.nq(); theta: 10 * model.num_bodies(). The first two forms return ws.g()
-/// (size nv); gravity_torques_into writes g (size nv) instead.
+/// (size nv); the _into forms write g (size nv) instead.
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
 ///         another shape; NonFiniteError for NaN or infinity in q or a caller's theta (unless
 ///         ws.set_check_finite(false)).
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q);
 const Eigen::VectorXd& gravity_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                        const VectorRef& theta);
+void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                          Eigen::Ref<Eigen::VectorXd> g);
 void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
                           const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g);
 ///@}
@@ -127,7 +148,7 @@ void gravity_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
 /// M qdd_r + C(q, qd) qd_r + g with the Christoffel C, O(n) (recursive Slotine-Li form,
 /// docs/algorithms.md §3.2; equals inverse_dynamics when qd_r = qd, qdd_r = qdd, and
 /// Y_SL(q, qd, qd_r, qdd_r) theta for the inertial columns). No allocation. Result in ws.tau()
-/// (size nv).
+/// (size nv); the _into forms write tau (size nv) instead and leave ws.tau() as it was.
 ///
 /// Shapes: q: model.nq(); qd, qd_r, qdd_r: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -139,12 +160,18 @@ const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, con
 const Eigen::VectorXd& slotine_li_torques(const Model& model, Workspace& ws, const VectorRef& q,
                                           const VectorRef& qd, const VectorRef& qd_r,
                                           const VectorRef& qdd_r, const VectorRef& theta);
+void slotine_li_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+                             Eigen::Ref<Eigen::VectorXd> tau);
+void slotine_li_torques_into(const Model& model, Workspace& ws, const VectorRef& q,
+                             const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r,
+                             const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau);
 ///@}
 
 ///@{
 /// qdd = M^{-1} (tau - C qd - g) by the articulated-body algorithm, O(n), no allocation (the
 /// error path builds its message). The first two forms return ws.qdd() (size nv);
-/// forward_dynamics_into writes qdd (size nv) instead.
+/// the _into forms write qdd (size nv) instead.
 ///
 /// Shapes: q: model.nq(); qd, tau: model.nv(); theta: 10 * model.num_bodies().
 /// @throws DimensionError if an argument has the wrong size or ws was made for a model of
@@ -160,6 +187,9 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const
 const Eigen::VectorXd& forward_dynamics(const Model& model, Workspace& ws, const VectorRef& q,
                                         const VectorRef& qd, const VectorRef& tau,
                                         const VectorRef& theta);
+void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
+                           const VectorRef& qd, const VectorRef& tau,
+                           Eigen::Ref<Eigen::VectorXd> qdd);
 void forward_dynamics_into(const Model& model, Workspace& ws, const VectorRef& q,
                            const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
                            Eigen::Ref<Eigen::VectorXd> qdd);

@@ -9,6 +9,7 @@
 
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/joint.hpp"
+#include "ardl/model/joint_model.hpp"
 #include "ardl/spatial/spatial.hpp"
 
 namespace ardl {
@@ -26,21 +27,12 @@ struct Body {
   /// frame moved by q.
   Transform joint_placement;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit joint axis in the body frame
-  int q_index = 0;           ///< index of the joint's coordinate in q (= the body index)
-  int v_index = 0;           ///< index in qd, qdd and tau (= the body index)
   JointLimits limits;        ///< the file's limits (positions +-infinity for continuous joints)
   /// The file's damping and friction; not part of the rigid-body torques (see JointDynamics).
   JointDynamics dynamics;
   std::vector<int> children;  ///< indices of the child bodies, in the order they were declared
   /// One past the last body of this body's subtree: the subtree is [index, subtree_end).
   int subtree_end = 0;
-  /// Derived from axis (set by ModelBuilder) for the algorithms' fast paths: k when
-  /// axis = axis_sign e_k, else -1.
-  int axis_index = -1;
-  double axis_sign = 1.0;  ///< +1 or -1 when axis_index >= 0 (axis = axis_sign e_k), else 1
-  /// Whether joint_placement rotates (its rotation is not exactly the identity: URDF rpy != 0,
-  /// or a rotating fixed joint merged on the way); set by ModelBuilder.
-  bool placement_rotates = true;
 };
 
 /// A named frame fixed to a body (body -1: the base). Every link has one: moving links with an
@@ -90,10 +82,11 @@ class Model {
   /// The model name (URDF robot name, or ModelBuilder's model_name).
   const std::string& name() const { return name_; }
   ///@{
-  /// Number of position coordinates (nq) and of velocity coordinates (nv). Equal for the joint
-  /// kinds supported today (one per body); kept apart for the floating base to come.
-  int nq() const { return static_cast<int>(bodies_.size()); }
-  int nv() const { return static_cast<int>(bodies_.size()); }
+  /// Number of position coordinates (nq) and of velocity coordinates (nv): the sums of the
+  /// joints' JointModel::nq() and nv(). Equal for the joint kinds supported today (one per
+  /// body); kept apart for multi-coordinate joints.
+  int nq() const { return nq_; }
+  int nv() const { return nv_; }
   ///@}
   /// Number of moving bodies nb (fixed-joint children merged).
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
@@ -104,6 +97,32 @@ class Model {
   const std::vector<Body>& bodies() const { return bodies_; }
   /// Body i. @throws InvalidArgumentError for i outside [0, num_bodies()).
   const Body& body(int i) const;
+  /// The joint of every body (index = body index): kind, axis, placement, q and v addresses,
+  /// and the joint computations (JointModel).
+  const std::vector<JointModel>& joint_models() const { return joints_; }
+  /// The joint of body i (unchecked: i in [0, num_bodies())).
+  const JointModel& joint_model(int i) const { return joints_[static_cast<std::size_t>(i)]; }
+  ///@{
+  /// Per body (index = body index), computed once at build: the first coordinate of its joint
+  /// in q and in the velocity vectors, and how many it has (Pinocchio's idx_q/idx_v/nq/nv).
+  const std::vector<int>& idx_qs() const { return idx_qs_; }
+  const std::vector<int>& idx_vs() const { return idx_vs_; }
+  const std::vector<int>& nqs() const { return nqs_; }
+  const std::vector<int>& nvs() const { return nvs_; }
+  ///@}
+  ///@{
+  /// Topology, computed once at build: each body's parent (-1: the base), its depth (number of
+  /// moving ancestors: 0 for a child of the base), and one past the last body of its subtree
+  /// (the subtree of i is [i, subtree_ends()[i]): bodies are numbered depth-first).
+  const std::vector<int>& parents() const { return parents_; }
+  const std::vector<int>& depths() const { return depths_; }
+  const std::vector<int>& subtree_ends() const { return subtree_ends_; }
+  ///@}
+  /// The number of leading bodies that form a serial chain from the base: bodies 0..k-1 with
+  /// parent(i) = i - 1 (their ancestors are exactly 0..i-1). num_bodies() for a chain.
+  int chain_prefix() const { return chain_prefix_; }
+  /// True when every body's parent is the one before it (a serial chain from the base).
+  bool is_chain() const { return chain_prefix_ == num_bodies(); }
   /// Every named frame: one per link of the file, in depth-first order.
   const std::vector<Frame>& frames() const { return frames_; }
   /// Frame i. @throws InvalidArgumentError for i outside [0, frames().size()).
@@ -171,7 +190,15 @@ class Model {
   friend class ModelBuilder;
   std::string name_;
   std::string base_name_;
+  /// Fills joints_, the address arrays and the topology from bodies_ (ModelBuilder::build()).
+  void index_joints();
   std::vector<Body> bodies_;
+  std::vector<JointModel> joints_;
+  std::vector<int> idx_qs_, idx_vs_, nqs_, nvs_;
+  std::vector<int> parents_, depths_, subtree_ends_;
+  int chain_prefix_ = 0;
+  int nq_ = 0;
+  int nv_ = 0;
   std::vector<Frame> frames_;
   Eigen::VectorXd parameters_;
   std::vector<ModelDiagnostic> diagnostics_;

@@ -66,7 +66,8 @@ void slotine_li_regressor_into(const Model& model, Workspace& ws, const Paramete
 ///@{
 /// Y theta without forming Y, O(n), no allocation (a torque for a parameter estimate): the
 /// standard regressor's (inverse_dynamics_regressor_times) or the Slotine-Li regressor's
-/// (slotine_li_regressor_times). Result in ws.tau() (size nv).
+/// (slotine_li_regressor_times). Result in ws.tau() (size nv); the _into forms write tau (size
+/// nv) instead and leave ws.tau() as it was.
 ///
 /// Shapes: q: model.nq(); qd, qdd, qd_r, qdd_r: model.nv(); theta: layout.size() (need not be
 /// physical).
@@ -82,12 +83,21 @@ const Eigen::VectorXd& slotine_li_regressor_times(const Model& model, Workspace&
                                                   const ParameterLayout& layout, const VectorRef& q,
                                                   const VectorRef& qd, const VectorRef& qd_r,
                                                   const VectorRef& qdd_r, const VectorRef& theta);
+void inverse_dynamics_regressor_times_into(const Model& model, Workspace& ws,
+                                           const ParameterLayout& layout, const VectorRef& q,
+                                           const VectorRef& qd, const VectorRef& qdd,
+                                           const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau);
+void slotine_li_regressor_times_into(const Model& model, Workspace& ws,
+                                     const ParameterLayout& layout, const VectorRef& q,
+                                     const VectorRef& qd, const VectorRef& qd_r,
+                                     const VectorRef& qdd_r, const VectorRef& theta,
+                                     Eigen::Ref<Eigen::VectorXd> tau);
 ///@}
 
 ///@{
 /// Y^T s without forming Y, O(n), no allocation (the adaptation direction): the standard
 /// regressor's or the Slotine-Li regressor's. Result in ws.regressor_product() (size
-/// layout.size()). Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i
+/// layout.size()); the _into forms write ys (size layout.size()) instead. Uses (Y^T s)_i = K_i^T u_i with u_i = X_i u_parent + S_i s_i
 /// (docs/algorithms.md §2).
 ///
 /// Shapes: q: model.nq(); qd, qdd, qd_r, qdd_r, s: model.nv().
@@ -101,12 +111,23 @@ const Eigen::VectorXd& inverse_dynamics_regressor_transpose_times(
 const Eigen::VectorXd& slotine_li_regressor_transpose_times(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& s);
+void inverse_dynamics_regressor_transpose_times_into(const Model& model, Workspace& ws,
+                                                     const ParameterLayout& layout,
+                                                     const VectorRef& q, const VectorRef& qd,
+                                                     const VectorRef& qdd, const VectorRef& s,
+                                                     Eigen::Ref<Eigen::VectorXd> ys);
+void slotine_li_regressor_transpose_times_into(const Model& model, Workspace& ws,
+                                               const ParameterLayout& layout, const VectorRef& q,
+                                               const VectorRef& qd, const VectorRef& qd_r,
+                                               const VectorRef& qdd_r, const VectorRef& s,
+                                               Eigen::Ref<Eigen::VectorXd> ys);
 ///@}
 
 /// Y theta (into ws.tau(), size nv) and Y^T s (into ws.regressor_product(), size layout.size()) of
 /// the Slotine-Li regressor at one state, sharing one forward pass: what each step of an
 /// adaptive controller needs (the torque and the adaptation direction). Equal to the two calls
-/// above, about 40 % cheaper. O(n), no allocation.
+/// above, about 40 % cheaper. O(n), no allocation. The _into form writes tau (size nv) and ys
+/// (size layout.size()) instead.
 ///
 /// Shapes: q: model.nq(); qd, qd_r, qdd_r, s: model.nv(); theta: layout.size().
 /// @throws DimensionError if an argument has the wrong size, the layout was made for another
@@ -118,5 +139,9 @@ void slotine_li_regressor_times_and_transpose_times(const Model& model, Workspac
                                                     const VectorRef& qd, const VectorRef& qd_r,
                                                     const VectorRef& qdd_r, const VectorRef& theta,
                                                     const VectorRef& s);
+void slotine_li_regressor_times_and_transpose_times_into(
+    const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
+    const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& theta,
+    const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau, Eigen::Ref<Eigen::VectorXd> ys);
 
 }  // namespace ardl

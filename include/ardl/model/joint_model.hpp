@@ -1,0 +1,117 @@
+// The joint model: what every algorithm needs from a body's joint, computed in one place.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "ardl/model/joint.hpp"
+#include "ardl/spatial/spatial.hpp"
+
+namespace ardl {
+
+/// A joint axis as ModelBuilder::build() classifies it: exactly +-e_x, +-e_y, +-e_z, or any
+/// other unit vector. The classification picks the joint computation (a rotation about a
+/// coordinate axis turns two rows of the placement's rotation; a general axis needs the whole
+/// Rodrigues matrix); results do not depend on it.
+enum class AxisAlignment : std::int8_t { X = 0, Y = 1, Z = 2, General = 3 };
+
+/// One joint of a Model: its kind and axis, where its coordinates sit in q and in the velocity
+/// vectors (qd, qdd, tau), and the joint computations every algorithm calls: the transform
+/// X_i(q) = X_J(q) X_T from the parent body to the body, the motion subspace S (6 x nv()), the
+/// joint velocity S qd_i and the bias c_J = dS/dt qd_i. Made by ModelBuilder::build(); read
+/// through Model::joint_model(). Revolute, Continuous and Prismatic joints have nq() = nv() = 1;
+/// the addresses and counts are there for joints with several coordinates.
+class JointModel {
+ public:
+  JointModel() = default;
+  /// A joint of `type` (not Fixed) about or along the unit `axis` (joint frame = body frame),
+  /// placed at `placement` in its parent body, with its coordinates at q[idx_q] and v[idx_v].
+  JointModel(JointType type, const Eigen::Vector3d& axis, const Transform& placement, int idx_q,
+             int idx_v)
+      : type_(type), axis_(axis), placement_(placement), idx_q_(idx_q), idx_v_(idx_v) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(axis[k]) == 1.0) alignment_ = static_cast<AxisAlignment>(k), sign_ = axis[k];
+    placement_rotates_ = !placement.rotation.isIdentity(0.0);
+  }
+
+  /// Revolute, Continuous or Prismatic.
+  JointType type() const { return type_; }
+  /// True for the joints that turn about their axis (Revolute, Continuous).
+  bool rotational() const { return type_ != JointType::Prismatic; }
+  /// The unit axis in the body frame.
+  const Eigen::Vector3d& axis() const { return axis_; }
+  /// The axis's classification (X, Y, Z: axis = axis_sign() e_k).
+  AxisAlignment alignment() const { return alignment_; }
+  /// +1 or -1 for an aligned axis (axis = axis_sign() e_k), 1 for a general one.
+  double axis_sign() const { return sign_; }
+  /// X_T: the constant transform from the parent body frame to the joint frame at q = 0.
+  const Transform& placement() const { return placement_; }
+  /// Whether X_T rotates (its rotation is not exactly the identity).
+  bool placement_rotates() const { return placement_rotates_; }
+  ///@{
+  /// The joint's first position coordinate in q and how many it has; its first velocity
+  /// coordinate in qd, qdd and tau and how many it has.
+  int idx_q() const { return idx_q_; }
+  int nq() const { return 1; }
+  int idx_v() const { return idx_v_; }
+  int nv() const { return 1; }
+  ///@}
+
+  /// S: the joint's motion subspace in body coordinates ([axis; 0] for a rotation, [0; axis]
+  /// for a translation). Constant in the body frame, so the bias c_J = dS/dt qd_i is zero.
+  Motion motion_subspace() const {
+    if (type_ == JointType::Prismatic) return {Eigen::Vector3d::Zero(), axis_};
+    return {axis_, Eigen::Vector3d::Zero()};
+  }
+  /// v_J = S qd_i, with qd_i = v[idx_v()] (v: a velocity-sized array).
+  Motion velocity(const double* v) const { return motion_subspace() * v[idx_v_]; }
+
+  /// X_i(q) = X_J(q) X_T: parent body coordinates -> body coordinates, with q_i = q[idx_q()].
+  __attribute__((always_inline)) Transform transform(const double* q) const {
+    const double qi = q[idx_q_];
+    if (type_ == JointType::Prismatic)
+      return {placement_.rotation,
+              placement_.translation + placement_.rotation.transpose() * (qi * axis_)};
+    return rotated_placement(std::cos(qi), std::sin(qi));
+  }
+
+  /// X_J(q) X_T of a rotational joint from c = cos q_i and s = sin q_i: E = R_J(q)^T E_T, the
+  /// translation that of X_T (the rotation is about the joint frame's origin).
+  __attribute__((always_inline)) Transform rotated_placement(double c, double s) const {
+    const Eigen::Matrix3d& ET = placement_.rotation;
+    Transform X;
+    X.translation = placement_.translation;
+    if (alignment_ != AxisAlignment::General) {
+      // R_J^T for a rotation by sign q about e_k: rows k1 and k2 of E_T turn, row k stays.
+      const int k = static_cast<int>(alignment_), k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      const double sk = sign_ * s;
+      X.rotation.row(k) = ET.row(k);
+      X.rotation.row(k1) = c * ET.row(k1) + sk * ET.row(k2);
+      X.rotation.row(k2) = c * ET.row(k2) - sk * ET.row(k1);
+      return X;
+    }
+    // R_J^T = c 1 - s [a]x + (1 - c) a a^T (Rodrigues, transposed).
+    const double t = 1.0 - c;
+    const Eigen::Vector3d& a = axis_;
+    Eigen::Matrix3d Rt;
+    Rt << c + t * a.x() * a.x(), t * a.x() * a.y() + s * a.z(), t * a.x() * a.z() - s * a.y(),
+        t * a.x() * a.y() - s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() + s * a.x(),
+        t * a.x() * a.z() + s * a.y(), t * a.y() * a.z() - s * a.x(), c + t * a.z() * a.z();
+    X.rotation.noalias() = Rt * ET;
+    return X;
+  }
+
+ private:
+  JointType type_ = JointType::Revolute;
+  Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
+  AxisAlignment alignment_ = AxisAlignment::General;
+  double sign_ = 1.0;
+  Transform placement_;
+  bool placement_rotates_ = true;
+  int idx_q_ = 0;
+  int idx_v_ = 0;
+};
+
+}  // namespace ardl
