@@ -45,8 +45,9 @@ int check_frame(const char* function, const Model& model, int frame);
 inline void update_joint_transforms(const Model& model, Scratch& s,
                                     const Eigen::Ref<const Eigen::VectorXd>& q) {
   const auto& joints = model.joint_models();
+  compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < model.num_bodies(); ++i) {
-    s.X[i] = joints[i].transform(q.data());
+    s.X[i] = joint_transform(joints[i], s.sines, i, q.data());
     s.S[i] = joints[i].motion_subspace();
   }
 }

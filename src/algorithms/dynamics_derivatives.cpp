@@ -102,11 +102,12 @@ void rnea_derivatives_reference(const Model& model, Scratch& s, const VectorRef&
   double* IC = s.composite.data();
 
   // Forward pass: kinematics, body forces and P_i in base coordinates.
+  compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
     const int p = b.parent;
-    s.X[i] = J.transform(q.data());
+    s.X[i] = joint_transform(J, s.sines, i, q.data());
     s.Xw[i] = p >= 0 ? s.X[i] * s.Xw[p] : s.X[i];
     const Motion S = s.Xw[i].apply_inverse(J.motion_subspace());
     const Motion vp = p >= 0 ? d.v[p] : Motion{};

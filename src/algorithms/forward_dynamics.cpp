@@ -65,10 +65,11 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   // Pass 1: velocities, velocity-product accelerations c_i (in s.a), bias forces p_i (in s.f).
+  detail::compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
-    s.X[i] = J.transform(q.data());
+    s.X[i] = detail::joint_transform(J, s.sines, i, q.data());
     s.S[i] = J.motion_subspace();
     const Motion vJ = s.S[i] * qd[J.idx_v()];
     const int p = b.parent;

@@ -13,10 +13,11 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   const Motion a0 = with_gravity ? base_acceleration(model) : Motion{};
+  compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
-    s.X[i] = J.transform(q.data());
+    s.X[i] = joint_transform(J, s.sines, i, q.data());
     s.S[i] = J.motion_subspace();
     const Motion vJ = s.S[i] * qd[J.idx_v()];
     const int p = b.parent;
