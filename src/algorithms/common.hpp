@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "../detail/body_inertia.hpp"
-#include "../detail/scratch.hpp"
+#include "../spatial/body_inertia.hpp"
+#include "../workspace/scratch.hpp"
 #include "../model/check_inputs.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/model/model.hpp"

@@ -1,9 +1,9 @@
 // Coriolis matrix (Echeandia & Wensing 2021, docs/algorithms.md §3.4), C qd and C^T qd (§4.1).
-#include "../detail/axis_products.hpp"
-#include "../detail/matrix6.hpp"
+#include "../kernels/axis_products.hpp"
+#include "../spatial/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

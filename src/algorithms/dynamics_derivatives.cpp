@@ -35,8 +35,8 @@
 #include <immintrin.h>
 #endif
 
-#include "../detail/joint_rotation.hpp"
-#include "../detail/lane_sincos.hpp"
+#include "../kernels/joint_rotation.hpp"
+#include "../kernels/lane_sincos.hpp"
 #include "common.hpp"
 #include "dynamics_derivatives_reference.hpp"
 

@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <string>
 
-#include "../detail/format_number.hpp"
-#include "../detail/matrix6.hpp"
+#include "../core/format_number.hpp"
+#include "../spatial/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

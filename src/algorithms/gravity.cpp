@@ -1,7 +1,7 @@
 // Gravity torques: RNEA with qd = qdd = 0, where only the linear accelerations are non-zero.
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

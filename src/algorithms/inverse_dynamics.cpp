@@ -1,7 +1,7 @@
 // Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

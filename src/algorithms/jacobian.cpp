@@ -1,7 +1,7 @@
 #include "ardl/algorithms/jacobian.hpp"
 
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

@@ -1,8 +1,8 @@
 // Composite rigid-body algorithm (Featherstone 2008, §6.2).
 #include "ardl/algorithms/dynamics.hpp"
-#include "../detail/axis_products.hpp"
+#include "../kernels/axis_products.hpp"
 #include "common.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 

@@ -4,7 +4,7 @@
 
 #include "../algorithms/common.hpp"
 #include "ardl/core/errors.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 #include "../regressors/regressor_internal.hpp"
 
 namespace ardl::control {

@@ -1,6 +1,6 @@
 #include "ardl/core/workspace.hpp"
 
-#include "../detail/scratch.hpp"
+#include "../workspace/scratch.hpp"
 
 namespace ardl {
 

@@ -6,7 +6,7 @@
 
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
-#include "../detail/sampling_range.hpp"
+#include "../model/sampling_range.hpp"
 #include "../model/check_inputs.hpp"
 #include "../regressors/check_fits.hpp"
 

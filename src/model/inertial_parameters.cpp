@@ -2,7 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "../detail/body_inertia.hpp"
+#include "../spatial/body_inertia.hpp"
 #include "ardl/spatial/spatial.hpp"
 
 namespace ardl {

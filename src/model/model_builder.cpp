@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "ardl/core/errors.hpp"
-#include "../detail/body_inertia.hpp"
-#include "../detail/format_number.hpp"
+#include "../spatial/body_inertia.hpp"
+#include "../core/format_number.hpp"
 
 namespace ardl {
 

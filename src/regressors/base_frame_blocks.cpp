@@ -22,8 +22,8 @@
 #include <cmath>
 
 #include "../algorithms/common.hpp"
-#include "../detail/joint_rotation.hpp"
-#include "../detail/lane_sincos.hpp"
+#include "../kernels/joint_rotation.hpp"
+#include "../kernels/lane_sincos.hpp"
 
 namespace ardl::detail {
 
@@ -109,8 +109,8 @@ __attribute__((always_inline)) inline void load_state(BodyState& x, const double
 /// The recursion: poses, axes, velocities and the reference acceleration about the base origin,
 /// into s.blocks.kinematics. On a chain (body i's parent is i - 1) each body's state passes to
 /// the next in registers; on a tree a body reads its parent's back from the structure of arrays
-/// (scalar stores reread as the same scalars: forwarded without a stall, where Eigen structs
-/// copied and reread at other widths and offsets had stalled on every body).
+/// (scalar stores reread as the same scalars, which store forwarding serves without a stall;
+/// Eigen structs copied and reread at other widths and offsets stall on every body).
 template <BlockKind kKind, bool kChain>
 void recursion(const Model& model, Scratch& s, const double* q, const double* qd,
                const double* qd_r, const double* qdd_r) {
@@ -127,8 +127,8 @@ void recursion(const Model& model, Scratch& s, const double* q, const double* qd
     const int v = J.idx_v();
     const double qd_ref = kKind == BlockKind::kSlotineLi ? qd_r[v] : qd[v];
     const double qdd_ref = kKind == BlockKind::kMomentum ? 0.0 : qdd_r[v];
-    // The two branches stay apart: one step() through a reference to either state made GCC keep
-    // a chain's state in memory (7 DOF Y 277 -> 409 ns).
+    // The two branches stay apart: with one step() through a reference to either state, GCC
+    // keeps a chain's state in memory instead of registers.
     if constexpr (kChain) {
       BodyState x;
       step<kKind>(J, previous, q[J.idx_q()], s.sines.cos[i], s.sines.sin[i], qd[v],

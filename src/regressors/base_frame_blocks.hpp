@@ -7,7 +7,7 @@
 // of joint j and body i of the regressor is then S_j . K_i.
 #pragma once
 
-#include "../detail/scratch.hpp"
+#include "../workspace/scratch.hpp"
 #include "ardl/model/model.hpp"
 
 namespace ardl::detail {

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "../algorithms/common.hpp"
-#include "../detail/format_number.hpp"
-#include "../detail/sampling_range.hpp"
+#include "../core/format_number.hpp"
+#include "../model/sampling_range.hpp"
 #include "ardl/regressors/regressors.hpp"
 
 namespace ardl {

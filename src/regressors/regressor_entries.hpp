@@ -12,8 +12,8 @@
 #include <immintrin.h>
 #endif
 
-#include "../detail/axis_products.hpp"
-#include "../detail/scratch.hpp"
+#include "../kernels/axis_products.hpp"
+#include "../workspace/scratch.hpp"
 
 namespace ardl::detail {
 

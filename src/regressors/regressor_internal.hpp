@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "../detail/scratch.hpp"
+#include "../workspace/scratch.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/regressors/parameter_layout.hpp"

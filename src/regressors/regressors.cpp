@@ -9,12 +9,12 @@
 #include <cmath>
 
 #include "../algorithms/common.hpp"
-#include "../detail/axis_products.hpp"
+#include "../kernels/axis_products.hpp"
 #include "base_frame_blocks.hpp"
 #include "regressor_blocks.hpp"
 #include "regressor_entries.hpp"
 #include "regressor_internal.hpp"
-#include "../detail/workspace_results.hpp"
+#include "../workspace/workspace_results.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../../src/detail/lane_sincos.hpp"
+#include "../../src/kernels/lane_sincos.hpp"
 
 namespace ardl::test {
 namespace {

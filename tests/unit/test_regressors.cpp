@@ -4,6 +4,7 @@
 #include <utility>
 #include <limits>
 
+#include "support/reference_regressor.hpp"
 #include "support/test_helpers.hpp"
 
 namespace ardl::test {
@@ -50,6 +51,21 @@ TEST_P(Regressors, TimesThetaEqualsInverseDynamicsForAnyTheta) {
         inverse_dynamics_regressor(m, ws, layout, q, zero, Eigen::VectorXd::Unit(m.nv(), k));
     const Eigen::MatrixXd M = mass_matrix(m, ws, q, theta);
     EXPECT_LT(relative_error(Yk * theta - g, M.col(k)), 1e-12);
+  }
+}
+
+TEST_P(Regressors, EqualsTheTextbookRegressorEntryByEntry) {
+  const Model& m = model();
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  Workspace ws(m, layout);
+  std::mt19937 rng(64);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), qd = random_vector(rng, m.nv()),
+                          qdd = random_vector(rng, m.nv());
+    const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, layout, q, qd, qdd);
+    const Eigen::MatrixXd R = reference_regressor(m, q, qd, qdd);
+    const double scale = R.cwiseAbs().maxCoeff();
+    EXPECT_LT((Y - R).cwiseAbs().maxCoeff(), 1e-13 * scale) << robots()[GetParam()].label;
   }
 }
 

@@ -6,11 +6,11 @@
 #include <Eigen/Core>
 
 #include "ardl/spatial/spatial.hpp"
-#include "joint_sines.hpp"
+#include "../kernels/joint_sines.hpp"
+#include "../spatial/matrix6.hpp"
 
 namespace ardl::detail {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 /// Regressors: every body's force block in base coordinates, as a structure of arrays over the
 /// bodies (padded to a multiple of 8 so that the loop building them runs in full SIMD lanes).

@@ -1,10 +1,13 @@
 // 6x6 spatial matrices (articulated inertias, Coriolis composites) and their congruence X^T A X.
 #pragma once
 
+#include <Eigen/Core>
+
 #include "ardl/spatial/spatial.hpp"
-#include "scratch.hpp"
 
 namespace ardl::detail {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 inline Force times(const Matrix6d& A, const Motion& m) {
   return {A.topLeftCorner<3, 3>() * m.angular + A.topRightCorner<3, 3>() * m.linear,
