@@ -36,6 +36,7 @@ add_library(ardl SHARED
   src/algorithms/jacobian.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/mass_matrix.cpp
+  src/algorithms/mass_matrix_base_frame.cpp
   src/core/workspace.cpp
   src/control/adaptation_options.cpp
   src/control/adaptive_controller.cpp

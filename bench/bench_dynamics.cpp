@@ -10,7 +10,8 @@
 //   ARDL          the public API with its default argument checks (sizes, finiteness)
 //   ARDL-nocheck  the same with ws.set_check_finite(false) (sizes are still checked)
 //   ARDL-reference  the previous implementation of the derivatives
-//                 (detail::rnea_derivatives_reference, 6 x 6 composites, no checks)
+//                 (detail::rnea_derivatives_reference, 6 x 6 composites, no checks) and of the
+//                 mass matrix (detail::mass_matrix_reference, body-frame composites, no checks)
 //   KDL           ChainIdSolver_RNE::CartToJnt (inverse_dynamics), ChainDynParam::JntToMass
 //                 (mass_matrix), ::JntToCoriolis (coriolis_times_velocity), ::JntToGravity
 //                 (gravity_torques); the KDL states are preloaded as KDL::JntArray, so no copies
@@ -43,6 +44,7 @@
 #include "ardl/io/urdf.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 #include "../src/algorithms/dynamics_derivatives_reference.hpp"
+#include "../src/algorithms/mass_matrix_base_frame.hpp"
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"
 #include "kdl_specs.hpp"
@@ -200,9 +202,15 @@ void register_ardl(const std::string& lib, Problem* p, bool check) {
   });
 }
 
-/// The reference implementation of the derivatives (6 x 6 composites of P; what the library ran
-/// before the fast pass), no argument checks: the before figure in the same run.
+/// The reference implementations of the derivatives (6 x 6 composites of P) and of the mass
+/// matrix (body-frame composites), what the library ran before the fast passes, no argument
+/// checks: the before figures in the same run.
 void register_reference(Problem* p) {
+  register_one("ARDL-reference", "mass_matrix", p, [](Problem& pr, int k) {
+    ardl::detail::mass_matrix_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.model.parameters(),
+                                        pr.dtau_dqdd);
+    benchmark::DoNotOptimize(pr.dtau_dqdd.data());
+  });
   register_one("ARDL-reference", "inverse_dynamics_derivatives", p, [](Problem& pr, int k) {
     ardl::detail::rnea_derivatives_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.qd[k],
                                              pr.qdd[k], pr.model.parameters().data(), pr.dtau_dq,

@@ -80,12 +80,28 @@ struct DerivativeScratch {
   Eigen::VectorXd tau_out;  // the torque of regressor_times_derivatives when the caller wants none
 };
 
+/// Mass matrix (src/algorithms/mass_matrix_base_frame.cpp): per body in base coordinates, as a
+/// structure of arrays over the bodies padded to a multiple of 8 (element (e, i) of an array at
+/// e * stride + i; the padding columns stay zero).
+struct MassMatrixScratch {
+  explicit MassMatrixScratch(int nb)
+      : stride((nb + 7) / 8 * 8), pose(Eigen::VectorXd::Zero(kPoseRows * stride)),
+        parameters(Eigen::VectorXd::Zero(10 * stride)), composite(Eigen::VectorXd::Zero(10 * stride)),
+        S(Eigen::VectorXd::Zero(6 * stride)), F(Eigen::VectorXd::Zero(6 * stride)) {}
+  static constexpr int kPoseRows = 12;  ///< R (body -> base, column-major), then p
+  Eigen::Index stride;
+  Eigen::VectorXd pose;
+  Eigen::VectorXd parameters;  // the body's 10 inertial parameters (body frame, about its origin)
+  Eigen::VectorXd composite;   // m, c, I (xx, xy, yy, xz, yz, zz) about the base origin: own, then subtree sums
+  Eigen::VectorXd S, F;        // joint axis S_i and F_i = IC_i S_i, [angular, linear]
+};
+
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), crba(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -106,6 +122,7 @@ struct Scratch {
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   DerivativeScratch derivatives; // inverse-dynamics derivatives
   JointSines sines;              // sin and cos of the joint angles, for the pass that fills them
+  MassMatrixScratch crba;        // mass matrix
 };
 
 }  // namespace ardl::detail
