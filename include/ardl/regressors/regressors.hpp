@@ -123,6 +123,7 @@ void slotine_li_regressor_transpose_times_into(const Model& model, Workspace& ws
                                                Eigen::Ref<Eigen::VectorXd> ys);
 ///@}
 
+///@{
 /// Y theta (into ws.tau(), size nv) and Y^T s (into ws.regressor_product(), size layout.size()) of
 /// the Slotine-Li regressor at one state, sharing one forward pass: what each step of an
 /// adaptive controller needs (the torque and the adaptation direction). Equal to the two calls
@@ -143,5 +144,6 @@ void slotine_li_regressor_times_and_transpose_times_into(
     const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorRef& q,
     const VectorRef& qd, const VectorRef& qd_r, const VectorRef& qdd_r, const VectorRef& theta,
     const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau, Eigen::Ref<Eigen::VectorXd> ys);
+///@}
 
 }  // namespace ardl
