@@ -31,6 +31,7 @@ add_library(ardl SHARED
   src/algorithms/dynamics_derivatives.cpp
   src/algorithms/energy.cpp
   src/algorithms/forward_dynamics.cpp
+  src/algorithms/forward_dynamics_reference.cpp
   src/algorithms/gravity.cpp
   src/algorithms/inverse_dynamics.cpp
   src/algorithms/jacobian.cpp

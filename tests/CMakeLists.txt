@@ -41,6 +41,7 @@ set(ARDL_TEST_SOURCES
   unit/test_kinematics.cpp
   unit/test_dynamics_identities.cpp
   unit/test_dynamics_derivatives.cpp
+  unit/test_forward_dynamics_fast.cpp
   unit/test_planar_2r.cpp
   unit/test_bad_input.cpp
   unit/test_regressors.cpp

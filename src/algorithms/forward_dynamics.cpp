@@ -1,55 +1,362 @@
-// Articulated-body algorithm (Featherstone 2008, §7.3).
-#include <cstdio>
-#include <string>
-
-#include "../core/format_number.hpp"
-#include "../spatial/matrix6.hpp"
+// Articulated-body algorithm (Featherstone 2008, §7.3) in three passes. The first and the last
+// (velocities and accelerations) compute X, v, c and a exactly as inverse_dynamics() does, so
+// that the solution satisfies inverse dynamics to rounding. The middle one (articulated inertias,
+// leaves to root) works on plain scalars: IA is symmetric (one triangle is computed), an
+// axis-aligned joint's U = IA S is a column of IA and D = S^T IA S one of its entries,
+// IA - U U^T / D has a zero row and column there, and the congruence X^T A X with the parent is
+// taken in two steps, the rotation (for an axis-aligned joint without rotated placement, a 2-D
+// rotation of index pairs about the axis) and the shift by the translation.
+//
+// When an articulated inertia D_i is small against the bound of what its children removed (see
+// the reference), the reference implementation (forward_dynamics_reference.cpp) runs instead and
+// decides whether M is singular, as it computes the same quantities.
+#include "../workspace/workspace_results.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
-#include "../workspace/workspace_results.hpp"
+#include "forward_dynamics_reference.hpp"
 
 namespace ardl {
 
+namespace detail {
+
 namespace {
 
-/// Relative size below which an articulated inertia is rounding noise.
-constexpr double kSingularRatio = 1e-12;
+/// Index of entry (i, j) of a symmetric 6 x 6 matrix in its lower triangle by rows.
+constexpr int L(int i, int j) { return i >= j ? i * (i + 1) / 2 + j : j * (j + 1) / 2 + i; }
 
-/// The inertia about joint i before its children's joint motions were projected out of their
-/// articulated inertias: D_i + sum over children c of (U_c . X_c S_i)^2 / D_c.
-double inertia_before_projection(const Model& model, const detail::Scratch& s, int i) {
-  double before = s.D[i];
-  for (const int c : model.bodies()[i].children) {
-    const double along = dot(s.X[c].apply(s.S[i]), s.U[c]);
-    before += along * along / s.D[c];
+constexpr int kGeneral = 6;  // ArticulatedBody::kind of a joint whose axis is not axis-aligned
+
+/// The parts of kind kKind that are compile-time constants.
+template <int kKind>
+struct JointKind {
+  static constexpr bool kAligned = kKind < kGeneral;
+  static constexpr bool kRevolute = kKind < 3;                     // axis-aligned revolute
+  static constexpr bool kOther = kKind == kGeneral;
+  static constexpr int kJ = kKind;                                  // the index of S (aligned)
+  static constexpr int k = kKind % 3, k1 = (k + 1) % 3, k2 = (k + 2) % 3;  // rotation plane
+};
+
+/// y += X^T f (body coordinates to parent coordinates) for a force f.
+template <int kKind>
+__attribute__((always_inline)) inline void add_force_to_parent(const ArticulatedBody& B,
+                                                               const double* f, double* y) {
+  using J = JointKind<kKind>;
+  double n[3] = {f[0], f[1], f[2]}, l[3] = {f[3], f[4], f[5]};
+  if (J::kRevolute && !B.rotates) {
+    const double c = B.cos_q, s = B.sin_q;
+    const double n1 = c * n[J::k1] - s * n[J::k2], n2 = c * n[J::k2] + s * n[J::k1];
+    const double l1 = c * l[J::k1] - s * l[J::k2], l2 = c * l[J::k2] + s * l[J::k1];
+    n[J::k1] = n1, n[J::k2] = n2, l[J::k1] = l1, l[J::k2] = l2;
   }
-  return before;
+  if (J::kOther || B.rotates) {
+    const double* E = B.E;
+    const double n2[3] = {E[0] * n[0] + E[3] * n[1] + E[6] * n[2],
+                          E[1] * n[0] + E[4] * n[1] + E[7] * n[2],
+                          E[2] * n[0] + E[5] * n[1] + E[8] * n[2]};
+    const double l2[3] = {E[0] * l[0] + E[3] * l[1] + E[6] * l[2],
+                          E[1] * l[0] + E[4] * l[1] + E[7] * l[2],
+                          E[2] * l[0] + E[5] * l[1] + E[8] * l[2]};
+    for (int e = 0; e < 3; ++e) n[e] = n2[e], l[e] = l2[e];
+  }
+  const double* r = B.r;
+  y[0] += n[0] + (r[1] * l[2] - r[2] * l[1]);
+  y[1] += n[1] + (r[2] * l[0] - r[0] * l[2]);
+  y[2] += n[2] + (r[0] * l[1] - r[1] * l[0]);
+  y[3] += l[0], y[4] += l[1], y[5] += l[2];
 }
 
-/// Throws PhysicalConsistencyError if the articulated inertia D_i about joint i is not above
-/// kSingularRatio of the inertia before projection (M singular to working precision) or is
-/// clearly negative (parameters no body can have).
-[[gnu::noinline]] void check_not_singular(const char* fn, const Model& model, const detail::Scratch& s,
-                                          int i) {
-  const double D = s.D[i], before = inertia_before_projection(model, s, i);
-  if (D > kSingularRatio * before) return;
-  const std::string head = std::string(fn) + "(): ", joint = model.bodies()[i].joint_name;
-  if (D < 0.0 && -D > kSingularRatio * before)
-    throw PhysicalConsistencyError(head + "the articulated inertia about joint '" + joint + "' is " +
-                                   detail::format_number(D) +
-                                   ", negative (the inertial parameters are not physical)");
-  if (before == 0.0)
-    throw PhysicalConsistencyError(head + "M is singular: joint '" + joint +
-                                   "' moves no mass (a massless subtree)");
-  char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.2g", D / before);
-  throw PhysicalConsistencyError(
-      head + "M is singular to working precision along joint '" + joint +
-      "': its articulated inertia is " + ratio + " of the inertia about it (" +
-      detail::format_number(before) +
-      "); another joint moves the same bodies about the same line, or the bodies it carries "
-      "have no inertia about it");
+/// P += X^T M X for the symmetric M (both triangles filled; M is overwritten), P its lower triangle.
+template <int kKind>
+__attribute__((always_inline)) inline void add_congruence_to_parent(const ArticulatedBody& B,
+                                                                    double (&M)[6][6], double* P) {
+  using J = JointKind<kKind>;
+  if (J::kRevolute && !B.rotates) {
+    // Q M Q^T with Q = diag(R, R), R the rotation by q about e_k: rows, then columns.
+    const double c = B.cos_q, s = B.sin_q;
+#pragma GCC unroll 6
+    for (int n = 0; n < 6; ++n)
+#pragma GCC unroll 2
+      for (int o = 0; o < 6; o += 3) {
+        const double a = M[o + J::k1][n], b = M[o + J::k2][n];
+        M[o + J::k1][n] = c * a - s * b;
+        M[o + J::k2][n] = s * a + c * b;
+      }
+#pragma GCC unroll 6
+    for (int m = 0; m < 6; ++m)
+#pragma GCC unroll 2
+      for (int o = 0; o < 6; o += 3) {
+        const double a = M[m][o + J::k1], b = M[m][o + J::k2];
+        M[m][o + J::k1] = c * a - s * b;
+        M[m][o + J::k2] = s * a + c * b;
+      }
+#pragma GCC unroll 6
+    for (int i = 0; i < 6; ++i)
+#pragma GCC unroll 6
+      for (int j = 0; j < i; ++j) M[j][i] = M[i][j];
+  }
+  if (J::kOther || B.rotates) {
+    // E^T B E for the blocks (0, 0), (1, 0), (1, 1).
+    const double* E = B.E;
+#pragma GCC unroll 3
+    for (int blk = 0; blk < 3; ++blk) {
+      const int ro = blk == 0 ? 0 : 3, co = blk == 2 ? 3 : 0;
+      double T[3][3], R[3][3];
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a)
+#pragma GCC unroll 3
+        for (int j = 0; j < 3; ++j)
+          T[a][j] = M[ro + a][co] * E[j] + M[ro + a][co + 1] * E[3 + j] + M[ro + a][co + 2] * E[6 + j];
+#pragma GCC unroll 3
+      for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
+        for (int j = 0; j < 3; ++j) R[i][j] = E[i] * T[0][j] + E[3 + i] * T[1][j] + E[6 + i] * T[2][j];
+#pragma GCC unroll 3
+      for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
+        for (int j = 0; j < 3; ++j)
+          if (blk == 1 || j <= i) M[ro + i][co + j] = R[i][j], M[co + j][ro + i] = R[i][j];
+    }
+  }
+  // The shift by r: A21' = A21 - A22 [r]x, A11' = A11 + [r]x A21 - A21'^T [r]x, A22' = A22.
+  const double* r = B.r;
+  double A21[3][3];  // (linear row i, angular column j) after the shift
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i) {
+    const double* row = M[3 + i] + 3;  // A22 row i; (row x r)_j
+    A21[i][0] = M[3 + i][0] - (row[1] * r[2] - row[2] * r[1]);
+    A21[i][1] = M[3 + i][1] - (row[2] * r[0] - row[0] * r[2]);
+    A21[i][2] = M[3 + i][2] - (row[0] * r[1] - row[1] * r[0]);
+  }
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
+    for (int j = 0; j <= i; ++j) {
+      // ([r]x A21)_ij = (r x A21[:, j])_i, (A21'^T [r]x)_ij = (A21'[:, i] x r)_j.
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double rA = r[i1] * M[3 + i2][j] - r[i2] * M[3 + i1][j];
+      const double Ar = A21[j1][i] * r[j2] - A21[j2][i] * r[j1];
+      P[L(i, j)] += M[i][j] + rA - Ar;
+    }
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i) {
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) P[L(3 + i, j)] += A21[i][j];
+#pragma GCC unroll 3
+    for (int j = 0; j <= i; ++j) P[L(3 + i, 3 + j)] += M[3 + i][3 + j];
+  }
 }
+
+/// Pass 1 for one body: its transform X (s.X) and S (s.S), velocity (s.v), velocity-product
+/// acceleration c, bias force and rigid-body inertia. X, v and c are computed as inverse_dynamics()
+/// computes them (the same joint sines and joint_transform), to the last bit, so that the
+/// solution satisfies it to rounding (with other roundings a 203-joint chain's torque residual
+/// |ID(FD(tau)) - tau| grows 50-fold).
+__attribute__((always_inline)) inline void forward_body(const JointModel& J, int parent,
+                                                        ArticulatedBody& B, Scratch& s, int i,
+                                                        const double* q, double qd,
+                                                        const double* pi) {
+  s.X[i] = joint_transform(J, s.sines, i, q);
+  s.S[i] = J.motion_subspace();
+  const Motion vJ = s.S[i] * qd;
+  const Motion v = parent >= 0 ? s.X[i].apply(s.v[parent]) + vJ : vJ;
+  s.v[i] = v;
+  const Motion c = cross(v, vJ);
+  const Force p = cross(v, inertia_times(pi, v));
+  for (int e = 0; e < 3; ++e) {
+    B.c[e] = c.angular[e], B.c[3 + e] = c.linear[e];
+    B.pA[e] = p.angular[e], B.pA[3 + e] = p.linear[e];
+  }
+  // Rigid-body inertia [Ibar, [h]x; [h]x^T, m 1].
+  const double m = pi[0], h[3] = {pi[1], pi[2], pi[3]};
+  double* A = B.IA;
+  A[L(0, 0)] = pi[4], A[L(1, 0)] = pi[5], A[L(1, 1)] = pi[6];
+  A[L(2, 0)] = pi[7], A[L(2, 1)] = pi[8], A[L(2, 2)] = pi[9];
+  A[L(3, 0)] = 0.0, A[L(3, 1)] = h[2], A[L(3, 2)] = -h[1];
+  A[L(4, 0)] = -h[2], A[L(4, 1)] = 0.0, A[L(4, 2)] = h[0];
+  A[L(5, 0)] = h[1], A[L(5, 1)] = -h[0], A[L(5, 2)] = 0.0;
+  A[L(3, 3)] = m, A[L(4, 3)] = 0.0, A[L(4, 4)] = m, A[L(5, 3)] = 0.0, A[L(5, 4)] = 0.0, A[L(5, 5)] = m;
+  B.D_removed = 0.0;
+}
+
+/// Squared norms of the angular and linear parts of a body's S.
+inline void subspace_norms(const ArticulatedBody& B, double& Sa2, double& Sl2) {
+  if (B.kind < 3) {
+    Sa2 = 1.0, Sl2 = 0.0;
+  } else if (B.kind < kGeneral) {
+    Sa2 = 0.0, Sl2 = 1.0;
+  } else {
+    Sa2 = B.S[0] * B.S[0] + B.S[1] * B.S[1] + B.S[2] * B.S[2];
+    Sl2 = B.S[3] * B.S[3] + B.S[4] * B.S[4] + B.S[5] * B.S[5];
+  }
+}
+
+/// Pass 2 for one body: D, u and, with a parent, the articulated inertia and bias force it passes
+/// on. False where D is too small to trust (the reference decides).
+template <int kKind>
+__attribute__((always_inline)) inline bool backward_body(ArticulatedBody& B, ArticulatedBody* P,
+                                                         double tau) {
+  using J = JointKind<kKind>;
+  const double* A = B.IA;
+  double U[6];  // IA S
+  double D, u;
+  if constexpr (J::kAligned) {
+    for (int e = 0; e < 6; ++e) U[e] = B.sign * A[L(e, J::kJ)];
+    D = A[L(J::kJ, J::kJ)];
+    u = tau - B.sign * B.pA[J::kJ];
+  } else {
+    const double* S = B.S;
+    for (int e = 0; e < 6; ++e) {
+      U[e] = 0.0;
+      for (int o = 0; o < 6; ++o) U[e] += A[L(e, o)] * S[o];
+    }
+    D = 0.0, u = tau;
+    for (int e = 0; e < 6; ++e) D += S[e] * U[e], u -= S[e] * B.pA[e];
+  }
+  B.D = D, B.u = u;
+  if (!(D > kSingularRatio * (D + B.D_removed))) return false;
+  if (P == nullptr) return true;
+  const double inverse_D = 1.0 / D;
+  double Sa2, Sl2;
+  subspace_norms(*P, Sa2, Sl2);
+  const double r2 = B.r[0] * B.r[0] + B.r[1] * B.r[1] + B.r[2] * B.r[2];
+  const double Ua2 = U[0] * U[0] + U[1] * U[1] + U[2] * U[2];
+  const double Ul2 = U[3] * U[3] + U[4] * U[4] + U[5] * U[5];
+  P->D_removed += (2.0 * Ua2 * Sa2 + 4.0 * Ul2 * (Sl2 + r2 * Sa2)) * inverse_D;
+  // Ia = IA - U U^T / D (zero row and column kJ for an axis-aligned joint).
+  double M[6][6];
+  double Ud[6];
+  for (int e = 0; e < 6; ++e) Ud[e] = U[e] * inverse_D;
+#pragma GCC unroll 6
+  for (int i = 0; i < 6; ++i)
+#pragma GCC unroll 6
+    for (int j = 0; j <= i; ++j) {
+      const double x = J::kAligned && (i == J::kJ || j == J::kJ) ? 0.0 : A[L(i, j)] - Ud[i] * U[j];
+      M[i][j] = x, M[j][i] = x;
+    }
+  // pa = pA + Ia c + U u / D.
+  double pa[6];
+  const double* c = B.c;
+  const double uD = u * inverse_D;
+#pragma GCC unroll 6
+  for (int i = 0; i < 6; ++i) {
+    double x = B.pA[i] + U[i] * uD;
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+      // c is zero at kJ and at 3 + k (revolute) or in its angular part (prismatic).
+      const bool zero = J::kAligned && (j == J::kJ || j == 3 + J::k || (!J::kRevolute && j < 3));
+      if (!zero && !(J::kAligned && i == J::kJ)) x += M[i][j] * c[j];
+    }
+    pa[i] = x;
+  }
+  add_congruence_to_parent<kKind>(B, M, P->IA);
+  add_force_to_parent<kKind>(B, pa, P->pA);
+  return true;
+}
+
+/// Pass 3 for one body: a = X a_parent + c, qdd = (u - U . a) / D, a += S qdd (into s.a), as
+/// inverse_dynamics() computes a.
+template <int kKind>
+__attribute__((always_inline)) inline double acceleration_body(const ArticulatedBody& B, Scratch& s,
+                                                               int i, const Motion& a_parent) {
+  using J = JointKind<kKind>;
+  const Motion c(Eigen::Vector3d(B.c[0], B.c[1], B.c[2]), Eigen::Vector3d(B.c[3], B.c[4], B.c[5]));
+  const Motion a = s.X[i].apply(a_parent) + c;
+  const double* A = B.IA;
+  Force U;
+  if constexpr (J::kAligned) {
+    for (int e = 0; e < 3; ++e)
+      U.angular[e] = B.sign * A[L(e, J::kJ)], U.linear[e] = B.sign * A[L(3 + e, J::kJ)];
+  } else {
+    double x[6];
+    for (int e = 0; e < 6; ++e) {
+      x[e] = 0.0;
+      for (int o = 0; o < 6; ++o) x[e] += A[L(e, o)] * B.S[o];
+    }
+    U = Force(Eigen::Vector3d(x[0], x[1], x[2]), Eigen::Vector3d(x[3], x[4], x[5]));
+  }
+  const double qdd = (B.u - dot(a, U)) / B.D;
+  s.a[i] = a + s.S[i] * qdd;
+  return qdd;
+}
+
+#define ARDL_ABA_DISPATCH(kind, call) \
+  switch (kind) {                     \
+    case 0: call(0); break;           \
+    case 1: call(1); break;           \
+    case 2: call(2); break;           \
+    case 3: call(3); break;           \
+    case 4: call(4); break;           \
+    case 5: call(5); break;           \
+    default: call(6); break;          \
+  }
+
+/// The fast pass; false (qdd unfinished) where an articulated inertia is too small to trust.
+bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                           const VectorRef& tau, const VectorRef& theta,
+                           Eigen::Ref<Eigen::VectorXd> qdd) {
+  const auto& bodies = model.bodies();
+  const int nb = model.num_bodies();
+  ArticulatedBody* body = s.articulated.body.data();
+  // Pass 1: transforms, velocities, c, bias forces, rigid-body inertias.
+  compute_joint_sines(model, s.sines, q.data());
+  for (int i = 0; i < nb; ++i) {
+    const JointModel& J = model.joint_model(i);
+    ArticulatedBody& B = body[i];
+    const bool prismatic = !J.rotational();
+    const bool aligned = J.alignment() != AxisAlignment::General;
+    const int k = static_cast<int>(J.alignment());
+    B.parent = bodies[i].parent;
+    B.v_index = J.idx_v();
+    B.kind = aligned ? k + (prismatic ? 3 : 0) : kGeneral;
+    B.sign = J.axis_sign();
+    forward_body(J, B.parent, B, s, i, q.data(), qd[J.idx_v()], theta.data() + 10 * i);
+    const Transform& X = s.X[i];
+    for (int e = 0; e < 3; ++e) B.r[e] = X.translation[e];
+    // A rotated placement or a general axis: E = the whole rotation of X. Otherwise E is the
+    // joint's own rotation, R^T with R the rotation by sign q about e_k (or 1, prismatic).
+    B.rotates = B.kind == kGeneral || J.placement_rotates();
+    if (B.rotates) {
+      for (int e = 0; e < 9; ++e) B.E[e] = X.rotation(e / 3, e % 3);
+    } else if (!prismatic) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      B.cos_q = X.rotation(k1, k1);
+      B.sin_q = X.rotation(k1, k2);  // sign sin q
+    }
+    if (B.kind == kGeneral)
+      for (int e = 0; e < 3; ++e) B.S[e] = s.S[i].angular[e], B.S[3 + e] = s.S[i].linear[e];
+  }
+  // Pass 2: articulated inertias and bias forces, leaves to root.
+  for (int i = nb - 1; i >= 0; --i) {
+    ArticulatedBody& B = body[i];
+    ArticulatedBody* parent = B.parent >= 0 ? &body[B.parent] : nullptr;
+    const double t = tau[B.v_index];
+    bool ok = true;
+#define ARDL_ABA_BACKWARD(K) ok = backward_body<K>(B, parent, t)
+    ARDL_ABA_DISPATCH(B.kind, ARDL_ABA_BACKWARD)
+#undef ARDL_ABA_BACKWARD
+    if (!ok) return false;
+  }
+  // Pass 3: accelerations, root to leaves.
+  const Motion a0 = base_acceleration(model);
+  for (int i = 0; i < nb; ++i) {
+    const ArticulatedBody& B = body[i];
+    const Motion& a_parent = B.parent >= 0 ? s.a[B.parent] : a0;
+    double qddi = 0.0;
+#define ARDL_ABA_ACCELERATION(K) qddi = acceleration_body<K>(B, s, i, a_parent)
+    ARDL_ABA_DISPATCH(B.kind, ARDL_ABA_ACCELERATION)
+#undef ARDL_ABA_ACCELERATION
+    qdd[B.v_index] = qddi;
+  }
+  return true;
+}
+
+#undef ARDL_ABA_DISPATCH
+
+}  // namespace
+
+}  // namespace detail
+
+namespace {
 
 /// forward_dynamics_into() with the checks naming `fn`.
 void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
@@ -62,62 +369,8 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "qdd", qdd.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
-  const auto& bodies = model.bodies();
-  const int nb = model.num_bodies();
-  // Pass 1: velocities, velocity-product accelerations c_i (in s.a), bias forces p_i (in s.f).
-  detail::compute_joint_sines(model, s.sines, q.data());
-  for (int i = 0; i < nb; ++i) {
-    const Body& b = bodies[i];
-    const JointModel& J = model.joint_model(i);
-    s.X[i] = detail::joint_transform(J, s.sines, i, q.data());
-    s.S[i] = J.motion_subspace();
-    const Motion vJ = s.S[i] * qd[J.idx_v()];
-    const int p = b.parent;
-    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
-    s.a[i] = cross(s.v[i], vJ);
-    const double* pi = theta.data() + 10 * i;
-    s.IA[i] = spatial_inertia_matrix(theta.segment<10>(10 * i));
-    s.f[i] = cross(s.v[i], detail::inertia_times(pi, s.v[i]));
-  }
-  // Pass 2: articulated inertias and bias forces, leaves to root. D_i = S_i^T IA_i S_i is what
-  // is left of the inertia about joint i once each child's own joint motion is projected out;
-  // the ratio of D_i to the inertia before those projections measures how far M is from
-  // singular along joint i (0 for a massless subtree or for two joints that move the same
-  // bodies about one line). Below kSingularRatio rounding dominates D_i and the solution would
-  // be noise: inertia_before_projection() decides, called only when D_i is small against
-  // D_i + D_removed[i], an upper bound of that inertia that costs a few multiply-adds per body.
-  for (int i = 0; i < nb; ++i) s.D_removed[i] = 0.0;
-  for (int i = nb - 1; i >= 0; --i) {
-    s.U[i] = detail::times(s.IA[i], s.S[i]);
-    s.D[i] = dot(s.S[i], s.U[i]);
-    if (!(s.D[i] > kSingularRatio * (s.D[i] + s.D_removed[i])))
-      check_not_singular(fn, model, s, i);
-    s.u[i] = tau[model.joint_model(i).idx_v()] - dot(s.S[i], s.f[i]);
-    const int p = bodies[i].parent;
-    if (p < 0) continue;
-    const double inverse_D = 1.0 / s.D[i];
-    // Child i removes (U_i . X_i S_p)^2 / D_i from the inertia about joint p; with
-    // |X_i S_p|_angular = |S_p,angular| and |X_i S_p|_linear <= |S_p,linear| + |r_i| |S_p,angular|,
-    // (a + b)^2 <= 2 a^2 + 2 b^2 bounds it.
-    const double Sa2 = s.S[p].angular.squaredNorm(), Sl2 = s.S[p].linear.squaredNorm();
-    const double r2 = s.X[i].translation.squaredNorm();
-    s.D_removed[p] += (2.0 * s.U[i].angular.squaredNorm() * Sa2 +
-                       4.0 * s.U[i].linear.squaredNorm() * (Sl2 + r2 * Sa2)) * inverse_D;
-    const Eigen::Matrix<double, 6, 1> U = s.U[i].vector();
-    const detail::Matrix6d Ia = s.IA[i] - (U * inverse_D) * U.transpose();
-    const Force pa = s.f[i] + detail::times(Ia, s.a[i]) + s.U[i] * (s.u[i] * inverse_D);
-    detail::add_symmetric_congruence(s.X[i], Ia, s.IA[p]);
-    s.f[p] += s.X[i].apply_transpose(pa);
-  }
-  // Pass 3: accelerations, root to leaves.
-  const Motion a0 = detail::base_acceleration(model);
-  for (int i = 0; i < nb; ++i) {
-    const int p = bodies[i].parent;
-    const Motion a = s.X[i].apply(p >= 0 ? s.a[p] : a0) + s.a[i];
-    const double qddi = (s.u[i] - dot(a, s.U[i])) / s.D[i];
-    qdd[model.joint_model(i).idx_v()] = qddi;
-    s.a[i] = a + s.S[i] * qddi;
-  }
+  if (!detail::articulated_body_fast(model, s, q, qd, tau, theta, qdd))
+    detail::forward_dynamics_reference(fn, model, s, q, qd, tau, theta, qdd);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "ardl/spatial/spatial.hpp"
 #include "../kernels/joint_sines.hpp"
+#include "articulated_body_scratch.hpp"
 #include "../spatial/matrix6.hpp"
 
 namespace ardl::detail {
@@ -85,7 +86,7 @@ struct Scratch {
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb) {}
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), articulated(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -106,6 +107,7 @@ struct Scratch {
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   DerivativeScratch derivatives; // inverse-dynamics derivatives
   JointSines sines;              // sin and cos of the joint angles, for the pass that fills them
+  ArticulatedBodyScratch articulated;  // fast forward dynamics
 };
 
 }  // namespace ardl::detail
