@@ -155,7 +155,20 @@ __attribute__((always_inline)) inline void forward_body(const JointModel& J, int
                                                         ArticulatedBody& B, Scratch& s, int i,
                                                         const double* q, double qd,
                                                         const double* pi) {
-  s.X[i] = joint_transform(J, s.sines, i, q);
+  if (J.rotational() && J.alignment() != AxisAlignment::General && !J.placement_rotates()) {
+    // joint_transform() to the last bit without its row products: with E_T exactly the identity,
+    // rows k1 and k2 of R_J^T E_T are c e_k1 + sign s e_k2 and c e_k2 - sign s e_k1, exactly.
+    const int k = static_cast<int>(J.alignment()), k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const double c = s.sines.cos[i], sk = J.axis_sign() * s.sines.sin[i];
+    Transform& X = s.X[i];
+    X.rotation.setZero();
+    X.rotation(k, k) = 1.0;
+    X.rotation(k1, k1) = c, X.rotation(k2, k2) = c;
+    X.rotation(k1, k2) = sk, X.rotation(k2, k1) = -sk;
+    X.translation = J.placement().translation;
+  } else {
+    s.X[i] = joint_transform(J, s.sines, i, q);
+  }
   s.S[i] = J.motion_subspace();
   const Motion vJ = s.S[i] * qd;
   const Motion v = parent >= 0 ? s.X[i].apply(s.v[parent]) + vJ : vJ;
