@@ -18,11 +18,12 @@ void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, 
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   const Eigen::Vector3d a0 = -model.gravity();
-  detail::compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
-    s.X[i] = detail::joint_transform(J, s.sines, i, q.data());
+    // libm's sin and cos per joint: for this short pass the lane stage (joint_sines.hpp) costs
+    // more than it saves.
+    s.X[i] = J.transform(q.data());
     const int p = b.parent;
     // a_i = [0; E_i a_p]; f_i = I_i a_i = [h x a; m a].
     s.a[i].linear = s.X[i].rotation * (p >= 0 ? s.a[p].linear : a0);

@@ -83,14 +83,11 @@ class JointModel {
     const Eigen::Matrix3d& ET = placement_.rotation;
     Transform X;
     X.translation = placement_.translation;
-    if (alignment_ != AxisAlignment::General) {
-      // R_J^T for a rotation by sign q about e_k: rows k1 and k2 of E_T turn, row k stays.
-      const int k = static_cast<int>(alignment_), k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      const double sk = sign_ * s;
-      X.rotation.row(k) = ET.row(k);
-      X.rotation.row(k1) = c * ET.row(k1) + sk * ET.row(k2);
-      X.rotation.row(k2) = c * ET.row(k2) - sk * ET.row(k1);
-      return X;
+    switch (alignment_) {
+      case AxisAlignment::X: turn_rows<0>(ET, c, sign_ * s, X.rotation); return X;
+      case AxisAlignment::Y: turn_rows<1>(ET, c, sign_ * s, X.rotation); return X;
+      case AxisAlignment::Z: turn_rows<2>(ET, c, sign_ * s, X.rotation); return X;
+      case AxisAlignment::General: break;
     }
     // R_J^T = c 1 - s [a]x + (1 - c) a a^T (Rodrigues, transposed).
     const double t = 1.0 - c;
@@ -104,6 +101,19 @@ class JointModel {
   }
 
  private:
+  /// E = R_J^T E_T for a rotation by q about sign e_k (sk = sign sin q): rows k1 and k2 of E_T
+  /// turn, row k stays. k is a compile-time constant, so every index is.
+  template <int k>
+  __attribute__((always_inline)) static void turn_rows(const Eigen::Matrix3d& ET, double c,
+                                                       double sk, Eigen::Matrix3d& E) {
+    constexpr int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    for (int col = 0; col < 3; ++col) {
+      E(k, col) = ET(k, col);
+      E(k1, col) = c * ET(k1, col) + sk * ET(k2, col);
+      E(k2, col) = c * ET(k2, col) - sk * ET(k1, col);
+    }
+  }
+
   JointType type_ = JointType::Revolute;
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
   AxisAlignment alignment_ = AxisAlignment::General;
