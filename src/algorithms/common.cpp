@@ -27,11 +27,10 @@ void reference_forward_pass(const Model& model, Scratch& s, const Eigen::Ref<con
                             const double* qdd) {
   const auto& bodies = model.bodies();
   const Motion a0 = base_acceleration(model);
-  compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
-    s.X[i] = joint_transform(J, s.sines, i, q.data());
+    s.X[i] = J.transform(q.data());
     s.S[i] = J.motion_subspace();
     const Motion vJ = s.S[i] * qd[J.idx_v()];
     const Motion wJ = qd_r ? s.S[i] * qd_r[J.idx_v()] : vJ;
