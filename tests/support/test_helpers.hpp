@@ -33,17 +33,21 @@ inline std::vector<TestRobot> bundled_robots() {
   return r;
 }
 
+/// The random robot of make_random_robot(seed) with `joints` moving joints, a tree or a chain
+/// (prismatic and fixed joints in both), labelled "random_<seed>".
+inline TestRobot random_test_robot(unsigned seed, int joints, bool tree) {
+  RandomRobotOptions o;
+  o.moving_joints = joints;
+  o.trees = tree;
+  const RandomRobot rr = make_random_robot(seed, o);
+  return {"random_" + std::to_string(seed), io::load_urdf_string(rr.urdf, "random.urdf"), rr.mjcf,
+          true};
+}
+
 inline std::vector<TestRobot> random_robots(int count = 4) {
   std::vector<TestRobot> r;
-  for (int k = 0; k < count; ++k) {
-    RandomRobotOptions o;
-    o.moving_joints = 5 + 2 * k;
-    o.trees = k != 0;  // one chain, the rest trees
-    const unsigned seed = 1000u + 17u * static_cast<unsigned>(k);
-    const RandomRobot rr = make_random_robot(seed, o);
-    r.push_back({"random_" + std::to_string(seed), io::load_urdf_string(rr.urdf, "random.urdf"),
-                 rr.mjcf, true});
-  }
+  for (int k = 0; k < count; ++k)  // one chain, the rest trees
+    r.push_back(random_test_robot(1000u + 17u * static_cast<unsigned>(k), 5 + 2 * k, k != 0));
   return r;
 }
 

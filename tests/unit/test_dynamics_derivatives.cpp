@@ -30,35 +30,24 @@ Differences central_differences(const TorqueFunction& tau, const Eigen::VectorXd
   return d;
 }
 
-struct NamedModel {
-  std::string label;
-  Model model;
-};
-
-std::vector<NamedModel> derivative_robots() {
-  std::vector<NamedModel> r;
-  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf"))});
-  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf"))});
-  for (int k = 0; k < 4; ++k) {
-    RandomRobotOptions o;
-    o.moving_joints = 6 + 3 * k;
-    o.trees = k != 1;  // one chain, the rest trees; prismatic and fixed joints in all
-    const unsigned seed = 4200u + 31u * static_cast<unsigned>(k);
-    r.push_back({"random_" + std::to_string(seed),
-                 io::load_urdf_string(make_random_robot(seed, o).urdf, "random.urdf")});
-  }
-  r.push_back({"lwr4_chain29", io::load_urdf(chain_path(29))});
+std::vector<TestRobot> derivative_robots() {
+  std::vector<TestRobot> r;
+  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf")), ""});
+  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf")), ""});
+  for (int k = 0; k < 4; ++k)  // one chain, the rest trees
+    r.push_back(random_test_robot(4200u + 31u * static_cast<unsigned>(k), 6 + 3 * k, k != 1));
+  r.push_back({"lwr4_chain29", io::load_urdf(chain_path(29)), ""});
   return r;
 }
 
-const std::vector<NamedModel>& robots() {
-  static const std::vector<NamedModel> r = derivative_robots();
+const std::vector<TestRobot>& robots() {
+  static const std::vector<TestRobot> r = derivative_robots();
   return r;
 }
 
 class DynamicsDerivatives : public ::testing::TestWithParam<int> {
  protected:
-  const NamedModel& robot() const { return robots()[GetParam()]; }
+  const TestRobot& robot() const { return robots()[GetParam()]; }
   /// Fewer states for the 203-joint chain (each costs 4 n inverse dynamics).
   int trials() const { return robot().model.nv() > 50 ? 1 : 3; }
 };
@@ -232,7 +221,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, DynamicsDerivatives, ::testing::Range(0, 7),
 
 TEST(DynamicsDerivativesApi, RandomRobotsHavePrismaticJointsAndBranches) {
   int prismatic = 0, branches = 0;
-  for (const NamedModel& r : robots()) {
+  for (const TestRobot& r : robots()) {
     if (r.label.rfind("random_", 0) != 0) continue;
     std::vector<int> children(r.model.num_bodies(), 0);
     for (const Body& b : r.model.bodies()) {

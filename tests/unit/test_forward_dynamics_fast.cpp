@@ -47,26 +47,15 @@ Model axis_aligned_tree() {
   return builder.build();
 }
 
-struct NamedModel {
-  std::string label;
-  Model model;
-};
-
-const std::vector<NamedModel>& robots() {
-  static const std::vector<NamedModel> r = [] {
-    std::vector<NamedModel> v;
-    v.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf"))});
-    v.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf"))});
-    v.push_back({"axis_aligned_tree", axis_aligned_tree()});
-    for (int k = 0; k < 4; ++k) {
-      RandomRobotOptions o;
-      o.moving_joints = 6 + 4 * k;
-      o.trees = k != 1;  // one chain, the rest trees; prismatic and fixed joints in all
-      const unsigned seed = 5100u + 37u * static_cast<unsigned>(k);
-      v.push_back({"random_" + std::to_string(seed),
-                   io::load_urdf_string(make_random_robot(seed, o).urdf, "random.urdf")});
-    }
-    v.push_back({"lwr4_chain29", io::load_urdf(chain_path(29))});
+const std::vector<TestRobot>& robots() {
+  static const std::vector<TestRobot> r = [] {
+    std::vector<TestRobot> v;
+    v.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf")), ""});
+    v.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf")), ""});
+    v.push_back({"axis_aligned_tree", axis_aligned_tree(), ""});
+    for (int k = 0; k < 4; ++k)  // one chain, the rest trees
+      v.push_back(random_test_robot(5100u + 37u * static_cast<unsigned>(k), 6 + 4 * k, k != 1));
+    v.push_back({"lwr4_chain29", io::load_urdf(chain_path(29)), ""});
     return v;
   }();
   return r;
@@ -74,7 +63,7 @@ const std::vector<NamedModel>& robots() {
 
 class ForwardDynamicsFast : public ::testing::TestWithParam<int> {
  protected:
-  const NamedModel& robot() const { return robots()[static_cast<std::size_t>(GetParam())]; }
+  const TestRobot& robot() const { return robots()[static_cast<std::size_t>(GetParam())]; }
 };
 
 // Entry by entry, relative to the largest |qdd| of the reference, with the nominal and with a

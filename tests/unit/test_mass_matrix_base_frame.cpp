@@ -10,30 +10,20 @@
 namespace ardl::test {
 namespace {
 
-struct NamedModel {
-  std::string label;
-  Model model;
-};
-
-std::vector<NamedModel> mass_matrix_robots() {
-  std::vector<NamedModel> r;
-  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf"))});
-  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf"))});
-  for (int k = 0; k < 6; ++k) {
-    RandomRobotOptions o;
-    o.moving_joints = 4 + 5 * k;  // 4 .. 29: full and partial blocks of eight rows
-    o.trees = k % 2 == 1;         // chains and trees; prismatic and fixed joints in all
-    const unsigned seed = 5100u + 37u * static_cast<unsigned>(k);
-    r.push_back({"random_" + std::to_string(seed),
-                 io::load_urdf_string(make_random_robot(seed, o).urdf, "random.urdf")});
-  }
-  r.push_back({"lwr4_chain3", io::load_urdf(chain_path(3))});
-  r.push_back({"lwr4_chain29", io::load_urdf(chain_path(29))});
+std::vector<TestRobot> mass_matrix_robots() {
+  std::vector<TestRobot> r;
+  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf")), ""});
+  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf")), ""});
+  // 4 .. 29 joints (full and partial blocks of eight rows), chains and trees.
+  for (int k = 0; k < 6; ++k)
+    r.push_back(random_test_robot(5100u + 37u * static_cast<unsigned>(k), 4 + 5 * k, k % 2 == 1));
+  r.push_back({"lwr4_chain3", io::load_urdf(chain_path(3)), ""});
+  r.push_back({"lwr4_chain29", io::load_urdf(chain_path(29)), ""});
   return r;
 }
 
-const std::vector<NamedModel>& robots() {
-  static const std::vector<NamedModel> r = mass_matrix_robots();
+const std::vector<TestRobot>& robots() {
+  static const std::vector<TestRobot> r = mass_matrix_robots();
   return r;
 }
 
@@ -44,7 +34,7 @@ double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 class MassMatrixBaseFrame : public ::testing::TestWithParam<int> {
  protected:
-  const NamedModel& robot() const { return robots()[GetParam()]; }
+  const TestRobot& robot() const { return robots()[GetParam()]; }
 };
 
 TEST_P(MassMatrixBaseFrame, MatchesReferenceEntryByEntry) {
@@ -102,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, MassMatrixBaseFrame,
 
 TEST(MassMatrixBaseFrameRobots, HavePrismaticJointsBranchesAndGeneralAxes) {
   int prismatic = 0, branches = 0, general_axes = 0, chains = 0;
-  for (const NamedModel& r : robots()) {
+  for (const TestRobot& r : robots()) {
     if (r.label.rfind("random_", 0) != 0) continue;
     std::vector<int> children(r.model.num_bodies(), 0);
     bool chain = true;
