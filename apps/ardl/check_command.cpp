@@ -58,6 +58,7 @@ int run_check(const CheckOptions& o) {
   std::cout << "ardl check " << o.model << "\n";
   ModelCheckOptions load;
   load.strict = false;  // list every diagnostic; --strict counts them as problems below
+  load.mimic_joints = o.mimic_independent ? MimicJoints::Independent : MimicJoints::Reject;
   std::optional<Model> loaded;
   try {
     loaded.emplace(io::load_urdf(o.model, load));

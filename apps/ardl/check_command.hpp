@@ -12,6 +12,7 @@ struct CheckOptions {
   std::string mjcf;   ///< MJCF of the same robot; empty: FILE.xml beside the URDF, if there is one
   bool no_mujoco = false;
   bool strict = false;  ///< physically impossible inertias are problems (exit code 1)
+  bool mimic_independent = false;  ///< load mimic joints as independent coordinates
   int samples = 20;
   unsigned seed = 1;
 };

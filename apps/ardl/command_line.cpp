@@ -99,6 +99,19 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
   return demo;
 }
 
+namespace {
+
+/// --mimic reject|independent: what loading does with URDF mimic joints (ModelCheckOptions).
+void add_mimic_option(CLI::App& command, bool& independent) {
+  command
+      .add_option_function<std::string>(
+          "--mimic", [&independent](const std::string& v) { independent = v == "independent"; },
+          "mimic joints: reject (default) or load as independent coordinates, with a diagnostic")
+      ->check(CLI::IsMember({"reject", "independent"}));
+}
+
+}  // namespace
+
 CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
   CLI::App* info = app.add_subcommand("info", "Print a model (bodies, joints, masses, inertial "
                                               "parameters, loading diagnostics) and M, C, g, tau at a state");
@@ -107,6 +120,7 @@ CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
   info->add_option("--qd", options.qd, "joint velocities [rad/s or m/s]");
   info->add_option("--qdd", options.qdd, "joint accelerations [rad/s^2 or m/s^2]");
   info->add_flag("--strict", options.strict, "refuse physically impossible inertias");
+  add_mimic_option(*info, options.mimic_independent);
   return info;
 }
 
@@ -120,6 +134,7 @@ CLI::App* add_check_command(CLI::App& app, CheckOptions& options) {
       ->check(CLI::ExistingFile);
   check->add_flag("--no-mujoco", options.no_mujoco, "skip the comparison with MuJoCo");
   check->add_flag("--strict", options.strict, "count physically impossible inertias as problems");
+  add_mimic_option(*check, options.mimic_independent);
   check->add_option("--samples", options.samples, "random states per check")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   check->add_option("--seed", options.seed, "seed of the random states")->capture_default_str();

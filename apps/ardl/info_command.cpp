@@ -57,6 +57,7 @@ const char* unit_of(const std::string& parameter) {
 int run_info(const InfoOptions& o) {
   ModelCheckOptions check;
   check.strict = o.strict;
+  check.mimic_joints = o.mimic_independent ? MimicJoints::Independent : MimicJoints::Reject;
   const Model model = io::load_urdf(o.model, check);
   Workspace ws(model);
   const int n = model.nv();

@@ -9,6 +9,7 @@ struct InfoOptions {
   std::string model;
   std::string q, qd, qdd;  ///< comma-separated values; empty: a sample state
   bool strict = false;
+  bool mimic_independent = false;  ///< load mimic joints as independent coordinates
 };
 
 int run_info(const InfoOptions& options);

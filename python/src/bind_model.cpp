@@ -6,6 +6,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "ardl/model/inertial_parameters.hpp"
@@ -15,6 +16,22 @@
 #include "bindings.hpp"
 
 namespace ardl::python {
+
+namespace {
+
+/// The loading options of load_urdf and load_urdf_string.
+ModelCheckOptions load_options(bool strict, const std::string& mimic_joints) {
+  ModelCheckOptions o;
+  o.strict = strict;
+  if (mimic_joints == "independent")
+    o.mimic_joints = MimicJoints::Independent;
+  else if (mimic_joints != "reject")
+    throw InvalidArgumentError("load_urdf(): mimic_joints is '" + mimic_joints +
+                               "', expected 'reject' or 'independent'");
+  return o;
+}
+
+}  // namespace
 
 void bind_model(py::module_& m) {
   py::class_<Model>(m, "Model",
@@ -66,22 +83,22 @@ void bind_model(py::module_& m) {
 
   m.def(
       "load_urdf",
-      [](const std::string& path, bool strict) {
-        ModelCheckOptions o;
-        o.strict = strict;
-        return io::load_urdf(path, o);
+      [](const std::string& path, bool strict, const std::string& mimic_joints) {
+        return io::load_urdf(path, load_options(strict, mimic_joints));
       },
-      py::arg("path"), py::kw_only(), py::arg("strict") = false,
-      "Loads a URDF file (fixed joints merged). strict=True refuses physically impossible inertias. "
-      "Raises ModelError (with file and line) or PhysicalConsistencyError.");
+      py::arg("path"), py::kw_only(), py::arg("strict") = false, py::arg("mimic_joints") = "reject",
+      "Loads a URDF file (fixed joints merged). strict=True refuses physically impossible inertias; "
+      "mimic_joints='independent' loads mimic joints as independent coordinates (diagnostic "
+      "'mimic joint') instead of refusing them. Raises ModelError (with file and line) or "
+      "PhysicalConsistencyError.");
   m.def(
       "load_urdf_string",
-      [](const std::string& xml, const std::string& source_name, bool strict) {
-        ModelCheckOptions o;
-        o.strict = strict;
-        return io::load_urdf_string(xml, source_name, o);
+      [](const std::string& xml, const std::string& source_name, bool strict,
+         const std::string& mimic_joints) {
+        return io::load_urdf_string(xml, source_name, load_options(strict, mimic_joints));
       },
       py::arg("xml"), py::arg("source_name") = "<string>", py::kw_only(), py::arg("strict") = false,
+      py::arg("mimic_joints") = "reject",
       "Loads URDF text; source_name stands in for the file name in messages.");
 
   py::class_<Workspace>(m, "Workspace",

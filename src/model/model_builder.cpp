@@ -126,6 +126,38 @@ void check_joint(const JointSpec& j, const std::string& file,
     fail("damping and friction must be finite and non-negative");
 }
 
+/// A mimic joint: refused (MimicJoints::Reject), or kept as an independent coordinate with a
+/// MimicJoint remark. Either way the joint it follows must exist and move, and the coupling's
+/// figures must be finite.
+void check_mimic(const JointSpec& j, const std::vector<JointSpec>& joints,
+                 const std::map<std::string, int>& joint_names, MimicJoints policy,
+                 const std::string& file,
+                 const std::function<void(ModelDiagnostic::Kind, const std::string&, int,
+                                          const std::string&)>& remark) {
+  const std::string element = "joint '" + j.name + "'";
+  const JointMimic& m = *j.mimic;
+  auto fail = [&](const std::string& why) { throw ModelError(why, file, element, j.line); };
+  const auto followed = joint_names.find(m.joint);
+  if (followed == joint_names.end()) fail("<mimic> names joint '" + m.joint + "', which does not exist");
+  if (m.joint == j.name) fail("<mimic> names the joint itself");
+  if (j.type == JointType::Fixed || joints[followed->second].type == JointType::Fixed)
+    fail("<mimic> couples a fixed joint ('" + (j.type == JointType::Fixed ? j.name : m.joint) + "')");
+  if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset))
+    fail("<mimic> multiplier " + format_number(m.multiplier) + " and offset " +
+         format_number(m.offset) + " must be finite");
+  const std::string coupling = "q = " + format_number(m.multiplier) + " q('" + m.joint + "') + " +
+                               format_number(m.offset);
+  if (policy == MimicJoints::Reject)
+    fail("mimic joint (" + coupling +
+         "): coupled coordinates are not supported; load with ModelCheckOptions::mimic_joints = "
+         "MimicJoints::Independent (ardl info/check: --mimic independent) to keep it as an "
+         "independent coordinate");
+  remark(ModelDiagnostic::Kind::MimicJoint, element, j.line,
+         "mimic joint (" + coupling +
+             "): loaded as an independent coordinate; the coupling is not enforced (keep q, qd "
+             "and qdd of the pair coupled, or identify the pair's columns together)");
+}
+
 }  // namespace
 
 Model ModelBuilder::build(const ModelCheckOptions& options) const {
@@ -174,6 +206,8 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
     parent_joint[c->second] = static_cast<int>(k);
     child_joints[p->second].push_back(static_cast<int>(k));
   }
+  for (const JointSpec& j : joints_)
+    if (j.mimic) check_mimic(j, joints_, joint_names, options.mimic_joints, file, remark);
 
   // Exactly one root, and every link reachable from it (no cycles, no loose parts).
   int root = -1;

@@ -8,6 +8,7 @@ const char* to_string(ModelDiagnostic::Kind kind) {
     case ModelDiagnostic::Kind::MasslessSubtree: return "massless subtree";
     case ModelDiagnostic::Kind::NormalizedAxis: return "normalized axis";
     case ModelDiagnostic::Kind::ZeroWidthLimits: return "zero-width limits";
+    case ModelDiagnostic::Kind::MimicJoint: return "mimic joint";
   }
   return "unknown";
 }

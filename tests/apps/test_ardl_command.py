@@ -68,6 +68,15 @@ check(r.returncode == 1 and "load: FAILED" in r.stdout and "cycle" in r.stdout, 
 r = run("check", str(root / "models" / "kuka_lwr4.urdf"), "--mjcf", str(root / "models" / "franka_panda.xml"))
 check(r.returncode == 1 and "MuJoCo parity with" in r.stdout and "FAILED" in r.stdout,
       f"check against another robot's MJCF: {r.returncode} {r.stdout!r}")
+mimic = root / "tests" / "data" / "bad" / "mimic_joint.urdf"
+r = run("check", str(mimic), "--no-mujoco")
+check(r.returncode == 1 and "load: FAILED" in r.stdout and "--mimic independent" in r.stdout,
+      f"check mimic file: {r.returncode} {r.stdout!r}")
+r = run("info", str(mimic), "--mimic", "independent")
+check(r.returncode == 0 and "mimic joint" in r.stdout and "finger_joint2" in r.stdout,
+      f"info --mimic independent: {r.returncode} {r.stdout!r}")
+r = run("info", str(mimic), "--mimic", "coupled")
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"info --mimic coupled: {r.stderr!r}")
 r = run("check", "/nonexistent.urdf")
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"check missing file: {r.stderr!r}")
 

@@ -500,6 +500,17 @@ class Errors(unittest.TestCase):
         with self.assertRaises(ardl.ModelError):
             ardl.load_urdf("/nonexistent/robot.urdf")
 
+    def test_mimic_joints_are_refused_unless_loaded_as_independent(self):
+        path = os.path.join(os.path.dirname(__file__), "..", "data", "bad", "mimic_joint.urdf")
+        with self.assertRaises(ardl.ModelError) as c:
+            ardl.load_urdf(path)
+        self.assertIn("finger_joint2", str(c.exception))
+        m = ardl.load_urdf(path, mimic_joints="independent")
+        self.assertEqual(m.nv, 2)
+        self.assertIn("[mimic joint]", m.diagnostics[0])
+        with self.assertRaises(ardl.InvalidArgumentError):
+            ardl.load_urdf(path, mimic_joints="coupled")
+
     def test_singular_mass_matrix_is_a_physical_consistency_error(self):
         theta = self.model.parameters
         theta[60:] = 0.0  # a massless wrist

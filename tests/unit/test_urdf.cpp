@@ -136,11 +136,63 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"two_parents.urdf",
                 ":19: joint 'joint3': link 'link2' is the child of two joints, 'joint2' (line 15) and this one",
                 false},
-        BadCase{"joint_cycle.urdf", "the joints form a cycle through link 'link", false}),
+        BadCase{"joint_cycle.urdf", "the joints form a cycle through link 'link", false},
+        BadCase{"mimic_joint.urdf",
+                ":25: joint 'finger_joint2': mimic joint (q = 1 q('finger_joint1') + 0): coupled "
+                "coordinates are not supported",
+                false}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));
     });
+
+TEST(Urdf, MimicJointsLoadAsIndependentCoordinatesOnRequestWithADiagnostic) {
+  ModelCheckOptions options;
+  options.mimic_joints = MimicJoints::Independent;
+  const Model m = io::load_urdf(bad("mimic_joint.urdf"), options);
+  EXPECT_EQ(m.nv(), 2);
+  ASSERT_EQ(m.diagnostics().size(), 1u);
+  const ModelDiagnostic& d = m.diagnostics()[0];
+  EXPECT_EQ(d.kind, ModelDiagnostic::Kind::MimicJoint);
+  EXPECT_EQ(d.element, "joint 'finger_joint2'");
+  EXPECT_EQ(d.line, 25);
+  EXPECT_THAT(d.message, HasSubstr("q = 1 q('finger_joint1') + 0): loaded as an independent coordinate"));
+  EXPECT_STREQ(to_string(d.kind), "mimic joint");
+}
+
+TEST(Urdf, MimicJointsNamingNoMovingJointAreRefusedUnderEitherPolicy) {
+  const std::string head = R"(<robot name="r"><link name="b"/><link name="a"><inertial><mass value="1"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <link name="c"><inertial><mass value="1"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <joint name="j1" type="revolute"><parent link="b"/><child link="a"/><axis xyz="0 0 1"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="revolute"><parent link="a"/><child link="c"/><axis xyz="0 0 1"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/>)";
+  ModelCheckOptions independent;
+  independent.mimic_joints = MimicJoints::Independent;
+  const std::pair<std::string, std::string> cases[] = {
+      {R"(<mimic joint="nowhere"/>)", "<mimic> names joint 'nowhere', which does not exist"},
+      {R"(<mimic joint="j2"/>)", "<mimic> names the joint itself"},
+  };
+  for (const auto& [mimic, message] : cases)
+    for (const ModelCheckOptions& options : {ModelCheckOptions{}, independent}) {
+      try {
+        io::load_urdf_string(head + mimic + "</joint></robot>", "m.urdf", options);
+        ADD_FAILURE() << "accepted " << mimic;
+      } catch (const ModelError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("joint 'j2': " + message));
+      }
+    }
+  // A multiplier of 2 and an offset are printed as written; the model is the same tree as
+  // without the <mimic> element.
+  const Model coupled = io::load_urdf_string(
+      head + R"(<mimic joint="j1" multiplier="2" offset="0.5"/></joint></robot>)", "m.urdf", independent);
+  EXPECT_THAT(coupled.diagnostics().at(0).message, HasSubstr("q = 2 q('j1') + 0.5"));
+  const Model plain = io::load_urdf_string(head + "</joint></robot>");
+  EXPECT_EQ(coupled.nv(), plain.nv());
+  EXPECT_EQ(coupled.parameters(), plain.parameters());
+}
 
 TEST(Urdf, InvalidUtf8IsRefusedWithItsLineUnlessAnotherEncodingIsDeclared) {
   // urdfdom's TinyXML skips the bytes a UTF-8 lead byte announces: 0xf3 here swallows the '<' of

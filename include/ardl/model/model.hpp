@@ -56,6 +56,8 @@ struct ModelDiagnostic {
     MasslessSubtree,    ///< a moving body that carries no mass at all: M is singular
     NormalizedAxis,     ///< a joint axis that was not of unit length (normalised)
     ZeroWidthLimits,    ///< lower = upper: read as "no position limits" where a range is sampled
+    /// a mimic joint loaded as an independent coordinate (MimicJoints::Independent)
+    MimicJoint,
   };
   Kind kind = Kind::ImpossibleInertia;  ///< what was remarked
   std::string file;     ///< the model file (the builder's source_file); may be empty
@@ -66,7 +68,7 @@ struct ModelDiagnostic {
   std::string to_string() const;
 };
 
-/// "impossible inertia", "massless subtree", "normalized axis", "zero-width limits" ("unknown"
+/// "impossible inertia", "massless subtree", "normalized axis", "zero-width limits", "mimic joint" ("unknown"
 /// for a value outside the enum).
 const char* to_string(ModelDiagnostic::Kind kind);
 

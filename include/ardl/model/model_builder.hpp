@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,14 @@ struct LinkSpec {
   int line = -1;                  ///< source line, for error messages
 };
 
+/// A joint whose coordinate follows another joint's (URDF `<mimic>`):
+/// q = multiplier * q_joint + offset.
+struct JointMimic {
+  std::string joint;        ///< the name of the joint it follows
+  double multiplier = 1.0;  ///< finite
+  double offset = 0.0;      ///< finite
+};
+
 /// One joint as the builder receives it (URDF `<joint>`).
 struct JointSpec {
   std::string name;                      ///< unique, non-empty
@@ -33,7 +42,20 @@ struct JointSpec {
   /// +-infinity.
   JointLimits limits;
   JointDynamics dynamics;         ///< damping and friction (moving joints: finite and >= 0)
+  /// The coupling of a mimic joint; empty for an independent joint. build() handles it as
+  /// ModelCheckOptions::mimic_joints says.
+  std::optional<JointMimic> mimic;
   int line = -1;                  ///< source line, for error messages
+};
+
+/// What build() does with a mimic joint (JointSpec::mimic): the coupling q = m q_j + o is not
+/// part of the model's dynamics yet.
+enum class MimicJoints {
+  /// ModelError naming the joint: the model would otherwise have a coordinate the robot does not.
+  Reject,
+  /// The joint loads as an independent coordinate (as Pinocchio and KDL load it by default),
+  /// with a MimicJoint diagnostic: the caller keeps q and qd of the pair coupled.
+  Independent,
 };
 
 /// How strictly build() (and the loaders) treat inertial data no real body can have.
@@ -43,6 +65,8 @@ struct ModelCheckOptions {
   /// true: refuse them with PhysicalConsistencyError. Non-finite values and negative masses are
   /// errors in both modes.
   bool strict = false;
+  /// Mimic joints: refused by default, or loaded as independent coordinates with a diagnostic.
+  MimicJoints mimic_joints = MimicJoints::Reject;
   /// Called once for every diagnostic as it is found (e.g. a logging hook); may be empty.
   std::function<void(const ModelDiagnostic&)> on_diagnostic;
 };
