@@ -64,7 +64,12 @@ int run_info(const InfoOptions& o) {
   std::cout << "ARDL " << ARDL_VERSION_STRING << "\nmodel \"" << model.name() << "\" from " << o.model
             << "\n  nq = " << model.nq() << ", nv = " << n << ", moving bodies = " << model.num_bodies()
             << ", frames = " << model.frames().size() << ", base = " << model.base_name()
-            << "\n  moving mass = " << sig(model.total_mass(), 7) << " kg, gravity = ("
+            << "\n  moving mass = " << sig(model.total_mass(), 7) << " kg"
+            << (model.base_mass() > 0.0
+                    ? ", mass welded to the fixed base = " + sig(model.base_mass(), 7) +
+                          " kg (not part of the dynamics)"
+                    : std::string())
+            << ", gravity = ("
             << sig(model.gravity().x()) << ", " << sig(model.gravity().y()) << ", "
             << sig(model.gravity().z()) << ") m/s^2\n";
   std::cout << "\ndiagnostics (docs/loading_models.md): "

@@ -59,6 +59,9 @@ void bind_model(py::module_& m) {
       .def("frame_index", &Model::frame_index, py::arg("frame_name"))
       .def("body_parameters", &Model::body_parameters, py::arg("body"), "the 10 parameters of one body")
       .def("lower_position_limits", &Model::lower_position_limits)
+      .def_property_readonly("base_mass", &Model::base_mass,
+                             "nominal mass of the root link and the links welded to it (kg): the "
+                             "fixed base's, not part of the dynamics")
       .def("upper_position_limits", &Model::upper_position_limits)
       .def("velocity_limits", &Model::velocity_limits)
       .def("effort_limits", &Model::effort_limits)

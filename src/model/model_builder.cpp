@@ -244,6 +244,7 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
         remark(ModelDiagnostic::Kind::ImpossibleInertia, "link '" + link.name + "'", link.line,
                why + "; loaded as the nominal prior (strict loading refuses it)");
     }
+    if (host < 0 && link.has_inertia) model.base_mass_ += link.inertia.mass;
     if (host >= 0 && link.has_inertia) {
       const Vector10d local = parameters_from_inertia(link.inertia, link.inertia_rotation);
       Vector10d in_body;

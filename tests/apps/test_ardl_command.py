@@ -47,7 +47,9 @@ check(r.returncode == 2 and "feedback-end" in r.stderr and len(r.stderr.strip().
 
 # info: figures with units and significant digits, no -0.00000.
 r = run("info")
-check(r.returncode == 0 and "kg m^2" in r.stdout and "-0.00000" not in r.stdout, "ardl info output")
+check(r.returncode == 0 and "kg m^2" in r.stdout and "-0.00000" not in r.stdout
+      and "mass welded to the fixed base = 1.210325 kg (not part of the dynamics)" in r.stdout,
+      f"ardl info output: {r.stdout!r}")
 
 # check: every diagnostic listed, forward dynamics, parity with the MJCF beside the file.
 root = pathlib.Path(__file__).resolve().parents[2]

@@ -14,6 +14,7 @@ TEST(Urdf, LoadsKukaLwr4) {
   EXPECT_EQ(m.nq(), 7);
   EXPECT_EQ(m.nv(), 7);
   EXPECT_EQ(m.base_name(), "lwr_link_0");
+  EXPECT_EQ(m.base_mass(), 1.21032454350876);  // <link name="lwr_link_0"><mass>: not in the dynamics
   EXPECT_EQ(m.body(0).name, "lwr_link_1");
   EXPECT_EQ(m.body(6).joint_name, "lwr_joint_7");
   EXPECT_NEAR(m.total_mass(), 12.416003, 1e-6);  // moving mass, models/README.md
@@ -66,6 +67,8 @@ TEST(Urdf, ChainOfArmsMergesFixedJunctions) {
   EXPECT_EQ(m.nv(), 21);
   EXPECT_EQ(m.num_bodies(), 21);
   EXPECT_NEAR(m.total_mass(), 12.416003 + 2 * 13.626328, 1e-5);
+  // Only the first arm's link 0 is welded to the base; the others ride on the arm before them.
+  EXPECT_EQ(m.base_mass(), 1.21032454350876);
   EXPECT_EQ(m.frames()[m.frame_index("a01_lwr_link_0")].body, m.body_index("a00_lwr_link_7"));
 }
 

@@ -184,6 +184,10 @@ class Model {
   /// Total mass of the moving bodies (the sum of the nominal masses; links welded to the base
   /// do not count). O(nb).
   double total_mass() const;
+  /// The nominal mass of the root link and of the links welded to it by fixed joints: the fixed
+  /// base's own mass, which is not part of the dynamics (it would be on a floating base). 0 for a
+  /// model built without masses there.
+  double base_mass() const { return base_mass_; }
 
   /// What the builder accepted with a remark (see ModelDiagnostic), in the order found.
   const std::vector<ModelDiagnostic>& diagnostics() const { return diagnostics_; }
@@ -203,6 +207,7 @@ class Model {
   int nv_ = 0;
   std::vector<Frame> frames_;
   Eigen::VectorXd parameters_;
+  double base_mass_ = 0.0;
   std::vector<ModelDiagnostic> diagnostics_;
   Eigen::Vector3d gravity_ = Eigen::Vector3d(0, 0, -9.81);
 };
