@@ -83,12 +83,14 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
 }
 
 /// The same for a run-time width nr: blocks of 8 columns, then the rest, with about 16
-/// accumulators in flight.
+/// accumulators in flight. Nine columns left are one block of 9: a block of 8 and one of 1 would
+/// read A twice, the second time with too few accumulators to hide the multiply-adds' latency
+/// (the composite gain step's P [W^T v g] has nine columns at seven joints).
 inline void multiply_add(int m, int nr, int depth, const double* A, Eigen::Index lda, const double* b,
                          Eigen::Index b_step, Eigen::Index b_stride, double alpha, double beta,
                          double* C, Eigen::Index ldc) {
-  for (int c0 = 0; c0 < nr; c0 += 8) {
-    const int w = nr - c0 < 8 ? nr - c0 : 8;
+  for (int c0 = 0, w = 0; c0 < nr; c0 += w) {
+    w = nr - c0 == 9 ? 9 : nr - c0 < 8 ? nr - c0 : 8;
     const double* bc = b + c0 * b_stride;
     double* Cc = C + c0 * ldc;
     switch (w) {
@@ -99,7 +101,8 @@ inline void multiply_add(int m, int nr, int depth, const double* A, Eigen::Index
       case 5: block_multiply_add<5, 3>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
       case 6: block_multiply_add<6, 2>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
       case 7: block_multiply_add<7, 2>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
-      default: block_multiply_add<8, 2>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
+      case 8: block_multiply_add<8, 2>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
+      default: block_multiply_add<9, 2>(m, depth, A, lda, bc, b_step, b_stride, alpha, beta, Cc, ldc); break;
     }
   }
 }
