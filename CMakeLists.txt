@@ -56,6 +56,7 @@ add_library(ardl SHARED
   src/model/check_inputs.cpp
   src/model/inertial_parameters.cpp
   src/model/model.cpp
+  src/model/configuration.cpp
   src/model/model_builder.cpp
   src/model/model_diagnostic.cpp
   src/regressors/base_frame_blocks.cpp

@@ -35,6 +35,7 @@ set(ARDL_TEST_SOURCES
   unit/test_inertial_parameters.cpp
   unit/test_model_builder.cpp
   unit/test_joint_model.cpp
+  unit/test_configuration.cpp
   unit/test_into_forms.cpp
   unit/test_urdf.cpp
   unit/test_urdf_corpus.cpp

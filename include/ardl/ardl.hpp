@@ -32,6 +32,7 @@
 #include "ardl/learning/semi_parametric_gaussian_mixture.hpp"
 #include "ardl/learning/semi_parametric_rbf_network.hpp"
 #include "ardl/learning/sobol_sequence.hpp"
+#include "ardl/model/configuration.hpp"
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/joint.hpp"
 #include "ardl/model/model.hpp"

@@ -9,6 +9,7 @@
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
+#include "ardl/model/configuration.hpp"
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/model_builder.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
@@ -103,6 +104,36 @@ void bind_model(py::module_& m) {
       py::arg("xml"), py::arg("source_name") = "<string>", py::kw_only(), py::arg("strict") = false,
       py::arg("mimic_joints") = "reject",
       "Loads URDF text; source_name stands in for the file name in messages.");
+
+  // Configuration-space operations (docs/conventions.md, "Configurations").
+  m.def("neutral_configuration", [](const Model& model) { return to_numpy(neutral_configuration(model)); },
+        py::arg("model"), "q with every joint at its zero (nq,)");
+  m.def(
+      "integrate",
+      [](const Model& model, const VectorArg& q, const VectorArg& v, double dt) {
+        return to_numpy(integrate(model, vector_view(q, "integrate", "q"), vector_view(v, "integrate", "v"), dt));
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("dt") = 1.0,
+      "q (+) v dt: the configuration reached from q (nq,) moving with velocity v (nv,) for dt s");
+  m.def(
+      "difference",
+      [](const Model& model, const VectorArg& q0, const VectorArg& q1) {
+        return to_numpy(difference(model, vector_view(q0, "difference", "q0"), vector_view(q1, "difference", "q1")));
+      },
+      py::arg("model"), py::arg("q0"), py::arg("q1"),
+      "q1 (-) q0 (nv,): integrate(q0, v, 1) = q1; continuous joints the short way round, in [-pi, pi)");
+  m.def(
+      "random_configuration",
+      [](const Model& model, std::uint64_t seed) {
+        std::mt19937_64 rng(seed);
+        return to_numpy(random_configuration(model, rng));
+      },
+      py::arg("model"), py::arg("seed") = 0,
+      "q (nq,) uniform in each joint's sampling window (its limits; one turn for a continuous joint)");
+  m.def(
+      "normalize",
+      [](const Model& model, const VectorArg& q) { return to_numpy(normalize(model, vector_view(q, "normalize", "q"))); },
+      py::arg("model"), py::arg("q"), "q with continuous joints' angles wrapped into [-pi, pi)");
 
   py::class_<Workspace>(m, "Workspace",
                         "Scratch memory of the algorithms for one model (and one parameter layout for "

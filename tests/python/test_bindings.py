@@ -500,6 +500,19 @@ class Errors(unittest.TestCase):
         with self.assertRaises(ardl.ModelError):
             ardl.load_urdf("/nonexistent/robot.urdf")
 
+    def test_configuration_operations(self):
+        q0 = ardl.random_configuration(self.model, seed=3)
+        self.assertTrue(np.all(q0 >= self.model.lower_position_limits()))
+        self.assertTrue(np.all(q0 <= self.model.upper_position_limits()))
+        v = np.linspace(-1.0, 1.0, 7)
+        q1 = ardl.integrate(self.model, q0, v, 0.1)
+        np.testing.assert_allclose(q1, q0 + 0.1 * v, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(ardl.difference(self.model, q0, q1), 0.1 * v, rtol=0, atol=1e-14)
+        np.testing.assert_array_equal(ardl.neutral_configuration(self.model), np.zeros(7))
+        np.testing.assert_array_equal(ardl.normalize(self.model, q0), q0)  # no continuous joint
+        with self.assertRaises(ardl.DimensionError):
+            ardl.integrate(self.model, q0, np.zeros(6))
+
     def test_mimic_joints_are_refused_unless_loaded_as_independent(self):
         path = os.path.join(os.path.dirname(__file__), "..", "data", "bad", "mimic_joint.urdf")
         with self.assertRaises(ardl.ModelError) as c:

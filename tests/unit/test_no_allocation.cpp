@@ -83,6 +83,21 @@ TEST(NoAllocation, ControllerStepsDoNotAllocate) {
   }
 }
 
+TEST(NoAllocation, ConfigurationIntoFormsDoNotAllocateAndMayWriteOverQ) {
+  const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  std::mt19937_64 rng(11);
+  Eigen::VectorXd q = ardl::random_configuration(m, rng), q1 = ardl::random_configuration(m, rng);
+  const Eigen::VectorXd v = Eigen::VectorXd::Constant(m.nv(), 0.5), expected = q + 0.01 * v;
+  Eigen::VectorXd dv(m.nv());
+  const long n = allocations_during([&] {
+    integrate_into(m, q, v, 0.01, q);
+    difference_into(m, q, q1, dv);
+  });
+  if (n >= 0) EXPECT_EQ(n, 0);
+  EXPECT_EQ(q, expected);
+  EXPECT_EQ(dv, q1 - q);
+}
+
 TEST(NoAllocation, DynamicsDerivativesDoNotAllocate) {
   for (const auto& r : {io::load_urdf(model_path("kuka_lwr4.urdf")), io::load_urdf(chain_path(29))}) {
     JointParameterOptions o;
