@@ -28,6 +28,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ardl/ver
 add_library(ardl SHARED
   src/algorithms/common.cpp
   src/algorithms/coriolis.cpp
+  src/algorithms/coriolis_base_frame.cpp
   src/algorithms/dynamics_derivatives.cpp
   src/algorithms/energy.cpp
   src/algorithms/forward_dynamics.cpp

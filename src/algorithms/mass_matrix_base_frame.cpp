@@ -28,7 +28,7 @@ namespace {
 /// Rows of MassMatrixScratch::pose: R column-major (element (r, c) at row kR + 3 c + r), p.
 constexpr int kR = 0, kP = 9;
 /// Rows of MassMatrixScratch::composite.
-constexpr int kM = 0, kC = 1, kI = 4;
+constexpr int kM = kInertiaMass, kC = kInertiaFirstMoment, kI = kInertiaRotational;
 
 /// A body's pose in the recursion: R (body -> base, R[row][col]) and the origin p.
 struct Pose3 {
@@ -127,22 +127,22 @@ void inertias_about_base_origin(MassMatrixScratch& d) {
   }
 }
 
-/// Pass (4): each composite the sum over its subtree (children have larger indices).
+/// Pass (4): each of `rows` rows of a structure of arrays the sum over its subtree (children
+/// have larger indices).
 template <bool kChain>
-void subtree_sums(const Model& model, MassMatrixScratch& d) {
-  const Eigen::Index n = d.stride;
-  double* C = d.composite.data();
+void subtree_sums(const Model& model, double* C, Eigen::Index n, int rows) {
   const int nb = model.num_bodies();
   if constexpr (kChain) {
-    double sum[10] = {};
-    for (int i = nb - 1; i >= 0; --i)
-      for (int e = 0; e < 10; ++e) sum[e] += C[e * n + i], C[e * n + i] = sum[e];
+    for (int e = 0; e < rows; ++e) {
+      double sum = 0.0;
+      for (int i = nb - 1; i >= 0; --i) sum += C[e * n + i], C[e * n + i] = sum;
+    }
   } else {
     const auto& bodies = model.bodies();
     for (int i = nb - 1; i > 0; --i) {
       const int p = bodies[i].parent;
       if (p >= 0)
-        for (int e = 0; e < 10; ++e) C[e * n + p] += C[e * n + i];
+        for (int e = 0; e < rows; ++e) C[e * n + p] += C[e * n + i];
     }
   }
 }
@@ -279,24 +279,31 @@ void tree_entries(const Model& model, const MassMatrixScratch& d, Eigen::Ref<Eig
 
 }  // namespace
 
-void mass_matrix_base_frame(const Model& model, Scratch& s, const double* q, const double* theta,
-                            Eigen::Ref<Eigen::MatrixXd> M) {
-  const int nb = model.num_bodies();
+void base_frame_stage(const Model& model, Scratch& s, const double* q, const double* theta) {
   MassMatrixScratch& d = s.crba;
   compute_joint_sines(model, s.sines, q);
-  const bool chain = model.is_chain();
-  if (chain)
+  if (model.is_chain())
     recursion<true>(model, d, s.sines, q, theta);
   else
     recursion<false>(model, d, s.sines, q, theta);
   inertias_about_base_origin(d);
-  if (chain)
-    subtree_sums<true>(model, d);
+}
+
+void subtree_sums(const Model& model, double* rows_data, Eigen::Index stride, int rows) {
+  if (model.is_chain())
+    subtree_sums<true>(model, rows_data, stride, rows);
   else
-    subtree_sums<false>(model, d);
+    subtree_sums<false>(model, rows_data, stride, rows);
+}
+
+void mass_matrix_base_frame(const Model& model, Scratch& s, const double* q, const double* theta,
+                            Eigen::Ref<Eigen::MatrixXd> M) {
+  MassMatrixScratch& d = s.crba;
+  base_frame_stage(model, s, q, theta);
+  subtree_sums(model, d.composite.data(), d.stride, 10);
   composite_times_axes(d);
-  if (chain)
-    chain_entries<4>(nb, d, M);
+  if (model.is_chain())
+    chain_entries<4>(model.num_bodies(), d, M);
   else
     tree_entries(model, d, M);
 }

@@ -97,13 +97,25 @@ struct MassMatrixScratch {
   Eigen::VectorXd S, F;        // joint axis S_i and F_i = IC_i S_i, [angular, linear]
 };
 
+/// The base-frame Coriolis matrix's rows beside MassMatrixScratch's stage (same stride): the body
+/// velocity v_i and v_i x S_i, the Coriolis block B_i = [top, 0; bottom, 0] (top then bottom,
+/// each row-major), and the forces f1, f2, f3 of coriolis_base_frame.cpp, [angular, linear].
+struct CoriolisScratch {
+  explicit CoriolisScratch(int nb)
+      : stride((nb + 7) / 8 * 8), v(Eigen::VectorXd::Zero(6 * stride)), Sd(Eigen::VectorXd::Zero(6 * stride)),
+        B(Eigen::VectorXd::Zero(18 * stride)), F1(Eigen::VectorXd::Zero(6 * stride)),
+        F2(Eigen::VectorXd::Zero(6 * stride)), F3(Eigen::VectorXd::Zero(6 * stride)) {}
+  Eigen::Index stride;
+  Eigen::VectorXd v, Sd, B, F1, F2, F3;
+};
+
 struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
         row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), crba(nb),
-        articulated(nb) {}
+        coriolis(nb), articulated(nb) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -124,7 +136,8 @@ struct Scratch {
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   DerivativeScratch derivatives; // inverse-dynamics derivatives
   JointSines sines;              // sin and cos of the joint angles, for the pass that fills them
-  MassMatrixScratch crba;        // mass matrix
+  MassMatrixScratch crba;        // mass matrix; its stage also serves the Coriolis matrix
+  CoriolisScratch coriolis;      // Coriolis matrix
   ArticulatedBodyScratch articulated;  // fast forward dynamics
 };
 
