@@ -34,6 +34,7 @@ add_library(ardl SHARED
   src/algorithms/forward_dynamics_reference.cpp
   src/algorithms/gravity.cpp
   src/algorithms/inverse_dynamics.cpp
+  src/algorithms/inverse_dynamics_reference.cpp
   src/algorithms/jacobian.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/mass_matrix.cpp

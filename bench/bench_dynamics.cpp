@@ -10,8 +10,10 @@
 //   ARDL          the public API with its default argument checks (sizes, finiteness)
 //   ARDL-nocheck  the same with ws.set_check_finite(false) (sizes are still checked)
 //   ARDL-reference  the previous implementation of the derivatives
-//                 (detail::rnea_derivatives_reference, 6 x 6 composites, no checks) and of the
+//                 (detail::rnea_derivatives_reference, 6 x 6 composites, no checks), of the
 //                 mass matrix (detail::mass_matrix_reference, body-frame composites, no checks)
+//                 and of inverse dynamics (detail::inverse_dynamics_reference, Eigen spatial
+//                 types, no checks)
 //   KDL           ChainIdSolver_RNE::CartToJnt (inverse_dynamics), ChainDynParam::JntToMass
 //                 (mass_matrix), ::JntToCoriolis (coriolis_times_velocity), ::JntToGravity
 //                 (gravity_torques); the KDL states are preloaded as KDL::JntArray, so no copies
@@ -44,6 +46,7 @@
 #include "ardl/io/urdf.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 #include "../src/algorithms/dynamics_derivatives_reference.hpp"
+#include "../src/algorithms/inverse_dynamics_reference.hpp"
 #include "../src/algorithms/mass_matrix_base_frame.hpp"
 #include "bench_common.hpp"
 #include "kdl_peer.hpp"
@@ -84,6 +87,7 @@ struct Problem {
   std::vector<VectorXd> q, qd, qdd, tau;
   MatrixXd dtau_dq = MatrixXd(n, n), dtau_dqd = MatrixXd(n, n);  // inverse_dynamics_derivatives
   MatrixXd dtau_dqdd = MatrixXd(n, n);                             // regressor_times_derivatives
+  VectorXd tau_out = VectorXd(n);                                  // ARDL-reference inverse_dynamics
 };
 
 std::vector<std::unique_ptr<Problem>> g_problems;
@@ -202,10 +206,17 @@ void register_ardl(const std::string& lib, Problem* p, bool check) {
   });
 }
 
-/// The reference implementations of the derivatives (6 x 6 composites of P) and of the mass
-/// matrix (body-frame composites), what the library ran before the fast passes, no argument
-/// checks: the before figures in the same run.
+/// The reference implementations of the derivatives (6 x 6 composites of P), of the mass
+/// matrix (body-frame composites) and of inverse dynamics (Eigen spatial types), what the library
+/// ran before the fast passes, no argument checks: the before figures in the same run.
 void register_reference(Problem* p) {
+  register_one("ARDL-reference", "inverse_dynamics", p, [](Problem& pr, int k) {
+    Eigen::Ref<VectorXd> tau(pr.tau_out);
+    ardl::detail::inverse_dynamics_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.qd[k],
+                                             pr.qdd[k].data(), pr.model.parameters().data(), true,
+                                             tau);
+    benchmark::DoNotOptimize(pr.tau_out.data());
+  });
   register_one("ARDL-reference", "mass_matrix", p, [](Problem& pr, int k) {
     ardl::detail::mass_matrix_reference(pr.model, pr.ws.scratch(), pr.q[k], pr.model.parameters(),
                                         pr.dtau_dqdd);

@@ -43,6 +43,7 @@ set(ARDL_TEST_SOURCES
   unit/test_dynamics_derivatives.cpp
   unit/test_mass_matrix_base_frame.cpp
   unit/test_forward_dynamics_fast.cpp
+  unit/test_inverse_dynamics_fast.cpp
   unit/test_planar_2r.cpp
   unit/test_bad_input.cpp
   unit/test_regressors.cpp

@@ -1,6 +1,6 @@
 // Articulated-body algorithm (Featherstone 2008, §7.3) in three passes. The first and the last
-// (velocities and accelerations) compute X, v, c and a exactly as inverse_dynamics() does, so
-// that the solution satisfies inverse dynamics to rounding. The middle one (articulated inertias,
+// (velocities and accelerations) compute X, v and a with the kernels inverse_dynamics() uses
+// (kernels/joint_motion.hpp), so that the solution satisfies inverse dynamics to rounding. The middle one (articulated inertias,
 // leaves to root) works on plain scalars: IA is symmetric (one triangle is computed), an
 // axis-aligned joint's U = IA S is a column of IA and D = S^T IA S one of its entries,
 // IA - U U^T / D has a zero row and column there, and the congruence X^T A X with the parent is
@@ -12,6 +12,7 @@
 // decides whether M is singular, as it computes the same quantities.
 #include "../workspace/workspace_results.hpp"
 #include "ardl/algorithms/dynamics.hpp"
+#include "../kernels/joint_motion.hpp"
 #include "common.hpp"
 #include "forward_dynamics_reference.hpp"
 
@@ -23,18 +24,6 @@ namespace {
 
 /// Index of entry (i, j) of a symmetric 6 x 6 matrix in its lower triangle by rows.
 constexpr int L(int i, int j) { return i >= j ? i * (i + 1) / 2 + j : j * (j + 1) / 2 + i; }
-
-constexpr int kGeneral = 6;  // ArticulatedBody::kind of a joint whose axis is not axis-aligned
-
-/// The parts of kind kKind that are compile-time constants.
-template <int kKind>
-struct JointKind {
-  static constexpr bool kAligned = kKind < kGeneral;
-  static constexpr bool kRevolute = kKind < 3;                     // axis-aligned revolute
-  static constexpr bool kOther = kKind == kGeneral;
-  static constexpr int kJ = kKind;                                  // the index of S (aligned)
-  static constexpr int k = kKind % 3, k1 = (k + 1) % 3, k2 = (k + 2) % 3;  // rotation plane
-};
 
 /// y += X^T f (body coordinates to parent coordinates) for a force f.
 template <int kKind>
@@ -147,38 +136,25 @@ __attribute__((always_inline)) inline void add_congruence_to_parent(const Articu
 }
 
 /// Pass 1 for one body: its transform X (s.X) and S (s.S), velocity (s.v), velocity-product
-/// acceleration c, bias force and rigid-body inertia. X, v and c are computed as inverse_dynamics()
-/// computes them (the same joint sines and joint_transform), to the last bit, so that the
-/// solution satisfies it to rounding (with other roundings a 203-joint chain's torque residual
-/// |ID(FD(tau)) - tau| grows 50-fold).
+/// acceleration c, bias force and rigid-body inertia. X and v come from the kernels that
+/// inverse_dynamics() computes them with (kernels/joint_motion.hpp), to the last bit, so that the
+/// solution satisfies it to rounding (with other roundings of X, v or a, a 203-joint chain's
+/// torque residual |ID(FD(tau)) - tau| grows by two orders of magnitude).
+template <int kKind>
 __attribute__((always_inline)) inline void forward_body(const JointModel& J, int parent,
                                                         ArticulatedBody& B, Scratch& s, int i,
                                                         const double* q, double qd,
                                                         const double* pi) {
-  if (J.rotational() && J.alignment() != AxisAlignment::General && !J.placement_rotates()) {
-    // joint_transform() to the last bit without its row products: with E_T exactly the identity,
-    // rows k1 and k2 of R_J^T E_T are c e_k1 + sign s e_k2 and c e_k2 - sign s e_k1, exactly.
-    const int k = static_cast<int>(J.alignment()), k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-    const double c = s.sines.cos[i], sk = J.axis_sign() * s.sines.sin[i];
-    Transform& X = s.X[i];
-    X.rotation.setZero();
-    X.rotation(k, k) = 1.0;
-    X.rotation(k1, k1) = c, X.rotation(k2, k2) = c;
-    X.rotation(k1, k2) = sk, X.rotation(k2, k1) = -sk;
-    X.translation = J.placement().translation;
-  } else {
-    s.X[i] = joint_transform(J, s.sines, i, q);
-  }
+  set_joint_transform(J, kKind, s.sines, i, q, s.X[i]);
   s.S[i] = J.motion_subspace();
-  const Motion vJ = s.S[i] * qd;
-  const Motion v = parent >= 0 ? s.X[i].apply(s.v[parent]) + vJ : vJ;
-  s.v[i] = v;
-  const Motion c = cross(v, vJ);
-  const Force p = cross(v, inertia_times(pi, v));
-  for (int e = 0; e < 3; ++e) {
-    B.c[e] = c.angular[e], B.c[3 + e] = c.linear[e];
-    B.pA[e] = p.angular[e], B.pA[3 + e] = p.linear[e];
-  }
+  const JointFrame F = joint_frame(J, kKind, s.X[i]);
+  double vp[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, v[6];
+  if (parent >= 0) to_array6(s.v[parent], vp);
+  velocity_step<kKind>(J, F, vp, qd, v);
+  from_array6(v, s.v[i]);
+  velocity_product<kKind>(J, v, qd, B.c);
+  const Force p = cross(s.v[i], inertia_times(pi, s.v[i]));
+  for (int e = 0; e < 3; ++e) B.pA[e] = p.angular[e], B.pA[3 + e] = p.linear[e];
   // Rigid-body inertia [Ibar, [h]x; [h]x^T, m 1].
   const double m = pi[0], h[3] = {pi[1], pi[2], pi[3]};
   double* A = B.IA;
@@ -266,42 +242,36 @@ __attribute__((always_inline)) inline bool backward_body(ArticulatedBody& B, Art
   return true;
 }
 
-/// Pass 3 for one body: a = X a_parent + c, qdd = (u - U . a) / D, a += S qdd (into s.a), as
-/// inverse_dynamics() computes a.
+/// Pass 3 for one body: a = X a_parent + v x S qd, qdd = (u - U . a) / D, a += S qdd (into s.a),
+/// by the kernels inverse_dynamics() computes a with (c is computed again there, as the kernel
+/// computes it).
 template <int kKind>
-__attribute__((always_inline)) inline double acceleration_body(const ArticulatedBody& B, Scratch& s,
-                                                               int i, const Motion& a_parent) {
-  using J = JointKind<kKind>;
-  const Motion c(Eigen::Vector3d(B.c[0], B.c[1], B.c[2]), Eigen::Vector3d(B.c[3], B.c[4], B.c[5]));
-  const Motion a = s.X[i].apply(a_parent) + c;
+__attribute__((always_inline)) inline double acceleration_body(const JointModel& J,
+                                                               const ArticulatedBody& B, Scratch& s,
+                                                               int i, const double* a_parent,
+                                                               double qd) {
+  using K = JointKind<kKind>;
+  const JointFrame F = joint_frame(J, kKind, s.X[i]);
+  double v[6], a[6];
+  to_array6(s.v[i], v);
+  bias_acceleration_step<kKind>(J, F, a_parent, v, qd, a);
   const double* A = B.IA;
-  Force U;
-  if constexpr (J::kAligned) {
-    for (int e = 0; e < 3; ++e)
-      U.angular[e] = B.sign * A[L(e, J::kJ)], U.linear[e] = B.sign * A[L(3 + e, J::kJ)];
+  double U[6];  // IA S
+  if constexpr (K::kAligned) {
+    for (int e = 0; e < 6; ++e) U[e] = B.sign * A[L(e, K::kJ)];
   } else {
-    double x[6];
     for (int e = 0; e < 6; ++e) {
-      x[e] = 0.0;
-      for (int o = 0; o < 6; ++o) x[e] += A[L(e, o)] * B.S[o];
+      U[e] = 0.0;
+      for (int o = 0; o < 6; ++o) U[e] += A[L(e, o)] * B.S[o];
     }
-    U = Force(Eigen::Vector3d(x[0], x[1], x[2]), Eigen::Vector3d(x[3], x[4], x[5]));
   }
-  const double qdd = (B.u - dot(a, U)) / B.D;
-  s.a[i] = a + s.S[i] * qdd;
+  const double Ua =
+      (U[0] * a[0] + U[1] * a[1] + U[2] * a[2]) + (U[3] * a[3] + U[4] * a[4] + U[5] * a[5]);
+  const double qdd = (B.u - Ua) / B.D;
+  add_joint_acceleration<kKind>(J, qdd, a);
+  from_array6(a, s.a[i]);
   return qdd;
 }
-
-#define ARDL_ABA_DISPATCH(kind, call) \
-  switch (kind) {                     \
-    case 0: call(0); break;           \
-    case 1: call(1); break;           \
-    case 2: call(2); break;           \
-    case 3: call(3); break;           \
-    case 4: call(4); break;           \
-    case 5: call(5); break;           \
-    default: call(6); break;          \
-  }
 
 /// The fast pass; false (qdd unfinished) where an articulated inertia is too small to trust.
 bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
@@ -316,13 +286,15 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
     const JointModel& J = model.joint_model(i);
     ArticulatedBody& B = body[i];
     const bool prismatic = !J.rotational();
-    const bool aligned = J.alignment() != AxisAlignment::General;
     const int k = static_cast<int>(J.alignment());
     B.parent = bodies[i].parent;
     B.v_index = J.idx_v();
-    B.kind = aligned ? k + (prismatic ? 3 : 0) : kGeneral;
+    B.kind = joint_kind(J);
     B.sign = J.axis_sign();
-    forward_body(J, B.parent, B, s, i, q.data(), qd[J.idx_v()], theta.data() + 10 * i);
+#define ARDL_ABA_FORWARD(K) \
+  forward_body<K>(J, B.parent, B, s, i, q.data(), qd[J.idx_v()], theta.data() + 10 * i)
+    ARDL_JOINT_KIND_DISPATCH(B.kind, ARDL_ABA_FORWARD)
+#undef ARDL_ABA_FORWARD
     const Transform& X = s.X[i];
     for (int e = 0; e < 3; ++e) B.r[e] = X.translation[e];
     // A rotated placement or a general axis: E = the whole rotation of X. Otherwise E is the
@@ -345,18 +317,25 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
     const double t = tau[B.v_index];
     bool ok = true;
 #define ARDL_ABA_BACKWARD(K) ok = backward_body<K>(B, parent, t)
-    ARDL_ABA_DISPATCH(B.kind, ARDL_ABA_BACKWARD)
+    ARDL_JOINT_KIND_DISPATCH(B.kind, ARDL_ABA_BACKWARD)
 #undef ARDL_ABA_BACKWARD
     if (!ok) return false;
   }
   // Pass 3: accelerations, root to leaves.
-  const Motion a0 = base_acceleration(model);
+  double a0[6];
+  to_array6(base_acceleration(model), a0);
   for (int i = 0; i < nb; ++i) {
     const ArticulatedBody& B = body[i];
-    const Motion& a_parent = B.parent >= 0 ? s.a[B.parent] : a0;
+    const JointModel& J = model.joint_model(i);
+    double a_parent[6];
+    if (B.parent >= 0) {
+      to_array6(s.a[B.parent], a_parent);
+    } else {
+      for (int e = 0; e < 6; ++e) a_parent[e] = a0[e];
+    }
     double qddi = 0.0;
-#define ARDL_ABA_ACCELERATION(K) qddi = acceleration_body<K>(B, s, i, a_parent)
-    ARDL_ABA_DISPATCH(B.kind, ARDL_ABA_ACCELERATION)
+#define ARDL_ABA_ACCELERATION(K) qddi = acceleration_body<K>(J, B, s, i, a_parent, qd[B.v_index])
+    ARDL_JOINT_KIND_DISPATCH(B.kind, ARDL_ABA_ACCELERATION)
 #undef ARDL_ABA_ACCELERATION
     qdd[B.v_index] = qddi;
   }

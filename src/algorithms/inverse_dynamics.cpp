@@ -1,41 +1,128 @@
 // Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../kernels/joint_motion.hpp"
 #include "../workspace/workspace_results.hpp"
 
 namespace ardl {
 
 namespace detail {
 
-/// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero.
+namespace {
+
+// The recursive Newton-Euler algorithm on plain scalars (kernels/joint_motion.hpp). Along a chain
+// the parent's velocity and acceleration (forward) and the child's force (backward) stay in
+// registers; elsewhere they go through s.v, s.a and s.f. X, v and a come from the kernels that
+// forward_dynamics() computes them with, to the last bit.
+
+/// y = I(pi) x = [Ibar w + h x u; m u - h x w] for x = [w; u], pi = [m, h, Ixx, Ixy, Iyy, Ixz,
+/// Iyz, Izz].
+__attribute__((always_inline)) inline void inertia_times(const double* pi, const double* x,
+                                                         double* y) {
+  const double* w = x;
+  const double* u = x + 3;
+  const double* h = pi + 1;
+  double hu[3], hw[3];
+  cross3(h, u, hu);
+  cross3(h, w, hw);
+  y[0] = pi[4] * w[0] + pi[5] * w[1] + pi[7] * w[2] + hu[0];
+  y[1] = pi[5] * w[0] + pi[6] * w[1] + pi[8] * w[2] + hu[1];
+  y[2] = pi[7] * w[0] + pi[8] * w[1] + pi[9] * w[2] + hu[2];
+  for (int e = 0; e < 3; ++e) y[3 + e] = pi[0] * u[e] - hw[e];
+}
+
+/// The body force f = I a + v x* I v, with v x* h = [w x h_n + u x h_l; w x h_l] for v = [w; u].
+__attribute__((always_inline)) inline void body_force(const double* pi, const double* v,
+                                                      const double* a, double* f) {
+  double h[6], wn[3], ul[3], wl[3];
+  inertia_times(pi, v, h);
+  inertia_times(pi, a, f);
+  cross3(v, h, wn);
+  cross3(v + 3, h + 3, ul);
+  cross3(v, h + 3, wl);
+  for (int e = 0; e < 3; ++e) f[e] += wn[e] + ul[e], f[3 + e] += wl[e];
+}
+
+/// Forward step of a body: v = X v_parent + S qd, a = X a_parent + v x S qd + S qdd and the
+/// body force f = I a + v x* I v.
+template <int kKind>
+__attribute__((always_inline)) inline void forward_body(const JointModel& J, const JointFrame& F,
+                                                        double qd, double qdd, const double* pi,
+                                                        const double* vp, const double* ap,
+                                                        double* v, double* a, double* f) {
+  velocity_step<kKind>(J, F, vp, qd, v);
+  bias_acceleration_step<kKind>(J, F, ap, v, qd, a);
+  add_joint_acceleration<kKind>(J, qdd, a);
+  body_force(pi, v, a, f);
+}
+
+}  // namespace
+
+/// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero. Fills s.X;
+/// s.f, and s.v and s.a where the model is not a chain, serve as scratch.
 void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
           const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
-  const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
-  const Motion a0 = with_gravity ? base_acceleration(model) : Motion{};
+  const auto& parents = model.parents();
+  const bool chain = model.is_chain();
   compute_joint_sines(model, s.sines, q.data());
+  // The base's motion: at rest, accelerating by -a_g in place of gravity.
+  const double base_v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double base_a[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (with_gravity)
+    for (int e = 0; e < 3; ++e) base_a[3 + e] = -model.gravity()[e];
+  double v[6], a[6];  // the last body's motion
+  for (int e = 0; e < 6; ++e) v[e] = base_v[e], a[e] = base_a[e];
   for (int i = 0; i < nb; ++i) {
-    const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
-    s.X[i] = joint_transform(J, s.sines, i, q.data());
-    s.S[i] = J.motion_subspace();
-    const Motion vJ = s.S[i] * qd[J.idx_v()];
-    const int p = b.parent;
-    if (p >= 0) {
-      s.v[i] = s.X[i].apply(s.v[p]) + vJ;
-      s.a[i] = s.X[i].apply(s.a[p]) + cross(s.v[i], vJ);
+    const int kind = joint_kind(J);
+    const int p = parents[i];
+    double vp[6], ap[6];
+    if (p == i - 1) {
+      for (int e = 0; e < 6; ++e) vp[e] = v[e], ap[e] = a[e];
+    } else if (p < 0) {
+      for (int e = 0; e < 6; ++e) vp[e] = base_v[e], ap[e] = base_a[e];
     } else {
-      s.v[i] = vJ;
-      s.a[i] = s.X[i].apply(a0);
+      to_array6(s.v[p], vp), to_array6(s.a[p], ap);
     }
-    if (qdd) s.a[i] += s.S[i] * qdd[J.idx_v()];
+    set_joint_transform(J, kind, s.sines, i, q.data(), s.X[i]);
+    const JointFrame F = joint_frame(J, kind, s.X[i]);
+    const double qdi = qd[J.idx_v()], qddi = qdd ? qdd[J.idx_v()] : 0.0;
     const double* pi = theta + 10 * i;
-    s.f[i] = inertia_times(pi, s.a[i]) + cross(s.v[i], inertia_times(pi, s.v[i]));
+    double f[6];
+#define ARDL_RNEA_FORWARD(K) forward_body<K>(J, F, qdi, qddi, pi, vp, ap, v, a, f)
+    ARDL_JOINT_KIND_DISPATCH(kind, ARDL_RNEA_FORWARD)
+#undef ARDL_RNEA_FORWARD
+    from_array6(f, s.f[i]);
+    if (!chain) from_array6(v, s.v[i]), from_array6(a, s.a[i]);
   }
+  // Backward: tau_i = S . f_i, f_parent += X^T f_i; the force of a body numbered right after its
+  // parent is carried to it in registers.
+  double carry[6];
+  bool carried = false;
   for (int i = nb - 1; i >= 0; --i) {
-    tau[model.joint_model(i).idx_v()] = dot(s.S[i], s.f[i]);
-    const int p = bodies[i].parent;
-    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+    const JointModel& J = model.joint_model(i);
+    const int kind = joint_kind(J);
+    const int p = parents[i];
+    double f[6];
+    to_array6(s.f[i], f);
+    if (carried)
+      for (int e = 0; e < 6; ++e) f[e] += carry[e];
+    const JointFrame F = joint_frame(J, kind, s.X[i]);
+    double t = 0.0, y[6];
+#define ARDL_RNEA_BACKWARD(K) \
+  t = joint_torque<K>(J, f);  \
+  if (p >= 0) transform_force_transpose<K>(F, f, y)
+    ARDL_JOINT_KIND_DISPATCH(kind, ARDL_RNEA_BACKWARD)
+#undef ARDL_RNEA_BACKWARD
+    tau[J.idx_v()] = t;
+    carried = p >= 0 && p == i - 1;
+    if (carried) {
+      for (int e = 0; e < 6; ++e) carry[e] = y[e];
+    } else if (p >= 0) {
+      Force& fp = s.f[p];
+      for (int e = 0; e < 3; ++e) fp.angular[e] += y[e], fp.linear[e] += y[3 + e];
+    }
   }
 }
 
