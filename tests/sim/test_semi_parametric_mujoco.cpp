@@ -100,9 +100,11 @@ const sim::RunSummary& composite_run(bool full) {
 }
 
 /// The frozen-window figures of a semi-parametric controller with and without the consistency
-/// transform against composite adaptation, printed and checked (at most `factor` of its errors).
+/// transform against composite adaptation, printed and checked (at most `factor` of its errors;
+/// without the transform, a larger tracking error and, where `consistency_shows_in_feedback`, a
+/// larger feedback torque).
 void compare(const char* what, control::Controller& with, control::Controller& without, double factor,
-             bool full) {
+             bool full, bool consistency_shows_in_feedback) {
   const sim::RunSummary& composite = composite_run(full);
   ASSERT_TRUE(composite.completed) << composite.status;
   const sim::RunSummary consistent = setup().run(with, full), inconsistent = setup().run(without, full);
@@ -120,12 +122,18 @@ void compare(const char* what, control::Controller& with, control::Controller& w
   std::cout << "\n";
   EXPECT_LT(sp.rms_feedback_all, factor * c.rms_feedback_all);
   EXPECT_LT(sp.rms_position_error_all, factor * c.rms_position_error_all);
-  if (inconsistent.completed) EXPECT_GT(inconsistent.phases.back().rms_feedback_all, sp.rms_feedback_all);
+  if (!inconsistent.completed) return;
+  const sim::PhaseSummary& without = inconsistent.phases.back();
+  // Without the transform the residual model keeps what it learned for the old theta: worse
+  // tracking. The mixture's feedback torque without it moves either way with rounding-level
+  // changes of its inputs (docs/adaptive_control.md), so it is checked on the tracking error.
+  if (consistency_shows_in_feedback) EXPECT_GT(without.rms_feedback_all, sp.rms_feedback_all);
+  EXPECT_GT(without.rms_position_error_all, sp.rms_position_error_all);
 }
 
 TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
   const auto with = setup().semi_parametric_rbf(true), without = setup().semi_parametric_rbf(false);
-  compare("semi-parametric RBF network", *with, *without, 0.5, false);
+  compare("semi-parametric RBF network", *with, *without, 0.5, false, true);
 }
 
 // The mixture on the paper's whole protocol (80 s of learning), as `ardl demo` runs it: its runs
@@ -133,7 +141,7 @@ TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFr
 // for it to settle.
 TEST(SemiParametricInMujoco, GaussianMixtureTracksBetterThanCompositeAdaptationWithFriction) {
   const auto with = setup().semi_parametric_gmm(true), without = setup().semi_parametric_gmm(false);
-  compare("semi-parametric Gaussian mixture", *with, *without, 0.9, true);
+  compare("semi-parametric Gaussian mixture", *with, *without, 0.9, true, false);
 }
 
 }  // namespace
