@@ -126,6 +126,7 @@ gtest_discover_tests(ardl_kdl_oracle_tests DISCOVERY_TIMEOUT 60)
 if(ARDL_BUILD_SIM)
   add_executable(ardl_sim_tests
     sim/test_simulation.cpp
+    sim/test_mjcf_loader.cpp
     sim/test_trajectory.cpp
     sim/test_experiment.cpp
     sim/test_sim_no_allocation.cpp
@@ -162,6 +163,9 @@ foreach(line ${ARDL_DOC_SNIPPETS})
   if(language STREQUAL "cpp")
     add_executable(doc_${snippet} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.cpp)
     target_link_libraries(doc_${snippet} PRIVATE ardl::ardl)
+    if(ARDL_BUILD_SIM)  # snippets that load MJCF files or simulate
+      target_link_libraries(doc_${snippet} PRIVATE ardl::sim)
+    endif()
     add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   elseif(ARDL_BUILD_PYTHON)
     add_test(NAME doc_snippet_${snippet}

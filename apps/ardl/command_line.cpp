@@ -115,7 +115,8 @@ void add_mimic_option(CLI::App& command, bool& independent) {
 CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
   CLI::App* info = app.add_subcommand("info", "Print a model (bodies, joints, masses, inertial "
                                               "parameters, loading diagnostics) and M, C, g, tau at a state");
-  info->add_option("model", options.model, "URDF file")->capture_default_str();
+  info->add_option("model", options.model, "URDF file, or MJCF file (.xml, compiled by MuJoCo)")
+      ->capture_default_str();
   info->add_option("--q", options.q, "joint positions q1,q2,... [rad or m]");
   info->add_option("--qd", options.qd, "joint velocities [rad/s or m/s]");
   info->add_option("--qdd", options.qdd, "joint accelerations [rad/s^2 or m/s^2]");

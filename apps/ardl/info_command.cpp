@@ -1,6 +1,7 @@
 #include "info_command.hpp"
 
 #include <ardl/ardl.hpp>
+#include <ardl/sim/mjcf.hpp>
 
 #include <iomanip>
 #include <iostream>
@@ -58,7 +59,8 @@ int run_info(const InfoOptions& o) {
   ModelCheckOptions check;
   check.strict = o.strict;
   check.mimic_joints = o.mimic_independent ? MimicJoints::Independent : MimicJoints::Reject;
-  const Model model = io::load_urdf(o.model, check);
+  const bool mjcf = o.model.size() > 4 && o.model.compare(o.model.size() - 4, 4, ".xml") == 0;
+  const Model model = mjcf ? sim::load_mjcf(o.model, check) : io::load_urdf(o.model, check);
   Workspace ws(model);
   const int n = model.nv();
   std::cout << "ARDL " << ARDL_VERSION_STRING << "\nmodel \"" << model.name() << "\" from " << o.model

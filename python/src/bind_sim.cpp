@@ -2,6 +2,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "ardl/sim/mjcf.hpp"
 #include "ardl/sim/mujoco_parity.hpp"
 #include "ardl/sim/simulation.hpp"
 #include "ardl/sim/trajectory.hpp"
@@ -79,6 +80,18 @@ void bind_sim(py::module_& m) {
   m.def("compare_with_mujoco", &compare_with_mujoco, py::arg("model"), py::arg("mujoco_file"),
         py::arg("samples") = 20, py::arg("seed") = 1,
         "M and bias forces against MuJoCo's at random states (relative differences).");
+  m.def(
+      "load_mjcf",
+      [](const std::string& path, bool strict) {
+        ModelCheckOptions o;
+        o.strict = strict;
+        return load_mjcf(path, o);
+      },
+      py::arg("path"), py::kw_only(), py::arg("strict") = false,
+      "Loads an MJCF file through MuJoCo's compiler (hinge and slide joints; bodies, inertias, "
+      "limits, damping, friction loss, armature and sites as MuJoCo compiled them). Raises "
+      "ModelError naming what ARDL cannot represent (free and ball joints, tendons, equality "
+      "constraints).");
 }
 
 }  // namespace ardl::python

@@ -237,7 +237,7 @@ Model load_urdf_string(const std::string& xml, const std::string& file,
       if (joint->limits->velocity > 0) spec.limits.velocity = joint->limits->velocity;
       if (joint->limits->effort > 0) spec.limits.effort = joint->limits->effort;
     }
-    if (joint->dynamics) spec.dynamics = {joint->dynamics->damping, joint->dynamics->friction};
+    if (joint->dynamics) spec.dynamics = {joint->dynamics->damping, joint->dynamics->friction, 0.0};
     if (joint->mimic)
       spec.mimic = JointMimic{joint->mimic->joint_name, joint->mimic->multiplier, joint->mimic->offset};
     builder.add_joint(spec);

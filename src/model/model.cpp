@@ -134,6 +134,9 @@ Eigen::VectorXd Model::damping() const {
 Eigen::VectorXd Model::friction() const {
   return per_joint(bodies_, [](const Body& b) { return b.dynamics.friction; });
 }
+Eigen::VectorXd Model::armature() const {
+  return per_joint(bodies_, [](const Body& b) { return b.dynamics.armature; });
+}
 
 void Model::index_joints() {
   const std::size_t nb = bodies_.size();

@@ -122,8 +122,9 @@ void check_joint(const JointSpec& j, const std::string& file,
                "(base parameters, excitation)");
   if (L.velocity < 0 || L.effort < 0) fail("velocity and effort limits must be non-negative");
   if (!std::isfinite(j.dynamics.damping) || !std::isfinite(j.dynamics.friction) ||
-      j.dynamics.damping < 0 || j.dynamics.friction < 0)
-    fail("damping and friction must be finite and non-negative");
+      !std::isfinite(j.dynamics.armature) || j.dynamics.damping < 0 || j.dynamics.friction < 0 ||
+      j.dynamics.armature < 0)
+    fail("damping, friction and armature must be finite and non-negative");
 }
 
 /// A mimic joint: refused (MimicJoints::Reject), or kept as an independent coordinate with a

@@ -9,6 +9,7 @@ add_library(ardl_sim SHARED
   csv_writer.cpp
   experiment.cpp
   fourier_trajectory.cpp
+  mjcf_loader.cpp
   mujoco_parity.cpp
   mujoco_capture.cpp
   phase_statistics.cpp

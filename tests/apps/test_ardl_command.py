@@ -74,6 +74,8 @@ mimic = root / "tests" / "data" / "bad" / "mimic_joint.urdf"
 r = run("check", str(mimic), "--no-mujoco")
 check(r.returncode == 1 and "load: FAILED" in r.stdout and "--mimic independent" in r.stdout,
       f"check mimic file: {r.returncode} {r.stdout!r}")
+r = run("info", str(root / "models" / "franka_panda.xml"))
+check(r.returncode == 0 and "panda_joint7" in r.stdout and "nv = 7" in r.stdout, f"info on an MJCF: {r.stdout!r}")
 r = run("info", str(mimic), "--mimic", "independent")
 check(r.returncode == 0 and "mimic joint" in r.stdout and "finger_joint2" in r.stdout,
       f"info --mimic independent: {r.returncode} {r.stdout!r}")

@@ -513,6 +513,16 @@ class Errors(unittest.TestCase):
         with self.assertRaises(ardl.DimensionError):
             ardl.integrate(self.model, q0, np.zeros(6))
 
+    def test_load_mjcf_matches_mujoco(self):
+        if not hasattr(ardl, "load_mjcf"):
+            self.skipTest("built without ardl::sim")
+        path = str(MODELS / "kuka_lwr4.xml")
+        m = ardl.load_mjcf(path)
+        self.assertEqual(m.nv, 7)
+        p = ardl.compare_with_mujoco(m, path, 5)
+        self.assertLess(p.mass_matrix_error, 1e-12)
+        self.assertLess(p.bias_error, 1e-12)
+
     def test_mimic_joints_are_refused_unless_loaded_as_independent(self):
         path = os.path.join(os.path.dirname(__file__), "..", "data", "bad", "mimic_joint.urdf")
         with self.assertRaises(ardl.ModelError) as c:

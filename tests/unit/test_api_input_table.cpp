@@ -1374,7 +1374,9 @@ void add_model_rows(std::vector<Row>& rows, Setup& s) {
   add_build(build([](ModelBuilder&, JointSpec& j) { j.limits.upper = kNaN; }), Expect::Model,
             "joint 'j1': limits contain NaN");
   add_build(build([](ModelBuilder&, JointSpec& j) { j.dynamics.damping = kNaN; }), Expect::Model,
-            "joint 'j1': damping and friction must be finite and non-negative");
+            "joint 'j1': damping, friction and armature must be finite and non-negative");
+  add_build(build([](ModelBuilder&, JointSpec& j) { j.dynamics.armature = -0.1; }), Expect::Model,
+            "joint 'j1': damping, friction and armature must be finite and non-negative");
   add_build(build([](ModelBuilder& b, JointSpec&) {
               b.set_gravity({0, 0, kNaN});
             }),

@@ -41,11 +41,13 @@ struct JointLimits {
   double effort = std::numeric_limits<double>::infinity();    ///< |tau| bound; +infinity when none
 };
 
-/// Joint friction as the model file gives it (URDF `<dynamics>`, MJCF damping/frictionloss).
-/// The rigid-body algorithms ignore these; friction regressors and simulators use them.
+/// Joint friction and rotor inertia as the model file gives them (URDF `<dynamics>`, MJCF
+/// damping, frictionloss and armature). The rigid-body algorithms ignore these (M is the bodies'
+/// alone); the friction and armature columns of a ParameterLayout and simulators use them.
 struct JointDynamics {
   double damping = 0.0;   ///< viscous, N m s / rad (N s / m)
   double friction = 0.0;  ///< Coulomb, N m (N)
+  double armature = 0.0;  ///< rotor inertia reflected to the joint, kg m^2 (kg); URDF has none
 };
 
 }  // namespace ardl

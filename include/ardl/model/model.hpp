@@ -179,6 +179,7 @@ class Model {
   /// where none is given). Each call allocates the returned vector.
   Eigen::VectorXd damping() const;
   Eigen::VectorXd friction() const;
+  Eigen::VectorXd armature() const;
   ///@}
 
   /// Total mass of the moving bodies (the sum of the nominal masses; links welded to the base

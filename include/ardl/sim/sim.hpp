@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ardl/sim/experiment.hpp"
+#include "ardl/sim/mjcf.hpp"
 #include "ardl/sim/mujoco_parity.hpp"
 #include "ardl/sim/simulation.hpp"
 #include "ardl/sim/summary.hpp"
