@@ -123,12 +123,12 @@ void compare(const char* what, control::Controller& with, control::Controller& w
   EXPECT_LT(sp.rms_feedback_all, factor * c.rms_feedback_all);
   EXPECT_LT(sp.rms_position_error_all, factor * c.rms_position_error_all);
   if (!inconsistent.completed) return;
-  const sim::PhaseSummary& without = inconsistent.phases.back();
+  const sim::PhaseSummary& uncorrected = inconsistent.phases.back();
   // Without the transform the residual model keeps what it learned for the old theta: worse
   // tracking. The mixture's feedback torque without it moves either way with rounding-level
   // changes of its inputs (docs/adaptive_control.md), so it is checked on the tracking error.
-  if (consistency_shows_in_feedback) EXPECT_GT(without.rms_feedback_all, sp.rms_feedback_all);
-  EXPECT_GT(without.rms_position_error_all, sp.rms_position_error_all);
+  if (consistency_shows_in_feedback) EXPECT_GT(uncorrected.rms_feedback_all, sp.rms_feedback_all);
+  EXPECT_GT(uncorrected.rms_position_error_all, sp.rms_position_error_all);
 }
 
 TEST(SemiParametricInMujoco, RbfNetworkTracksBetterThanCompositeAdaptationWithFriction) {
