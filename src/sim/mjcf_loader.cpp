@@ -90,7 +90,10 @@ Model load_mjcf(const std::string& path, const ModelCheckOptions& options) {
       spec.origin.translation = k == 0 ? Eigen::Vector3d(placement.translation + placement.rotation * joint_anchor)
                                        : Eigen::Vector3d(joint_anchor - at);
       spec.axis = vector(m->jnt_axis + 3 * j);
-      if (m->jnt_limited[j]) spec.limits.lower = m->jnt_range[2 * j], spec.limits.upper = m->jnt_range[2 * j + 1];
+      if (m->jnt_limited[j]) {
+        spec.limits.lower = m->jnt_range[2 * j];
+        spec.limits.upper = m->jnt_range[2 * j + 1];
+      }
       spec.dynamics = {m->dof_damping[dof], m->dof_frictionloss[dof], m->dof_armature[dof]};
       if (k + 1 < count) {
         LinkSpec massless;

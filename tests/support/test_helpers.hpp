@@ -85,6 +85,12 @@ inline Model planar_2r_model(const Planar2RSpec& a) {
   return b.add_joint(j1).add_joint(j2).build();
 }
 
+/// Largest |a - b| over the entries, relative to the largest |b| (fast passes against their
+/// references: small matrices are compared at their own scale).
+inline double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
+}
+
 /// max |a - b| / max(1, max |b|).
 inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());

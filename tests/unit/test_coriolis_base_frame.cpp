@@ -11,13 +11,10 @@ namespace ardl::test {
 namespace {
 
 std::vector<TestRobot> coriolis_robots() {
-  std::vector<TestRobot> r;
-  r.push_back({"kuka_lwr4", io::load_urdf(model_path("kuka_lwr4.urdf")), ""});
-  r.push_back({"franka_panda", io::load_urdf(model_path("franka_panda.urdf")), ""});
+  std::vector<TestRobot> r = bundled_robots();
   // 4 .. 29 joints (full and partial blocks of eight rows), chains and trees.
   for (int k = 0; k < 6; ++k)
     r.push_back(random_test_robot(5300u + 41u * static_cast<unsigned>(k), 4 + 5 * k, k % 2 == 1));
-  r.push_back({"lwr4_chain3", io::load_urdf(chain_path(3)), ""});
   r.push_back({"lwr4_chain29", io::load_urdf(chain_path(29)), ""});
   return r;
 }
@@ -25,11 +22,6 @@ std::vector<TestRobot> coriolis_robots() {
 const std::vector<TestRobot>& robots() {
   static const std::vector<TestRobot> r = coriolis_robots();
   return r;
-}
-
-/// Largest |a - b| over the entries, relative to the largest |b|.
-double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
 }
 
 class CoriolisBaseFrame : public ::testing::TestWithParam<int> {

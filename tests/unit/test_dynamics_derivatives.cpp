@@ -154,11 +154,6 @@ TEST_P(DynamicsDerivatives, RegressorTimesDerivativesWithEveryJointColumn) {
                DimensionError);
 }
 
-/// Largest |a - b| over the entries, relative to the largest |b| (1 when b is zero).
-double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
-  return (a - b).cwiseAbs().maxCoeff() / scale;
-}
 
 // The fast pass (reduced P, scalar recursion, eight rows at a time) against the reference (one
 // 6 x 6 P per body, Eigen spatial types), entry by entry, with a physical and a non-physical theta.
@@ -181,7 +176,7 @@ TEST_P(DynamicsDerivatives, FastPassMatchesReferenceEntryByEntry) {
                                        dqd_ref, &M_ref_ref);
     for (const auto& [a, b] : {std::pair<const Eigen::MatrixXd*, const Eigen::MatrixXd*>{&dq, &dq_ref},
                                {&dqd, &dqd_ref}, {&M, &M_ref}}) {
-      const double e = entrywise_error(*a, *b);
+      const double e = relative_error(*a, *b);
       EXPECT_LT(e, 1e-12) << robot().label;
       worst = std::max(worst, e);
     }

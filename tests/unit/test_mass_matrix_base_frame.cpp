@@ -27,11 +27,6 @@ const std::vector<TestRobot>& robots() {
   return r;
 }
 
-/// Largest |a - b| over the entries, relative to the largest |b|.
-double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
-}
-
 class MassMatrixBaseFrame : public ::testing::TestWithParam<int> {
  protected:
   const TestRobot& robot() const { return robots()[GetParam()]; }
