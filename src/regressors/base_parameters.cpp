@@ -98,13 +98,24 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterLayout
       W.col(c) /= norm;
     }
   }
+  // The column-pivoted QR runs on the triangular factor of an unpivoted QR of W: W = Q0 R0
+  // and R0 P = Q1 R makes W P = (Q0 Q1) R the pivoted factorisation of W itself (Q0 keeps the
+  // column norms the pivoting compares), with a blocked factorisation for the tall W and the
+  // unblocked pivoted one on p rows only. On a 203-joint chain with friction columns (W: 26390
+  // x 2639) that is the difference between minutes and seconds.
+  const Eigen::Index rows = W.rows();
+  if (rows > p) {
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> compress(W);
+    W.topRows(p).triangularView<Eigen::StrictlyLower>().setZero();
+    W.conservativeResize(p, Eigen::NoChange);
+  }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
-  const Eigen::MatrixXd R = qr.matrixR().topRows(std::min<Eigen::Index>(W.rows(), p))
+  const Eigen::MatrixXd R = qr.matrixR().topRows(std::min<Eigen::Index>(rows, p))
                                 .template triangularView<Eigen::Upper>();
   const double r11 = std::abs(R(0, 0));
   const double threshold = options.tolerance > 0.0
                                ? options.tolerance
-                               : 1e3 * static_cast<double>(W.rows()) *
+                               : 1e3 * static_cast<double>(rows) *
                                      std::numeric_limits<double>::epsilon();
   base.threshold_ = threshold;
   base.pivots_.resize(R.rows());
