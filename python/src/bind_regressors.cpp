@@ -40,7 +40,7 @@ void bind_regressors(py::module_& m) {
       .def("parameters", &ParameterLayout::parameters, py::arg("model"),
            "the model's parameters in this layout (per-joint ones from the file's damping and friction)")
       .def("column", &ParameterLayout::column, py::arg("name"))
-      .def("joint_column", &ParameterLayout::joint_column, py::arg("joint"), py::arg("which"),
+      .def("joint_column", py::overload_cast<int, const char*>(&ParameterLayout::joint_column, py::const_), py::arg("joint"), py::arg("which"),
            "column of 'Fv', 'Fc', 'Fo' or 'Ia' of a joint, -1 if not in the layout")
       .def("__len__", &ParameterLayout::size);
 

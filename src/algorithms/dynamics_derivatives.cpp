@@ -658,17 +658,17 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, "Fv"); c >= 0) {
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
       dtau_dqd(v, v) += theta[c];
       tau[v] += theta[c] * qd[v];
     }
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) {
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
       const double width = layout.coulomb_width(j), t = std::tanh(qd[v] / width);
       dtau_dqd(v, v) += theta[c] * (1.0 - t * t) / width;
       tau[v] += theta[c] * t;
     }
-    if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
-    if (int c = layout.joint_column(j, "Ia"); c >= 0) {
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
       dtau_dqdd(v, v) += theta[c];
       tau[v] += theta[c] * qdd[v];
     }

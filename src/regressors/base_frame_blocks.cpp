@@ -274,6 +274,30 @@ void blocks_from_kinematics(BodyForceBlocks& blocks) {
 
 }  // namespace
 
+void gravity_force_blocks(const Model& model, const Scratch& s, BodyForceBlocks& gravity) {
+  // c = -a_g, the acceleration of every body origin (docs: c with v = 0, alpha = (0, -a_g)).
+  const Lanes c[3] = {Lanes::Constant(-model.gravity()[0]), Lanes::Constant(-model.gravity()[1]),
+                      Lanes::Constant(-model.gravity()[2])};
+  const Eigen::Index n = s.blocks.stride;
+  const double* in = s.blocks.kinematics.data();
+  double* out = gravity.K.data();
+  for (Eigen::Index i = 0; i < n; i += 8) {
+    auto get = [&](int e) -> Lanes { return Eigen::Map<const Lanes>(in + e * n + i); };
+    auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
+    const Lanes p[3] = {get(kP), get(kP + 1), get(kP + 2)};
+    Lanes n0[3];
+    cross(p, c, n0);
+    for (int k = 0; k < 3; ++k) put(k, n0[k]), put(3 + k, c[k]);
+    // h_k: moment r_k x c (r_k = R e_k), force 0.
+    for (int k = 0; k < 3; ++k) {
+      const Lanes r[3] = {get(kR + 3 * k), get(kR + 3 * k + 1), get(kR + 3 * k + 2)};
+      Lanes rc[3];
+      cross(r, c, rc);
+      for (int j = 0; j < 3; ++j) put(6 * (1 + k) + j, rc[j]);
+    }
+  }
+}
+
 void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
                              const double* qd, const double* qd_r, const double* qdd_r) {
   switch (kind) {

@@ -22,4 +22,10 @@ enum class BlockKind {
 void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
                              const double* qd, const double* qd_r, const double* qdd_r);
 
+/// The blocks of gravity alone, f_i = I_i (-a_g) (kStandard at qd = qdd = 0), into gravity.K
+/// from the poses that a pass of any kind left in s.blocks.kinematics. Writes the moment and
+/// force of m and the moments of h; the other rows of gravity.K (the forces of h, the Ibar
+/// columns) are zero for gravity and stay as they are (zero since construction).
+void gravity_force_blocks(const Model& model, const Scratch& s, BodyForceBlocks& gravity);
+
 }  // namespace ardl::detail

@@ -27,7 +27,9 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
   beta_ = (1.0 - a_) / (a_ * dt);
   const int n = model.nv(), p = layout.size();
   Y1_ = Y2_ = Y3_ = state_ = W_ = Eigen::MatrixXd::Zero(n, p);
-  tau_f_ = zero_ = Eigen::VectorXd::Zero(n);
+  tau_f_ = Eigen::VectorXd::Zero(n);
+  for (int j = 0; j < n && layout.per_joint() > 0; ++j)
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) Y2_(j, c) = 1.0;
   std::vector<int> all(p);
   for (int c = 0; c < p; ++c) all[c] = c;
   set_columns(all);
@@ -96,16 +98,16 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   const char* fn = "FilteredRegressor::update";
   detail::check_q(fn, q, model_, ws_);
   detail::check_v(fn, "qd", qd, model_, ws_);
-  // Y2 = Y(q, 0, 0) - Y3 + friction columns on qd; Y1 carries the armature column qd. Y1, Y2
-  // and Y3 are ours and zero since construction outside the regressor structure, which every
-  // step below keeps: only the structural entries are written.
-  detail::standard_regressor(model_, ws_, layout_, q, zero_, zero_, Y2_, false);
-  detail::momentum_regressors(model_, ws_.scratch(), q, qd, Y1_, Y3_, false);
+  // Y2 = Y(q, 0, 0) - Y3 + friction columns on qd (the offset columns are 1 since
+  // construction); Y1 carries the armature column qd. Y1, Y2 and Y3 are ours and zero since
+  // construction outside the regressor structure, which every step below keeps: only the
+  // structural entries are written.
+  detail::momentum_and_gravity_regressors(model_, ws_.scratch(), q, qd, Y1_, Y2_, Y3_, false);
   if (layout_.per_joint() > 0) {
     for (int j = 0; j < model_.nv(); ++j) {
-      if (int c = layout_.joint_column(j, "Fv"); c >= 0) Y2_(j, c) = qd[j];
-      if (int c = layout_.joint_column(j, "Fc"); c >= 0) Y2_(j, c) = std::tanh(qd[j] / layout_.coulomb_width(j));
-      if (int c = layout_.joint_column(j, "Ia"); c >= 0) Y1_(j, c) = qd[j];
+      if (int c = layout_.joint_column(j, JointParameter::Viscous); c >= 0) Y2_(j, c) = qd[j];
+      if (int c = layout_.joint_column(j, JointParameter::Coulomb); c >= 0) Y2_(j, c) = std::tanh(qd[j] / layout_.coulomb_width(j));
+      if (int c = layout_.joint_column(j, JointParameter::Armature); c >= 0) Y1_(j, c) = qd[j];
     }
   }
   // One pass over the structural entries of the (kept) columns: state = a state + (1 - a)

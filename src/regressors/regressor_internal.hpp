@@ -21,6 +21,13 @@ void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, con
                          Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
                          bool write_zeros);
 
+/// The same and the inertial columns of Yg (Yg theta = g(q), the standard regressor at qd = qdd
+/// = 0) from the same pass over the tree, no checks.
+void momentum_and_gravity_regressors(const Model& model, Scratch& s, const VectorRef& q,
+                                     const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> Y1,
+                                     Eigen::Ref<Eigen::MatrixXd> Yg, Eigen::Ref<Eigen::MatrixXd> Y3,
+                                     bool write_zeros);
+
 /// The Slotine-Li products of regressors.hpp without their argument checks, for callers that
 /// checked the same arguments already (BaseRegressorProducts, the _into forms): Y theta into tau
 /// (size nv), Y^T s into ys (size layout.size()). ws must be made for model and layout.

@@ -68,15 +68,13 @@ void joint_columns(const Model& model, const ParameterLayout& layout, const doub
                    const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
   if (layout.per_joint() == 0) return;
   if (write_zeros) Y.rightCols(layout.size() - layout.num_inertial()).setZero();
-  const int base = layout.num_inertial();
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, "Fv"); c >= 0) Y(v, c) = x[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(j));
-    if (int c = layout.joint_column(j, "Fo"); c >= 0) Y(v, c) = 1.0;
-    if (int c = layout.joint_column(j, "Ia"); c >= 0) Y(v, c) = xdd[v];
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) Y(v, c) = x[v];
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(j));
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) Y(v, c) = 1.0;
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) Y(v, c) = xdd[v];
   }
-  (void)base;
 }
 
 /// tau += joint terms for theta.
@@ -85,10 +83,10 @@ void add_joint_torques(const Model& model, const ParameterLayout& layout, const 
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, "Fv"); c >= 0) tau[v] += theta[c] * x[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / layout.coulomb_width(j));
-    if (int c = layout.joint_column(j, "Fo"); c >= 0) tau[v] += theta[c];
-    if (int c = layout.joint_column(j, "Ia"); c >= 0) tau[v] += theta[c] * xdd[v];
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) tau[v] += theta[c] * x[v];
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / layout.coulomb_width(j));
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) tau[v] += theta[c] * xdd[v];
   }
 }
 
@@ -97,10 +95,10 @@ void add_joint_transpose(const Model& model, const ParameterLayout& layout, cons
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, "Fv"); c >= 0) out[c] = x[v] * s[v];
-    if (int c = layout.joint_column(j, "Fc"); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
-    if (int c = layout.joint_column(j, "Fo"); c >= 0) out[c] = s[v];
-    if (int c = layout.joint_column(j, "Ia"); c >= 0) out[c] = xdd[v] * s[v];
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) out[c] = x[v] * s[v];
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) out[c] = s[v];
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) out[c] = xdd[v] * s[v];
   }
 }
 
@@ -161,6 +159,15 @@ void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, con
   base_frame_force_blocks(BlockKind::kMomentum, model, s, q.data(), qd.data(), nullptr, nullptr);
   assemble_blocks(model, s.Sw, s.blocks, Y1, write_zeros);
   assemble_blocks(model, s.Sdw, s.blocks, Y3, write_zeros);
+}
+
+void momentum_and_gravity_regressors(const Model& model, Scratch& s, const VectorRef& q,
+                                     const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> Y1,
+                                     Eigen::Ref<Eigen::MatrixXd> Yg, Eigen::Ref<Eigen::MatrixXd> Y3,
+                                     bool write_zeros) {
+  momentum_regressors(model, s, q, qd, Y1, Y3, write_zeros);
+  gravity_force_blocks(model, s, s.gravity_blocks);
+  assemble_blocks(model, s.Sw, s.gravity_blocks, Yg, write_zeros);
 }
 
 }  // namespace detail

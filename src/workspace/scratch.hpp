@@ -113,7 +113,7 @@ struct Scratch {
   explicit Scratch(int nb)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
-        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb),
+        world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb), gravity_blocks(nb),
         row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), crba(nb),
         coriolis(nb), articulated(nb) {}
 
@@ -133,6 +133,7 @@ struct Scratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sw;            // regressors: joint motion axes in base coordinates, nv x 6
   Eigen::Matrix<double, Eigen::Dynamic, 6> Sdw;           // filtered regressor: v_j x S_j in base coordinates
   BodyForceBlocks blocks;        // regressors: body force blocks in base coordinates
+  BodyForceBlocks gravity_blocks;  // filtered regressor: the blocks of gravity alone (K only)
   Eigen::VectorXd row_buffer;    // Coriolis: two rows of dot products
   DerivativeScratch derivatives; // inverse-dynamics derivatives
   JointSines sines;              // sin and cos of the joint angles, for the pass that fills them

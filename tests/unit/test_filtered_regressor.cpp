@@ -1,4 +1,6 @@
 // The filtered regressor (docs/algorithms.md §4.3, §10.8) on a smooth analytic trajectory.
+#include <cmath>
+
 #include "support/test_helpers.hpp"
 
 namespace ardl::test {
@@ -46,7 +48,11 @@ double filtered_error(const Model& m, const ParameterLayout& layout, double dt, 
     const Eigen::VectorXd Mqd = mass_matrix(m, ws, q, theta.head(layout.num_inertial())) * qd;
     Eigen::VectorXd y2 = gravity_torques(m, ws, q, theta.head(layout.num_inertial())) -
                          coriolis_transpose_times_velocity(m, ws, q, qd, theta.head(layout.num_inertial()));
-    for (int j = 0; j < m.nv(); ++j) y2[j] += theta[layout.joint_column(j, "Fv")] * qd[j];
+    for (int j = 0; j < m.nv(); ++j) {
+      if (int c = layout.joint_column(j, "Fv"); c >= 0) y2[j] += theta[c] * qd[j];
+      if (int c = layout.joint_column(j, "Fc"); c >= 0) y2[j] += theta[c] * std::tanh(qd[j] / layout.coulomb_width(j));
+      if (int c = layout.joint_column(j, "Fo"); c >= 0) y2[j] += theta[c];
+    }
     if (k > 0) {
       const Eigen::VectorXd tau_tilde = (Mqd - Mqd_prev) / dt + y2;
       tau_tilde_f = filter.pole() * tau_tilde_f + (1 - filter.pole()) * tau_tilde;
@@ -84,7 +90,8 @@ double base_against_full(const Model& m, const ParameterLayout& layout, const Ba
 TEST(FilteredRegressor, ExactDiscreteIdentityAndFirstOrderAccuracy) {
   const Model m = io::load_urdf(model_path("kuka_lwr4.urdf"));
   JointParameterOptions o;
-  o.viscous = true;
+  o.viscous = o.coulomb = o.offset = true;
+  o.coulomb_width = 0.5;  // smooth on the trajectory's velocities: first-order accurate
   const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
   double id1 = 0, id2 = 0;
   const double e1 = filtered_error(m, layout, 1e-3, 3.0, &id1);

@@ -177,6 +177,11 @@ TEST(ParameterLayout, NamesAndDefaults) {
   EXPECT_EQ(l.names()[72], "lwr_joint_2.Fv");
   EXPECT_EQ(l.column("lwr_joint_7.Fc"), 83);
   EXPECT_EQ(l.joint_column(1, "Fo"), -1);
+  EXPECT_EQ(l.joint_column(6, JointParameter::Coulomb), 83);
+  EXPECT_EQ(l.joint_column(1, JointParameter::Viscous), 72);
+  EXPECT_EQ(l.joint_column(1, JointParameter::Offset), -1);
+  EXPECT_EQ(l.joint_column(1, JointParameter::Armature), -1);
+  EXPECT_THROW(l.joint_column(7, JointParameter::Viscous), InvalidArgumentError);
   EXPECT_THROW(l.column("lwr_joint_9.Fv"), InvalidArgumentError);
   const Eigen::VectorXd theta = l.parameters(m);
   EXPECT_EQ(theta[72], 0.2);  // damping from the URDF

@@ -104,7 +104,7 @@ class FilteredRegressor {
   bool started_ = false, torque_started_ = false;
   Eigen::MatrixXd Y1_, Y2_, Y3_, state_, W_;
   Eigen::MatrixXd W_full_;  // W over every column of the layout, when gathering (see set_columns)
-  Eigen::VectorXd tau_f_, zero_;
+  Eigen::VectorXd tau_f_;
   std::vector<int> source_, row_begin_, row_end_;  // per output column (see set_columns)
   bool flat_ = false;
   bool gather_ = false;

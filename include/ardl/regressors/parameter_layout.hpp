@@ -27,6 +27,14 @@ struct JointParameterOptions {
   std::vector<double> coulomb_widths;
 };
 
+/// A per-joint parameter of a layout, in the order of its columns within a joint's group.
+enum class JointParameter : int {
+  Viscous = 0,   ///< Fv
+  Coulomb = 1,   ///< Fc
+  Offset = 2,    ///< Fo
+  Armature = 3,  ///< Ia
+};
+
 /// The columns of a regressor: [10 per body (Model::parameters() order)] then the selected
 /// per-joint parameters, joint by joint. Every column has a name ("lwr_link_3.Ixz",
 /// "lwr_joint_2.Fv"); Y has exactly these columns and Y * parameters(model) is the torque.
@@ -61,6 +69,13 @@ class ParameterLayout {
   /// layout: 10 nb + per_joint() j + the parameter's place among the selected ones. O(1).
   /// @throws InvalidArgumentError for j outside [0, nv()) or an unknown parameter.
   int joint_column(int joint, const char* which) const;
+  /// The same by kind, without the name lookup (the regressors' per-step loops use it).
+  /// @throws InvalidArgumentError for j outside [0, nv()).
+  int joint_column(int joint, JointParameter which) const {
+    if (joint < 0 || joint >= nv_) throw_joint_index("ParameterLayout::joint_column", joint);
+    const int offset = offset_[static_cast<int>(which)];
+    return offset < 0 ? -1 : 10 * nb_ + per_joint_ * joint + offset;
+  }
   /// Width of joint j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
   /// @throws InvalidArgumentError for j outside [0, nv()).
   double coulomb_width(int joint) const {
