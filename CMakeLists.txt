@@ -36,6 +36,7 @@ add_library(ardl SHARED
   src/algorithms/gravity.cpp
   src/algorithms/inverse_dynamics.cpp
   src/algorithms/inverse_dynamics_reference.cpp
+  src/algorithms/rnea_passes.cpp
   src/algorithms/jacobian.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/mass_matrix.cpp

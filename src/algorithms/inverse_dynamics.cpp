@@ -1,7 +1,9 @@
 // Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "../kernels/inertia_products.hpp"
 #include "../kernels/joint_motion.hpp"
+#include "rnea_passes.hpp"
 #include "../workspace/workspace_results.hpp"
 
 namespace ardl {
@@ -14,22 +16,6 @@ namespace {
 // the parent's velocity and acceleration (forward) and the child's force (backward) stay in
 // registers; elsewhere they go through s.v, s.a and s.f. X, v and a come from the kernels that
 // forward_dynamics() computes them with, to the last bit.
-
-/// y = I(pi) x = [Ibar w + h x u; m u - h x w] for x = [w; u], pi = [m, h, Ixx, Ixy, Iyy, Ixz,
-/// Iyz, Izz].
-__attribute__((always_inline)) inline void inertia_times(const double* pi, const double* x,
-                                                         double* y) {
-  const double* w = x;
-  const double* u = x + 3;
-  const double* h = pi + 1;
-  double hu[3], hw[3];
-  cross3(h, u, hu);
-  cross3(h, w, hw);
-  y[0] = pi[4] * w[0] + pi[5] * w[1] + pi[7] * w[2] + hu[0];
-  y[1] = pi[5] * w[0] + pi[6] * w[1] + pi[8] * w[2] + hu[1];
-  y[2] = pi[7] * w[0] + pi[8] * w[1] + pi[9] * w[2] + hu[2];
-  for (int e = 0; e < 3; ++e) y[3 + e] = pi[0] * u[e] - hw[e];
-}
 
 /// The body force f = I a + v x* I v, with v x* h = [w x h_n + u x h_l; w x h_l] for v = [w; u].
 __attribute__((always_inline)) inline void body_force(const double* pi, const double* v,
@@ -96,56 +82,15 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
     from_array6(f, s.f[i]);
     if (!chain) from_array6(v, s.v[i]), from_array6(a, s.a[i]);
   }
-  // Backward: tau_i = S . f_i, f_parent += X^T f_i; the force of a body numbered right after its
-  // parent is carried to it in registers.
-  double carry[6];
-  bool carried = false;
-  for (int i = nb - 1; i >= 0; --i) {
-    const JointModel& J = model.joint_model(i);
-    const int kind = joint_kind(J);
-    const int p = parents[i];
-    double f[6];
-    to_array6(s.f[i], f);
-    if (carried)
-      for (int e = 0; e < 6; ++e) f[e] += carry[e];
-    const JointFrame F = joint_frame(J, kind, s.X[i]);
-    double t = 0.0, y[6];
-#define ARDL_RNEA_BACKWARD(K) \
-  t = joint_torque<K>(J, f);  \
-  if (p >= 0) transform_force_transpose<K>(F, f, y)
-    ARDL_JOINT_KIND_DISPATCH(kind, ARDL_RNEA_BACKWARD)
-#undef ARDL_RNEA_BACKWARD
-    tau[J.idx_v()] = t;
-    carried = p >= 0 && p == i - 1;
-    if (carried) {
-      for (int e = 0; e < 6; ++e) carry[e] = y[e];
-    } else if (p >= 0) {
-      Force& fp = s.f[p];
-      for (int e = 0; e < 3; ++e) fp.angular[e] += y[e], fp.linear[e] += y[3 + e];
-    }
-  }
+  rnea_backward_pass(model, s, tau.data());
 }
 
-/// M qdd_r + C(q, qd) qd_r + g with the Christoffel-consistent C:
-/// f_i = I alpha_i + B(I, v_i) w_i, B(I, v) w = (v x* I w - I (v x w) + w x* I v) / 2.
+/// M qdd_r + C(q, qd) qd_r + g with the Christoffel-consistent C (rnea_passes.hpp).
 void slotine_li_rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                      const VectorRef& qd_r, const VectorRef& qdd_r, const double* theta,
                      Eigen::Ref<Eigen::VectorXd> tau) {
-  const auto& bodies = model.bodies();
-  const int nb = model.num_bodies();
-  reference_forward_pass(model, s, q, qd, qd_r.data(), qdd_r.data());
-  for (int i = 0; i < nb; ++i) {
-    const double* pi = theta + 10 * i;
-    const Force Iw = inertia_times(pi, s.w[i]);
-    const Force Iv = inertia_times(pi, s.v[i]);
-    s.f[i] = inertia_times(pi, s.a[i]) +
-             (cross(s.v[i], Iw) - inertia_times(pi, cross(s.v[i], s.w[i])) + cross(s.w[i], Iv)) * 0.5;
-  }
-  for (int i = nb - 1; i >= 0; --i) {
-    tau[model.joint_model(i).idx_v()] = dot(s.S[i], s.f[i]);
-    const int p = bodies[i].parent;
-    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
-  }
+  slotine_li_pass(model, s, q.data(), qd.data(), qd_r.data(), qdd_r.data(), theta, tau.data(),
+                  nullptr, nullptr);
 }
 
 }  // namespace detail

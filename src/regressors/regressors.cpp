@@ -10,6 +10,7 @@
 
 #include "../algorithms/common.hpp"
 #include "../kernels/axis_products.hpp"
+#include "../algorithms/rnea_passes.hpp"
 #include "base_frame_blocks.hpp"
 #include "regressor_blocks.hpp"
 #include "regressor_entries.hpp"
@@ -99,29 +100,6 @@ void add_joint_transpose(const Model& model, const ParameterLayout& layout, cons
     if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
     if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) out[c] = s[v];
     if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) out[c] = xdd[v] * s[v];
-  }
-}
-
-/// (Y^T s) for the inertial columns: K_i^T u_i with u_i = X_i u_p + S_i s_i.
-void inertial_transpose(const Model& model, Scratch& s, bool slotine_li, const VectorRef& sv,
-                        Eigen::Ref<Eigen::VectorXd> out) {
-  const auto& bodies = model.bodies();
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const int p = bodies[i].parent;
-    const Motion uJ = s.S[i] * sv[model.joint_model(i).idx_v()];
-    // s.f2 is free here; keep u_i as a motion in s.Sd.
-    s.Sd[i] = p >= 0 ? s.X[i].apply(s.Sd[p]) + uJ : uJ;
-    const Motion& u = s.Sd[i];
-    auto as_force = [](const Motion& m) { return Force(m.angular, m.linear); };
-    Vector10 r = inertia_regressor_transpose_times(s.a[i], as_force(u));
-    if (!slotine_li) {
-      r -= inertia_regressor_transpose_times(s.v[i], as_force(cross(s.v[i], u)));
-    } else {
-      r -= 0.5 * inertia_regressor_transpose_times(s.w[i], as_force(cross(s.v[i], u)));
-      r -= 0.5 * inertia_regressor_transpose_times(s.v[i], as_force(cross(s.w[i], u)));
-      r -= 0.5 * inertia_regressor_transpose_times(cross(s.v[i], s.w[i]), as_force(u));
-    }
-    out.segment<10>(10 * i) = r;
   }
 }
 
@@ -264,8 +242,9 @@ void checked_regressor_transpose_times(const char* fn, const Model& model, Works
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_v(fn, "s", s, model, ws);
   detail::check_output(fn, "ys", ys.size(), 1, layout.size(), 1, model);
-  detail::reference_forward_pass(model, ws.scratch(), q, qd, nullptr, qdd.data());
-  detail::inertial_transpose(model, ws.scratch(), false, s, ys);
+  // The standard form is the Slotine-Li one at qd_r = qd, qdd_r = qdd.
+  detail::slotine_li_pass(model, ws.scratch(), q.data(), qd.data(), qd.data(), qdd.data(), nullptr,
+                          nullptr, s.data(), ys.data());
   detail::add_joint_transpose(model, layout, qd.data(), qdd.data(), s, ys);
 }
 
@@ -411,8 +390,8 @@ void slotine_li_transpose_times_unchecked(const Model& model, Workspace& ws, con
                                           const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
                                           const VectorRef& qdd_r, const VectorRef& s,
                                           Eigen::Ref<Eigen::VectorXd> ys) {
-  reference_forward_pass(model, ws.scratch(), q, qd, qd_r.data(), qdd_r.data());
-  inertial_transpose(model, ws.scratch(), true, s, ys);
+  slotine_li_pass(model, ws.scratch(), q.data(), qd.data(), qd_r.data(), qdd_r.data(), nullptr,
+                  nullptr, s.data(), ys.data());
   add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ys);
 }
 
@@ -422,10 +401,11 @@ void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspac
                                                     const VectorRef& qdd_r, const VectorRef& theta,
                                                     const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
                                                     Eigen::Ref<Eigen::VectorXd> ys) {
-  // The torque pass leaves X, S, v, w and a of the reference forward pass in the scratch; the
-  // transpose product reads exactly those (and writes only its own u in s.Sd).
-  slotine_li_times_unchecked(model, ws, layout, q, qd, qd_r, qdd_r, theta, tau);
-  inertial_transpose(model, ws.scratch(), true, s, ys);
+  // One pass: the virtual velocity u of the transpose product rides along the torque's forward
+  // recursion.
+  slotine_li_pass(model, ws.scratch(), q.data(), qd.data(), qd_r.data(), qdd_r.data(), theta.data(),
+                  tau.data(), s.data(), ys.data());
+  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, tau);
   add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ys);
 }
 
