@@ -35,7 +35,7 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
   // the compiler fuses the same way in every instantiation (with two products it may fuse either
   // one, and equal inputs would give different bits in different places). Every entry of a
   // packet row, the lanes of the last (overlapping) packet included, comes from this one packet
-  // expression, which keeps P - U U^T exactly symmetric when both triangles are computed.
+  // expression.
   const double ratio = alpha != 0.0 ? beta / alpha : 0.0;
   auto store = [&](int row, const Packet& acc, int c, int first_lane) {
     Eigen::Map<Packet> out(C + row + c * ldc);
@@ -129,21 +129,18 @@ inline void mirror_lower(Eigen::MatrixXd& P) {
 }
 
 /// P <- scale (P - U U^T) (P: b x b, U: b x n), in column blocks of 8; a symmetric P stays
-/// exactly symmetric. Each entry costs n multiply-adds, eight to a packet, and a copy across the
-/// diagonal one move: below n = 8 both triangles are computed (each entry by the same operations
-/// as its mirror image, see block_multiply_add's store), from n = 8 the lower one (with the
-/// entries above the diagonal inside each diagonal block) and then mirrored.
+/// exactly symmetric. The lower triangle (with the entries above the diagonal inside each
+/// diagonal block) is computed, n multiply-adds per entry, eight to a packet, and then copied
+/// onto the upper one.
 inline void scaled_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double scale) {
   const int b = static_cast<int>(P.rows()), n = static_cast<int>(U.cols());
-  const bool both_triangles = n < 8;
   for (int j0 = 0; j0 < b; j0 += 8) {
     const int w = b - j0 < 8 ? b - j0 : 8;
-    const int first_row = both_triangles ? 0 : j0;
-    // Rows first_row..b of P's columns j0..j0+w: A = U(first_row:b, :), B(d, c) = U(j0 + c, d).
-    multiply_add(b - first_row, w, n, U.data() + first_row, U.rows(), U.data() + j0, U.rows(), 1,
-                 -scale, scale, P.data() + first_row + static_cast<Eigen::Index>(j0) * b, b);
+    // Rows j0..b of P's columns j0..j0+w: A = U(j0:b, :), B(d, c) = U(j0 + c, d).
+    multiply_add(b - j0, w, n, U.data() + j0, U.rows(), U.data() + j0, U.rows(), 1, -scale, scale,
+                 P.data() + j0 + static_cast<Eigen::Index>(j0) * b, b);
   }
-  if (!both_triangles) mirror_lower(P);
+  mirror_lower(P);
 }
 
 /// T = L^{-T} for the lower-triangular L (n x n) by forward substitution on L X = 1, X = L^{-1},

@@ -1,7 +1,7 @@
 // The composite gain update's kernels (src/control/gain_kernels.hpp) against Eigen's plain
 // products, over sizes that reach every path: fewer than 8 rows (one row at a time), whole
-// packets, an overlapping last packet, column blocks narrower than 8, and the downdate's two
-// layouts (both triangles below n = 8 columns of U, the lower one and a copy from 8 on).
+// packets, an overlapping last packet, column blocks narrower than 8, and the downdate's lower
+// triangle with its copy onto the upper one.
 #include <gtest/gtest.h>
 
 #include <random>
