@@ -65,6 +65,7 @@ add_library(ardl SHARED
   src/regressors/base_frame_blocks.cpp
   src/regressors/base_parameters.cpp
   src/regressors/filtered_regressor.cpp
+  src/regressors/regressor_derivatives.cpp
   src/regressors/parameter_layout.cpp
   src/identification/excitation.cpp
   src/identification/least_squares.cpp

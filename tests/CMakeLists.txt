@@ -97,6 +97,11 @@ add_executable(ardl_gmm_tests unit/test_gaussian_mixture.cpp)
 target_link_libraries(ardl_gmm_tests PRIVATE ardl_test_support GTest::gtest_main)
 gtest_discover_tests(ardl_gmm_tests DISCOVERY_TIMEOUT 60)
 
+# The layers of the library: no folder of include/ardl/ or src/ includes one above it.
+add_test(NAME architecture_layers
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+          ${CMAKE_SOURCE_DIR})
+
 # A consumer project built against the installed package (CMake and pkg-config), without
 # -march=native, run against a library built with whatever flags this build uses.
 add_test(NAME packaging_consumer

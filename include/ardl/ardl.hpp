@@ -40,6 +40,7 @@
 #include "ardl/regressors/base_parameters.hpp"
 #include "ardl/regressors/filtered_regressor.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
+#include "ardl/regressors/regressor_derivatives.hpp"
 #include "ardl/identification/excitation.hpp"
 #include "ardl/identification/least_squares.hpp"
 #include "ardl/identification/physical_identification.hpp"

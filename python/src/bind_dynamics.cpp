@@ -7,6 +7,7 @@
 
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/algorithms/dynamics_derivatives.hpp"
+#include "ardl/regressors/regressor_derivatives.hpp"
 #include "ardl/algorithms/jacobian.hpp"
 #include "ardl/algorithms/kinematics.hpp"
 #include "arrays.hpp"

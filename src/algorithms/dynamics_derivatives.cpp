@@ -39,6 +39,7 @@
 #include "../kernels/lane_sincos.hpp"
 #include "common.hpp"
 #include "dynamics_derivatives_reference.hpp"
+#include "rnea_derivatives.hpp"
 
 namespace ardl {
 
@@ -590,8 +591,6 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
 
 }  // namespace
 
-namespace {
-
 /// The argument checks both entry points share (theta is checked by the caller).
 void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                              const VectorRef& qd, const VectorRef& qdd,
@@ -615,7 +614,6 @@ void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const 
     rnea_derivatives_fast<false>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M);
 }
 
-}  // namespace
 }  // namespace detail
 
 void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const VectorRef& q,
@@ -633,55 +631,6 @@ void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const Vecto
                                   Eigen::Ref<Eigen::MatrixXd> dtau_dq,
                                   Eigen::Ref<Eigen::MatrixXd> dtau_dqd) {
   inverse_dynamics_derivatives(model, ws, q, qd, qdd, model.parameters(), dtau_dq, dtau_dqd);
-}
-
-void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
-                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
-                                 const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau,
-                                 Eigen::Ref<Eigen::MatrixXd> dtau_dq, Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
-                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
-  const char* fn = "regressor_times_derivatives";
-  detail::check_workspace(fn, model, ws);
-  if (!layout.fits(model))
-    throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
-                         "than \"" + model.name() + "\"");
-  detail::check_state_and_outputs(fn, model, ws, q, qd, qdd, dtau_dq, dtau_dqd);
-  detail::check_output(fn, "dtau_dqdd", dtau_dqdd.rows(), dtau_dqdd.cols(), model.nv(), model.nv(),
-                       model);
-  if (tau.size() != model.nv())
-    detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
-  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
-  detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
-                           &dtau_dqdd);
-  const Eigen::VectorXd& body_torque = ws.scratch().derivatives.tau;
-  for (int j = 0; j < model.nv(); ++j) tau[model.joint_model(j).idx_v()] = body_torque[j];
-  if (layout.per_joint() == 0) return;
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
-      dtau_dqd(v, v) += theta[c];
-      tau[v] += theta[c] * qd[v];
-    }
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
-      const double width = layout.coulomb_width(j), t = std::tanh(qd[v] / width);
-      dtau_dqd(v, v) += theta[c] * (1.0 - t * t) / width;
-      tau[v] += theta[c] * t;
-    }
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
-      dtau_dqdd(v, v) += theta[c];
-      tau[v] += theta[c] * qdd[v];
-    }
-  }
-}
-
-void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
-                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
-                                 const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
-                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
-                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
-  Eigen::VectorXd& tau = ws.scratch().derivatives.tau_out;
-  regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, tau, dtau_dq, dtau_dqd, dtau_dqdd);
 }
 
 }  // namespace ardl

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "ardl/algorithms/dynamics_derivatives.hpp"
+#include "ardl/regressors/regressor_derivatives.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
 

@@ -101,10 +101,9 @@ const sim::RunSummary& composite_run(bool full) {
 
 /// The frozen-window figures of a semi-parametric controller with and without the consistency
 /// transform against composite adaptation, printed and checked (at most `factor` of its errors;
-/// without the transform, a larger tracking error and, where `consistency_shows_in_feedback`, a
-/// larger feedback torque).
+/// where `consistency_shows`, without the transform a larger tracking error and feedback torque).
 void compare(const char* what, control::Controller& with, control::Controller& without, double factor,
-             bool full, bool consistency_shows_in_feedback) {
+             bool full, bool consistency_shows) {
   const sim::RunSummary& composite = composite_run(full);
   ASSERT_TRUE(composite.completed) << composite.status;
   const sim::RunSummary consistent = setup().run(with, full), inconsistent = setup().run(without, full);
@@ -125,9 +124,14 @@ void compare(const char* what, control::Controller& with, control::Controller& w
   if (!inconsistent.completed) return;
   const sim::PhaseSummary& uncorrected = inconsistent.phases.back();
   // Without the transform the residual model keeps what it learned for the old theta: worse
-  // tracking. The mixture's feedback torque without it moves either way with rounding-level
-  // changes of its inputs (docs/adaptive_control.md), so it is checked on the tracking error.
-  if (consistency_shows_in_feedback) EXPECT_GT(uncorrected.rms_feedback_all, sp.rms_feedback_all);
+  // tracking and more feedback. The mixture's closed-loop figures, with and without it, move
+  // either way with rounding-level changes of its inputs (docs/adaptive_control.md: a change in
+  // the last bits of the adaptation direction W^T R e doubles its frozen RMS error, 0.013 ->
+  // 0.029 rad, and puts the run without the transform below it), so for the mixture the transform is checked
+  // where it is exact, in the unit tests (test_gaussian_mixture.cpp: ConsistencyTransform.*,
+  // SemiParametricGaussianMixture.ConsistencyEqualsRetrainingWithTheFinalTheta).
+  if (!consistency_shows) return;
+  EXPECT_GT(uncorrected.rms_feedback_all, sp.rms_feedback_all);
   EXPECT_GT(uncorrected.rms_position_error_all, sp.rms_position_error_all);
 }
 

@@ -1,0 +1,61 @@
+#include "ardl/regressors/regressor_derivatives.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "../algorithms/common.hpp"
+#include "../algorithms/rnea_derivatives.hpp"
+#include "ardl/core/errors.hpp"
+
+namespace ardl {
+
+void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dq, Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
+  const char* fn = "regressor_times_derivatives";
+  detail::check_workspace(fn, model, ws);
+  if (!layout.fits(model))
+    throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
+                         "than \"" + model.name() + "\"");
+  detail::check_state_and_outputs(fn, model, ws, q, qd, qdd, dtau_dq, dtau_dqd);
+  detail::check_output(fn, "dtau_dqdd", dtau_dqdd.rows(), dtau_dqdd.cols(), model.nv(), model.nv(),
+                       model);
+  if (tau.size() != model.nv())
+    detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
+  detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
+  detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
+                           &dtau_dqdd);
+  const Eigen::VectorXd& body_torque = ws.scratch().derivatives.tau;
+  for (int j = 0; j < model.nv(); ++j) tau[model.joint_model(j).idx_v()] = body_torque[j];
+  if (layout.per_joint() == 0) return;
+  for (int j = 0; j < model.nv(); ++j) {
+    const int v = model.joint_model(j).idx_v();
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
+      dtau_dqd(v, v) += theta[c];
+      tau[v] += theta[c] * qd[v];
+    }
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
+      const double width = layout.coulomb_width(j), t = std::tanh(qd[v] / width);
+      dtau_dqd(v, v) += theta[c] * (1.0 - t * t) / width;
+      tau[v] += theta[c] * t;
+    }
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
+      dtau_dqdd(v, v) += theta[c];
+      tau[v] += theta[c] * qdd[v];
+    }
+  }
+}
+
+void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
+                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                                 const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
+                                 Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
+  Eigen::VectorXd& tau = ws.scratch().derivatives.tau_out;
+  regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, tau, dtau_dq, dtau_dqd, dtau_dqdd);
+}
+
+}  // namespace ardl
