@@ -240,10 +240,10 @@ TEST(SemiParametricRbfNetwork, FastStepEqualsReferenceStep) {
 }
 
 TEST(RbfNetwork, SparseUpdateErrorAgainstDense) {
-  // A smooth 6-D function on [-1, 1]^6, 512 basis functions, 6000 samples: test RMS error of the
+  // A smooth 6-D function on [-1, 1]^6, 256 basis functions, 3000 samples: test RMS error of the
   // dense RLS and of the sparse one. A threshold below every activation gives the dense result;
   // above, the decoupled update stays bounded and costs accuracy (figures printed).
-  const int d = 6;
+  const int d = 6, kBasis = 256, kSamples = 3000;
   auto f = [](const Eigen::VectorXd& x) {
     Eigen::VectorXd y(2);
     y[0] = std::sin(x[0] + x[1]) * std::cos(x[2]) + 0.3 * x[3] * x[4];
@@ -251,13 +251,13 @@ TEST(RbfNetwork, SparseUpdateErrorAgainstDense) {
     return y;
   };
   double dense_rms = 0.0;
-  for (double threshold : {0.0, 1e-300, 1e-3, 1e-2}) {
-    RbfNetworkOptions o = box_options(d, 2, 512);
+  for (double threshold : {0.0, 1e-300, 1e-3, 1e-2, 1e-1}) {
+    RbfNetworkOptions o = box_options(d, 2, kBasis);
     o.activation_threshold = threshold;
     RbfNetwork net(o);
     std::mt19937 rng(13);
     double active = 0.0;
-    for (int s = 0; s < 6000; ++s) {
+    for (int s = 0; s < kSamples; ++s) {
       const Eigen::VectorXd x = uniform(rng, d);
       net.learn(x, f(x));
       active += net.last_active_count();
@@ -271,12 +271,12 @@ TEST(RbfNetwork, SparseUpdateErrorAgainstDense) {
     }
     const double rms = std::sqrt(sum / 4000.0);
     if (threshold == 0.0) dense_rms = rms;
-    std::cout << "threshold " << threshold << ": RMS error " << rms << ", mean active " << active / 6000.0
-              << " of 512\n";
+    std::cout << "threshold " << threshold << ": RMS error " << rms << ", mean active "
+              << active / kSamples << " of " << kBasis << "\n";
     if (threshold == 1e-300) EXPECT_NEAR(rms, dense_rms, 1e-9 * dense_rms);
     if (threshold > 1e-300) {
       EXPECT_LT(rms, 0.2) << threshold;  // the function's RMS is about 0.6
-      EXPECT_LT(active / 6000.0, 512.0) << threshold;
+      EXPECT_LT(active / kSamples, kBasis) << threshold;
       const Eigen::MatrixXd P = net.gain();
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues().minCoeff(), 0.0) << threshold;
     }
