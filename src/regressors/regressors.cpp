@@ -12,7 +12,6 @@
 #include "../kernels/axis_products.hpp"
 #include "../algorithms/rnea_passes.hpp"
 #include "base_frame_blocks.hpp"
-#include "regressor_blocks.hpp"
 #include "regressor_entries.hpp"
 #include "regressor_internal.hpp"
 #include "../workspace/workspace_results.hpp"
