@@ -17,16 +17,14 @@ namespace {
 // registers; elsewhere they go through s.v, s.a and s.f. X, v and a come from the kernels that
 // forward_dynamics() computes them with, to the last bit.
 
-/// The body force f = I a + v x* I v, with v x* h = [w x h_n + u x h_l; w x h_l] for v = [w; u].
+/// The body force f = I a + v x* I v.
 __attribute__((always_inline)) inline void body_force(const double* pi, const double* v,
                                                       const double* a, double* f) {
-  double h[6], wn[3], ul[3], wl[3];
+  double h[6], vh[6];
   inertia_times(pi, v, h);
   inertia_times(pi, a, f);
-  cross3(v, h, wn);
-  cross3(v + 3, h + 3, ul);
-  cross3(v, h + 3, wl);
-  for (int e = 0; e < 3; ++e) f[e] += wn[e] + ul[e], f[3 + e] += wl[e];
+  force_cross(v, h, vh);
+  for (int e = 0; e < 6; ++e) f[e] += vh[e];
 }
 
 /// Forward step of a body: v = X v_parent + S qd, a = X a_parent + v x S qd + S qdd and the
