@@ -82,6 +82,7 @@ void CompositeAdaptiveController::reset() {
   filter_.reset();
   P_.setZero();
   P_.diagonal() = p0_;
+  pending_ = false;
   // Power iteration starts on the largest diagonal entry's axis: exact for the diagonal P0.
   Eigen::Index top = 0;
   gain_norm_ = p0_.size() > 0 ? p0_.maxCoeff(&top) : 0.0;
@@ -97,8 +98,10 @@ double CompositeAdaptiveController::induced_one_norm() const {
 
 /// P <- [P - U U^T] / alpha with U U^T = P W^T S^{-1} W P, S = (c R)^{-1} + W P W^T = L L^T,
 /// U = (P W^T) L^{-T}, from X_ = [W^T ...] and PX_ = P X_ of the step. P stays exactly symmetric
-/// (see scaled_downdate). R = 1 when `weighted` is false.
-void CompositeAdaptiveController::update_gain(double alpha, bool weighted) {
+/// (see scaled_downdate). R = 1 when `weighted` is false. With `defer`, the downdate is left
+/// pending in U_ (fused into the next step's product, see learn()) when nv is small enough for
+/// the fused kernel.
+void CompositeAdaptiveController::update_gain(double alpha, bool weighted, bool defer) {
   const Eigen::Index n = S_.rows();
   const double c = options_.dt / alpha;
   for (Eigen::Index i = 0; i < n; ++i)  // S = W (P W^T) + (c R)^{-1}
@@ -113,7 +116,22 @@ void CompositeAdaptiveController::update_gain(double alpha, bool weighted) {
   if (llt_.info() != Eigen::Success) return;
   ardl::detail::inverse_transpose_of_lower(llt_.matrixLLT(), L_inverse_transpose_);
   ardl::detail::small_right_product(PX_, L_inverse_transpose_, U_);
-  ardl::detail::scaled_downdate(P_, U_, 1.0 / alpha);
+  if (defer && n <= ardl::detail::kFusedDowndateColumns) {
+    pending_scale_ = 1.0 / alpha;
+    pending_ = true;
+  } else {
+    ardl::detail::scaled_downdate(P_, U_, 1.0 / alpha);
+  }
+}
+
+void CompositeAdaptiveController::apply_pending_downdate(Eigen::MatrixXd& P) const {
+  if (pending_) ardl::detail::scaled_downdate(P, U_, pending_scale_);
+}
+
+Eigen::MatrixXd CompositeAdaptiveController::gain() const {
+  Eigen::MatrixXd P = P_;
+  apply_pending_downdate(P);
+  return P;
 }
 
 void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) {
@@ -138,7 +156,12 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
   if (options_.law == CompositeLaw::SlotineLi) {
     X_.col(n) = power_v_;
     X_.col(n + 1) = gradient_;
-    ardl::detail::thin_product(P_, X_, n + 2, PX_);
+    // The last step's downdate of P and the product in one pass over P when it is pending.
+    if (pending_)
+      ardl::detail::downdate_then_multiply(P_, U_, n, pending_scale_, X_, PX_);
+    else
+      ardl::detail::thin_product(P_, X_, n + 2, PX_);
+    pending_ = false;
     // ||P v|| <= ||P|| for ||v|| = 1, and so is every diagonal entry of the positive definite
     // P: the larger of the two is the estimate, a lower bound that tracks the slowly moving P.
     const double pv = PX_.col(n).norm();
@@ -146,12 +169,12 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
     gain_norm_ = std::max(pv, largest_diagonal(P_));
     lambda_ = options_.lambda0 * std::max(0.0, 1.0 - gain_norm_ / options_.k0);
     theta_hat_ -= dt * PX_.col(n + 1);
-    update_gain(1.0 - lambda_ * dt, true);
+    update_gain(1.0 - lambda_ * dt, true, true);
   } else {
     gain_norm_ = induced_one_norm();
     lambda_ = gain_norm_ > options_.k0 ? 0.0 : options_.lambda0;
     ardl::detail::thin_product(P_, X_, n, PX_);
-    update_gain(1.0 - lambda_ * dt, false);
+    update_gain(1.0 - lambda_ * dt, false, false);
     step_.noalias() = P_ * gradient_;  // with the updated gain, as Listing 1
     theta_hat_ -= dt * step_;
   }

@@ -4,6 +4,8 @@
 // heap beyond 128 KiB; these allocate nothing at any size.
 #pragma once
 
+#include <type_traits>
+
 #include <Eigen/Core>
 
 namespace ardl::detail {
@@ -141,6 +143,107 @@ inline void scaled_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double
                  P.data() + j0 + static_cast<Eigen::Index>(j0) * b, b);
   }
   mirror_lower(P);
+}
+
+/// The widest U the fused kernel below takes: its U rows and accumulators stay in registers.
+constexpr int kFusedDowndateColumns = 8;
+
+/// P <- scale (P - U U^T) and then Y = P X in one pass over P, for U with NU columns (b x NU)
+/// and X with NR columns (b x NR, leading dimension ldx). Every entry of the new P and of Y is
+/// computed by the same operations, in the same order, as scaled_downdate and thin_product
+/// compute it (a downdate entry is alpha (sum_c U(r, c) U(d, c) + ratio P(r, d)) with alpha =
+/// -scale, ratio = -1): the result is bit for bit theirs, and P stays exactly symmetric (both
+/// triangles are computed, each entry like its mirror image). Rows go in packets of 8: for
+/// each column d of P, the packet's NU U entries (held in registers) downdate P(rows, d), which
+/// is stored and multiplied into the NR accumulators of Y(rows, :). The last packet of a b not a
+/// multiple of 8 overlaps the one before: its lanes below first_lane hold rows already
+/// downdated, which it neither stores nor takes into Y. Below 8 rows, one row at a time.
+template <int NU, int NR>
+inline void fused_downdate_product(int b, double* P, const double* U, double scale, const double* X,
+                                   Eigen::Index ldx, double* Y, Eigen::Index ldy) {
+  using Packet = Eigen::Array<double, 8, 1>;
+  constexpr int kUnroll = 3;
+  const double alpha = -scale, ratio = scale / alpha;
+  auto packet_rows = [&](int i, int first_lane) {
+    Packet u[NU], acc[NR];
+    for (int c = 0; c < NU; ++c) u[c] = Eigen::Map<const Packet>(U + i + c * b);
+    for (int c = 0; c < NR; ++c) acc[c].setZero();
+    // DU columns of P at a time: their downdate chains (NU dependent multiply-adds each) are
+    // independent, written side by side so that they overlap.
+    auto columns = [&](int d, auto du) {
+      constexpr int DU = decltype(du)::value;
+      Packet value[DU];
+      for (int e = 0; e < DU; ++e) value[e].setZero();
+      for (int c = 0; c < NU; ++c)
+        for (int e = 0; e < DU; ++e) value[e] += u[c] * U[d + e + c * b];
+      for (int e = 0; e < DU; ++e) {
+        Eigen::Map<Packet> out(P + i + static_cast<Eigen::Index>(d + e) * b);
+        value[e] = alpha * (value[e] + ratio * out);
+        if (first_lane == 0) {
+          out = value[e];
+        } else {
+          for (int lane = 0; lane < 8; ++lane)
+            if (lane >= first_lane) out[lane] = value[e][lane];
+        }
+      }
+      for (int e = 0; e < DU; ++e)
+        for (int c = 0; c < NR; ++c) acc[c] += value[e] * X[d + e + c * ldx];
+    };
+    int d = 0;
+    for (; d + kUnroll <= b; d += kUnroll) columns(d, std::integral_constant<int, kUnroll>{});
+    for (; d < b; ++d) columns(d, std::integral_constant<int, 1>{});
+    for (int c = 0; c < NR; ++c) {
+      Eigen::Map<Packet> y(Y + i + c * ldy);
+      const Packet value = 1.0 * acc[c];
+      if (first_lane == 0) {
+        y = value;
+      } else {
+        for (int lane = 0; lane < 8; ++lane)
+          if (lane >= first_lane) y[lane] = value[lane];
+      }
+    }
+  };
+  int i = 0;
+  for (; i + 8 <= b; i += 8) packet_rows(i, 0);
+  if (i < b && b >= 8) packet_rows(b - 8, 8 - (b - i));
+  if (b >= 8) return;
+  // Fewer than 8 rows: the whole new P first (every row reads the old P only at its own entries),
+  // then Y.
+  for (int d = 0; d < b; ++d)
+    for (int r = 0; r < b; ++r) {
+      double t = 0.0;
+      for (int c = 0; c < NU; ++c) t += U[r + c * b] * U[d + c * b];
+      double& out = P[r + d * b];
+      out = alpha * (t + ratio * out);
+    }
+  for (int r = 0; r < b; ++r) {
+    double acc[NR] = {};
+    for (int d = 0; d < b; ++d)
+      for (int c = 0; c < NR; ++c) acc[c] += P[r + d * b] * X[d + c * ldx];
+    for (int c = 0; c < NR; ++c) Y[r + c * ldy] = 1.0 * acc[c];
+  }
+}
+
+/// fused_downdate_product for U with nu = 1..kFusedDowndateColumns columns (the first nu of U)
+/// and X with nu + 2 columns (Y = P [W^T v g] of the composite step): P (b x b), U, X and Y
+/// column-major with b rows.
+inline void downdate_then_multiply(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, int nu, double scale,
+                                   const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) {
+  const int b = static_cast<int>(P.rows());
+  auto run = [&](auto u) {
+    constexpr int NU = decltype(u)::value;
+    fused_downdate_product<NU, NU + 2>(b, P.data(), U.data(), scale, X.data(), X.rows(), Y.data(), Y.rows());
+  };
+  switch (nu) {
+    case 1: run(std::integral_constant<int, 1>{}); break;
+    case 2: run(std::integral_constant<int, 2>{}); break;
+    case 3: run(std::integral_constant<int, 3>{}); break;
+    case 4: run(std::integral_constant<int, 4>{}); break;
+    case 5: run(std::integral_constant<int, 5>{}); break;
+    case 6: run(std::integral_constant<int, 6>{}); break;
+    case 7: run(std::integral_constant<int, 7>{}); break;
+    default: run(std::integral_constant<int, 8>{}); break;
+  }
 }
 
 /// T = L^{-T} for the lower-triangular L (n x n) by forward substitution on L X = 1, X = L^{-1},

@@ -1,7 +1,7 @@
 // The composite gain update's kernels (src/control/gain_kernels.hpp) against Eigen's plain
 // products, over sizes that reach every path: fewer than 8 rows (one row at a time), whole
 // packets, an overlapping last packet, column blocks narrower than 8, and the downdate's lower
-// triangle with its copy onto the upper one.
+// triangle with its copy onto the upper one, and the downdate fused with the next product.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -61,6 +61,30 @@ TEST(GainKernels, DowndateEqualsTheFormulaAndStaysExactlySymmetric) {
       const Eigen::MatrixXd expected3 = expected - 2.0 * U * U.transpose();
       EXPECT_LT(relative_error(P, expected3), 1e-13) << b << " x " << n;
       EXPECT_TRUE(P == P.transpose()) << b << " x " << n << ": bitwise symmetric";
+    }
+}
+
+TEST(GainKernels, FusedDowndateAndProductEqualTheTwoPassesBitForBit) {
+  std::mt19937 rng(7);
+  for (int b : kRows)
+    for (int n = 1; n <= ardl::detail::kFusedDowndateColumns; ++n) {
+      const Eigen::MatrixXd A = random_matrix(rng, b, b);
+      Eigen::MatrixXd P = A * A.transpose() + Eigen::MatrixXd::Identity(b, b);
+      P = (0.5 * (P + P.transpose())).eval();
+      const Eigen::MatrixXd U = 0.3 * random_matrix(rng, b, n + 1);  // a column beyond n unread
+      const Eigen::MatrixXd X = random_matrix(rng, b, n + 2);
+      const double scale = 1.0 / 0.999;
+      const Eigen::MatrixXd expected_P = scale * (P - U.leftCols(n) * U.leftCols(n).transpose());
+      Eigen::MatrixXd P_two = P, Y_two(b, n + 2);
+      ardl::detail::scaled_downdate(P_two, U.leftCols(n).eval(), scale);
+      ardl::detail::thin_product(P_two, X, n + 2, Y_two);
+      Eigen::MatrixXd Y = Eigen::MatrixXd::Constant(b, n + 2, 7.0);
+      ardl::detail::downdate_then_multiply(P, U, n, scale, X, Y);
+      EXPECT_TRUE(P == P_two) << b << " x " << n << ": the downdate of scaled_downdate";
+      EXPECT_TRUE(Y == Y_two) << b << " x " << n << ": the product of thin_product";
+      EXPECT_TRUE(P == P.transpose()) << b << " x " << n << ": bitwise symmetric";
+      EXPECT_LT(relative_error(P, expected_P), 1e-13) << b << " x " << n;
+      EXPECT_LT(relative_error(Y, expected_P * X), 1e-13) << b << " x " << n;
     }
 }
 

@@ -65,8 +65,8 @@ struct CompositeAdaptiveOptions {
 /// (estimate and gain only with learning on; the filters and e always). The gain is updated
 /// through Woodbury, P <- [P - P W_b^T ((c R)^{-1} + W_b P W_b^T)^{-1} W_b P] / alpha with
 /// c = dt / alpha: one nv x nv Cholesky factorisation, no b x b inverse, and P is exactly
-/// symmetric after every step (the lower triangle is computed and mirrored). Cost per step
-/// O(nv b^2) (b = base.size()), no allocation.
+/// symmetric after every step (each entry is computed by the operations of its mirror image).
+/// Cost per step O(nv b^2) (b = base.size()), no allocation.
 ///
 /// ||P|| is the spectral norm, estimated by one warm-started power-iteration step per tick on the
 /// slowly changing P (max(||P v||, max_i P_ii) with ||v|| = 1): a lower bound that tracks the
@@ -107,8 +107,10 @@ class CompositeAdaptiveController : public AdaptiveController {
   ///         InvalidArgumentError if there was no compute() since the last learn() or reset().
   void learn(const Eigen::Ref<const Eigen::VectorXd>& tau_measured) override;
 
-  /// The gain P (b x b, symmetric positive definite).
-  const Eigen::MatrixXd& gain() const { return P_; }
+  /// The gain P (b x b, symmetric positive definite), a copy: at nv <= 8 the SlotineLi law
+  /// leaves each step's downdate of P pending and applies it in the next step's pass over P,
+  /// which this applies to the copy.
+  Eigen::MatrixXd gain() const;
   /// The estimate of ||P|| used by the last learning step (the spectral-norm estimate for
   /// SlotineLi, the induced 1-norm for ArdlListing1; max(P0) after reset()).
   double gain_norm() const { return gain_norm_; }
@@ -125,7 +127,9 @@ class CompositeAdaptiveController : public AdaptiveController {
   FilteredRegressor filter_;
   CompositeAdaptiveOptions options_;
   Eigen::VectorXd p0_, r_;
-  Eigen::MatrixXd P_;
+  Eigen::MatrixXd P_;  // the gain, or the gain before the pending downdate
+  bool pending_ = false;  // P = pending_scale_ (P_ - U_ U_^T)
+  double pending_scale_ = 1.0;
   double gain_norm_ = 0.0, lambda_ = 0.0;
   // Scratch of a learning step, sized at construction.
   Eigen::VectorXd prediction_error_, weighted_error_, gradient_, step_, power_v_;
@@ -133,7 +137,8 @@ class CompositeAdaptiveController : public AdaptiveController {
   Eigen::LLT<Eigen::MatrixXd> llt_;
 
   double induced_one_norm() const;
-  void update_gain(double alpha, bool weighted);
+  void update_gain(double alpha, bool weighted, bool defer);
+  void apply_pending_downdate(Eigen::MatrixXd& P) const;
 };
 
 }  // namespace ardl::control
