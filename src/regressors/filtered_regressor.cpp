@@ -25,28 +25,50 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
                                " is too large (the pole exp(-2 pi cutoff_hz dt) underflows); the "
                                "cut-off belongs well below the sampling rate 1 / dt");
   beta_ = (1.0 - a_) / (a_ * dt);
-  const int n = model.nv(), p = layout.size();
-  Y1_ = Y2_ = Y3_ = state_ = W_ = Eigen::MatrixXd::Zero(n, p);
-  tau_f_ = Eigen::VectorXd::Zero(n);
-  for (int j = 0; j < n && layout.per_joint() > 0; ++j)
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) Y2_(j, c) = 1.0;
+  const int p = layout.size();
+  tau_f_ = Eigen::VectorXd::Zero(model.nv());
   std::vector<int> all(p);
   for (int c = 0; c < p; ++c) all[c] = c;
   set_columns(all);
 }
 
-/// Output column j comes from column source_[j] of Y1, Y2, Y3, whose only non-zero rows are
-/// [row_begin_[j], row_end_[j]): on a chain whose bodies' parents are i - 1, rows 0..i for the
-/// ten columns of body i and row j alone for the columns of joint j; every row on other trees
-/// and on short chains (nv <= 16), where whole short columns run faster than ranges.
+/// Output column j is column source_[j] of the layout's regressors. Three ways to run the filter:
+/// - compact (short chains, detail::is_short_chain): Y1, Y2, Y3 hold the output columns only,
+///   assembled straight into their places, and the filter runs over them as one contiguous run
+///   into W;
+/// - flat (other trees, and chains up to 16 joints): Y1, Y2, Y3 hold every column of the layout,
+///   the filter runs over all of them as one run, and a subset of the columns is gathered from
+///   it afterwards (short columns one by one cost more than the columns nobody reads);
+/// - by column (longer chains): the columns of body i have non-zero rows 0..i only and those of
+///   joint j row j only, [row_begin_[j], row_end_[j]), and only these rows are filtered.
 void FilteredRegressor::set_columns(const std::vector<int>& source) {
-  const int n = model_.nv(), ni = layout_.num_inertial();
+  const int n = model_.nv(), ni = layout_.num_inertial(), p = layout_.size();
+  const int k = static_cast<int>(source.size());
+  compact_ = detail::is_short_chain(model_);
   const bool chain = model_.is_chain() && n > 16;
-  std::vector<int> joint_of(layout_.size(), -1);
-  for (int j = 0; j < n; ++j)
-    for (const char* kind : {"Fv", "Fc", "Fo", "Ia"})
-      if (int c = layout_.joint_column(j, kind); c >= 0) joint_of[c] = j;
+  flat_ = !compact_ && !chain;
   source_ = source;
+  // Where each column of the layout lives in Y1, Y2, Y3: its own place, or (compact) the output
+  // column that reads it (-1: none).
+  std::vector<int> place(p);
+  for (int c = 0; c < p; ++c) place[c] = compact_ ? -1 : c;
+  if (compact_)
+    for (int j = 0; j < k; ++j) place[source[j]] = j;
+  inertial_place_.assign(place.begin(), place.begin() + ni);
+  const int width = compact_ ? k : p;
+  Y1_ = Y2_ = Y3_ = Eigen::MatrixXd::Zero(n, width);
+  joint_place_.assign(4 * static_cast<std::size_t>(n), -1);
+  static constexpr JointParameter kKinds[] = {JointParameter::Viscous, JointParameter::Coulomb,
+                                              JointParameter::Offset, JointParameter::Armature};
+  std::vector<int> joint_of(p, -1);
+  for (int j = 0; j < n && layout_.per_joint() > 0; ++j)
+    for (int kind = 0; kind < 4; ++kind)
+      if (int c = layout_.joint_column(j, kKinds[kind]); c >= 0) {
+        joint_of[c] = j;
+        joint_place_[4 * j + kind] = place[c];
+      }
+  for (int j = 0; j < n; ++j)  // the offset columns are 1 for good
+    if (int c = joint_place_[4 * j + 2]; c >= 0) Y2_(j, c) = 1.0;
   row_begin_.assign(source.size(), 0);
   row_end_.assign(source.size(), n);
   for (std::size_t j = 0; j < source.size() && chain; ++j) {
@@ -58,19 +80,15 @@ void FilteredRegressor::set_columns(const std::vector<int>& source) {
       row_end_[j] = joint_of[c] + 1;
     }
   }
-  // Every column whole: the filter runs over the whole layout as one contiguous run (flat), and
-  // a subset of the columns (the base parameters' kept ones) is gathered from it afterwards:
-  // short columns one by one cost more than the columns nobody reads.
-  flat_ = !chain;
-  gather_ = false;
-  for (std::size_t j = 0; j < source.size(); ++j) gather_ = gather_ || source[j] != static_cast<int>(j);
-  gather_ = flat_ && (gather_ || source.size() != static_cast<std::size_t>(layout_.size()));
-  if (gather_) {
-    state_ = W_full_ = Eigen::MatrixXd::Zero(n, layout_.size());
-  } else {
-    state_ = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(source.size()));
+  bool reordered = false;
+  for (int j = 0; j < k; ++j) reordered = reordered || source[j] != j;
+  gather_ = flat_ && (reordered || k != p);
+  state_ = Eigen::MatrixXd::Zero(n, gather_ ? p : k);
+  W_ = Eigen::MatrixXd::Zero(n, k);
+  if (gather_)
+    W_full_ = Eigen::MatrixXd::Zero(n, p);
+  else
     W_full_.resize(0, 0);
-  }
 }
 
 FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& layout,
@@ -83,7 +101,6 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
                          std::to_string(layout.size()));
   reduced_ = true;
   base_ = base;
-  W_ = Eigen::MatrixXd::Zero(model.nv(), base.size());
   set_columns(base.independent_columns());  // Y E_b: the kept columns
 }
 
@@ -102,19 +119,21 @@ const Eigen::MatrixXd& FilteredRegressor::update(const Eigen::Ref<const Eigen::V
   // construction); Y1 carries the armature column qd. Y1, Y2 and Y3 are ours and zero since
   // construction outside the regressor structure, which every step below keeps: only the
   // structural entries are written.
-  detail::momentum_and_gravity_regressors(model_, ws_.scratch(), q, qd, Y1_, Y2_, Y3_, false);
+  detail::momentum_and_gravity_regressors(model_, ws_.scratch(), q, qd, Y1_, Y2_, Y3_, false,
+                                          compact_ ? inertial_place_.data() : nullptr);
   if (layout_.per_joint() > 0) {
     for (int j = 0; j < model_.nv(); ++j) {
-      if (int c = layout_.joint_column(j, JointParameter::Viscous); c >= 0) Y2_(j, c) = qd[j];
-      if (int c = layout_.joint_column(j, JointParameter::Coulomb); c >= 0) Y2_(j, c) = std::tanh(qd[j] / layout_.coulomb_width(j));
-      if (int c = layout_.joint_column(j, JointParameter::Armature); c >= 0) Y1_(j, c) = qd[j];
+      const int* place = joint_place_.data() + 4 * j;  // Fv, Fc, Fo, Ia
+      if (place[0] >= 0) Y2_(j, place[0]) = qd[j];
+      if (place[1] >= 0) Y2_(j, place[1]) = std::tanh(qd[j] / layout_.coulomb_width(j));
+      if (place[3] >= 0) Y1_(j, place[3]) = qd[j];
     }
   }
   // One pass over the structural entries of the (kept) columns: state = a state + (1 - a)
   // (beta Y1 - Y2 + Y3) (the start: beta Y1, or beta Y1 - Y2 + Y3 at rest) and W = beta Y1 -
   // state. Y3's joint columns are zero; the other entries of state and W stay zero.
   const double start_y2 = start_ == FilterStart::AtRest ? 1.0 : 0.0;
-  const bool flat = flat_;
+  const bool flat = flat_ || compact_;
   const std::size_t columns = source_.empty() ? 0 : flat ? 1 : source_.size();
   for (std::size_t j = 0; j < columns; ++j) {
     const int c = flat ? 0 : source_[j];

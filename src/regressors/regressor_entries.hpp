@@ -84,11 +84,15 @@ inline void block_rows8(const AxisMatrix& axes, Eigen::Index r0, const FixedBody
 
 #ifdef __AVX512F__
 /// Up to eight rows of one body's ten columns: a[k] holds rows r..r+7 of axis column k (zero
-/// where a row does not belong), and `rows` masks the rows stored.
+/// where a row does not belong), and `rows` masks the rows stored. Column c goes to y + c ld, or
+/// with `columns` to y + columns[c] ld (not computed where columns[c] is -1).
 __attribute__((always_inline)) inline void block_columns_avx512(const __m512d (&a)[6],
                                                                 const BodyBlock& K, __mmask8 rows,
-                                                                double* y, Eigen::Index ld) {
+                                                                double* y, Eigen::Index ld,
+                                                                const int* columns = nullptr) {
   for (int c = 0; c < 10; ++c) {
+    const int out = columns ? columns[c] : c;
+    if (out < 0) continue;
     __m512d v = _mm512_mul_pd(a[0], _mm512_set1_pd(K(0, c)));
     v = _mm512_fmadd_pd(a[1], _mm512_set1_pd(K(1, c)), v);
     v = _mm512_fmadd_pd(a[2], _mm512_set1_pd(K(2, c)), v);
@@ -97,7 +101,7 @@ __attribute__((always_inline)) inline void block_columns_avx512(const __m512d (&
       v = _mm512_fmadd_pd(a[4], _mm512_set1_pd(K(4, c)), v);
       v = _mm512_fmadd_pd(a[5], _mm512_set1_pd(K(5, c)), v);
     }
-    _mm512_mask_storeu_pd(y + c * ld, rows, v);
+    _mm512_mask_storeu_pd(y + out * ld, rows, v);
   }
 }
 
@@ -135,10 +139,11 @@ inline void chain_block(const AxisMatrix& axes, Eigen::Index rows, Eigen::Index 
 /// A whole chain of N <= 8 joints: the axes padded to eight rows and, for body i, rows 0..i of
 /// them unmasked, so each body's ten columns are one 8-row product in full SIMD lanes (the rows
 /// below i come out as exact zeros, the structural ones). All bodies share the axis vectors, so
-/// this needs a quarter of the multiply-adds of per-body row tails.
+/// this needs a quarter of the multiply-adds of per-body row tails. Standard column 10 i + c goes
+/// to column 10 i + c of y, or with `columns` to column columns[10 i + c] (none where it is -1).
 template <int N>
 inline void short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, double* y,
-                        Eigen::Index ld) {
+                        Eigen::Index ld, const int* columns) {
   using Column = Eigen::Matrix<double, 8, 1>;
   Eigen::Matrix<double, 8, 6> padded = Eigen::Matrix<double, 8, 6>::Zero();
   padded.template topRows<N>() = axes.template topRows<N>();
@@ -151,15 +156,13 @@ inline void short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, d
     Column a[6];
     for (int k = 0; k < 6; ++k) a[k] = padded.col(k).cwiseProduct(mask);
     const BodyBlock K(blocks, i);
-    double* yi = y + 10 * i * ld;
-    for (int c = 0; c < 4; ++c) {
-      const Column v = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c) + a[3] * K(3, c) +
-                       a[4] * K(4, c) + a[5] * K(5, c);
-      Eigen::Map<Eigen::Matrix<double, N, 1>>(yi + c * ld) = v.template head<N>();
-    }
-    for (int c = 4; c < 10; ++c) {
-      const Column v = a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c);
-      Eigen::Map<Eigen::Matrix<double, N, 1>>(yi + c * ld) = v.template head<N>();
+    for (int c = 0; c < 10; ++c) {
+      const int out = columns ? columns[10 * i + c] : 10 * i + c;
+      if (out < 0) continue;
+      const Column v = c < 4 ? Column(a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c) +
+                                      a[3] * K(3, c) + a[4] * K(4, c) + a[5] * K(5, c))
+                             : Column(a[0] * K(0, c) + a[1] * K(1, c) + a[2] * K(2, c));
+      Eigen::Map<Eigen::Matrix<double, N, 1>>(y + out * ld) = v.template head<N>();
     }
   }
 }
@@ -169,7 +172,7 @@ inline void short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, d
 /// version above splits a 7-row column into four pieces).
 template <int N>
 inline void short_chain_avx512(const AxisMatrix& axes, const BodyForceBlocks& blocks, double* y,
-                               Eigen::Index ld) {
+                               Eigen::Index ld, const int* columns) {
   constexpr __mmask8 kRows = static_cast<__mmask8>((1u << N) - 1u);
   __m512d padded[6];
   for (int k = 0; k < 6; ++k) padded[k] = _mm512_maskz_loadu_pd(kRows, axes.col(k).data());
@@ -177,19 +180,23 @@ inline void short_chain_avx512(const AxisMatrix& axes, const BodyForceBlocks& bl
     const __mmask8 upto = static_cast<__mmask8>((2u << i) - 1u);  // rows 0..i
     __m512d a[6];
     for (int k = 0; k < 6; ++k) a[k] = _mm512_maskz_mov_pd(upto, padded[k]);
-    block_columns_avx512(a, BodyBlock(blocks, i), kRows, y + 10 * i * ld, ld);
+    if (columns)
+      block_columns_avx512(a, BodyBlock(blocks, i), kRows, y, ld, columns + 10 * i);
+    else
+      block_columns_avx512(a, BodyBlock(blocks, i), kRows, y + 10 * i * ld, ld);
   }
 }
 #endif
 
-/// short_chain for nv in [1, 8]; false (nothing written) otherwise.
+/// short_chain for nv in [1, 8] (columns: as short_chain<N>, or nullptr); false (nothing
+/// written) otherwise.
 inline bool short_chain(const AxisMatrix& axes, const BodyForceBlocks& blocks, Eigen::Index nv,
-                        double* y, Eigen::Index ld) {
+                        double* y, Eigen::Index ld, const int* columns = nullptr) {
   return with_row_count(nv, [&](auto n) {
 #ifdef __AVX512F__
-    short_chain_avx512<decltype(n)::value>(axes, blocks, y, ld);
+    short_chain_avx512<decltype(n)::value>(axes, blocks, y, ld, columns);
 #else
-    short_chain<decltype(n)::value>(axes, blocks, y, ld);
+    short_chain<decltype(n)::value>(axes, blocks, y, ld, columns);
 #endif
   });
 }

@@ -17,6 +17,7 @@
 #include "../workspace/workspace_results.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace ardl {
 
@@ -32,13 +33,16 @@ namespace {
 
 /// Inertial columns of Y: block (j, i) = axes.row(j) K_i for j an ancestor of i (or i), else 0.
 /// write_zeros = false leaves the structural zeros as they are (ws.Y: zero since construction).
+/// With `columns` (short chains only), standard column c goes to column columns[c] of Y, or
+/// nowhere where it is -1.
 void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForceBlocks& blocks,
-                     Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros = true) {
+                     Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros = true,
+                     const int* columns = nullptr) {
   const auto& bodies = model.bodies();
   const int nv = model.nv();
-  if (nv <= 8 && model.num_bodies() == nv && model.is_chain() &&
-      short_chain(axes, blocks, nv, Y.data(), Y.outerStride()))
+  if (is_short_chain(model) && short_chain(axes, blocks, nv, Y.data(), Y.outerStride(), columns))
     return;
+  if (columns) throw std::logic_error("assemble_blocks: a column selection needs a short chain");
   for (int i = 0; i < model.num_bodies(); ++i) {
     const BodyBlock K(blocks, i);
     if (i < model.chain_prefix()) {  // ancestors of i are exactly 0..i
@@ -132,19 +136,19 @@ void check_slotine_li_state(const char* fn, const Model& model, const Workspace&
 /// block (j, i) = S_j^T jX_i^* A(v_i) and (v_j x S_j)^T jX_i^* A(v_i) (docs/algorithms.md §4.1).
 void momentum_regressors(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                          Eigen::Ref<Eigen::MatrixXd> Y1, Eigen::Ref<Eigen::MatrixXd> Y3,
-                         bool write_zeros) {
+                         bool write_zeros, const int* columns) {
   base_frame_force_blocks(BlockKind::kMomentum, model, s, q.data(), qd.data(), nullptr, nullptr);
-  assemble_blocks(model, s.Sw, s.blocks, Y1, write_zeros);
-  assemble_blocks(model, s.Sdw, s.blocks, Y3, write_zeros);
+  assemble_blocks(model, s.Sw, s.blocks, Y1, write_zeros, columns);
+  assemble_blocks(model, s.Sdw, s.blocks, Y3, write_zeros, columns);
 }
 
 void momentum_and_gravity_regressors(const Model& model, Scratch& s, const VectorRef& q,
                                      const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> Y1,
                                      Eigen::Ref<Eigen::MatrixXd> Yg, Eigen::Ref<Eigen::MatrixXd> Y3,
-                                     bool write_zeros) {
-  momentum_regressors(model, s, q, qd, Y1, Y3, write_zeros);
+                                     bool write_zeros, const int* columns) {
+  momentum_regressors(model, s, q, qd, Y1, Y3, write_zeros, columns);
   gravity_force_blocks(model, s, s.gravity_blocks);
-  assemble_blocks(model, s.Sw, s.gravity_blocks, Yg, write_zeros);
+  assemble_blocks(model, s.Sw, s.gravity_blocks, Yg, write_zeros, columns);
 }
 
 }  // namespace detail

@@ -1,8 +1,9 @@
 // The regressor entry kernels (src/regressors/regressor_entries.hpp) against the plain product
 // axes.row(j) K_i, for every variant: short chains (portable and, where built, AVX-512), row
-// runs of 8 with tails, with and without the structural zeros.
+// runs of 8 with tails, with and without the structural zeros, and a selection of the columns.
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,12 +46,31 @@ void check_short_chain() {
   const Problem p(N, 100 + N);
   const Eigen::MatrixXd expected = p.expected();
   Eigen::MatrixXd Y = nan_matrix(N, 10 * N);
-  detail::short_chain<N>(p.axes, p.blocks, Y.data(), Y.outerStride());
+  detail::short_chain<N>(p.axes, p.blocks, Y.data(), Y.outerStride(), nullptr);
   EXPECT_LT((Y - expected).cwiseAbs().maxCoeff(), 1e-15) << "portable, N = " << N;
+  // A selection of the columns in another order (every third one, last first): each lands in
+  // its place and nothing else is written.
+  std::vector<int> columns(10 * N, -1);
+  std::vector<int> kept;
+  for (int c = 10 * N - 1; c >= 0; c -= 3) kept.push_back(c);
+  for (std::size_t j = 0; j < kept.size(); ++j) columns[kept[j]] = static_cast<int>(j);
+  const int k = static_cast<int>(kept.size());
+  Eigen::MatrixXd expected_kept(N, k + 1);
+  for (int j = 0; j < k; ++j) expected_kept.col(j) = expected.col(kept[j]);
+  Eigen::MatrixXd selected = nan_matrix(N, k + 1);
+  detail::short_chain<N>(p.axes, p.blocks, selected.data(), selected.outerStride(), columns.data());
+  EXPECT_LT((selected.leftCols(k) - expected_kept.leftCols(k)).cwiseAbs().maxCoeff(), 1e-15)
+      << "portable, selected columns, N = " << N;
+  EXPECT_TRUE(selected.col(k).array().isNaN().all());
 #ifdef __AVX512F__
   Y = nan_matrix(N, 10 * N);
-  detail::short_chain_avx512<N>(p.axes, p.blocks, Y.data(), Y.outerStride());
+  detail::short_chain_avx512<N>(p.axes, p.blocks, Y.data(), Y.outerStride(), nullptr);
   EXPECT_LT((Y - expected).cwiseAbs().maxCoeff(), 1e-15) << "AVX-512, N = " << N;
+  selected = nan_matrix(N, k + 1);
+  detail::short_chain_avx512<N>(p.axes, p.blocks, selected.data(), selected.outerStride(), columns.data());
+  EXPECT_LT((selected.leftCols(k) - expected_kept.leftCols(k)).cwiseAbs().maxCoeff(), 1e-15)
+      << "AVX-512, selected columns, N = " << N;
+  EXPECT_TRUE(selected.col(k).array().isNaN().all());
 #endif
   // Into a block of a taller matrix: nothing outside the block is touched.
   Eigen::MatrixXd tall = nan_matrix(N + 3, 10 * N);

@@ -106,6 +106,8 @@ class FilteredRegressor {
   Eigen::MatrixXd W_full_;  // W over every column of the layout, when gathering (see set_columns)
   Eigen::VectorXd tau_f_;
   std::vector<int> source_, row_begin_, row_end_;  // per output column (see set_columns)
+  std::vector<int> inertial_place_, joint_place_;  // columns in Y1, Y2, Y3 (see set_columns)
+  bool compact_ = false;
   bool flat_ = false;
   bool gather_ = false;
   void set_columns(const std::vector<int>& source);
