@@ -18,6 +18,20 @@ std::string text(double x) {
 
 bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
 
+/// Whether MuJoCo's collision detection could find a contact: an explicit <pair>, or two geoms
+/// g1, g2 with contype[g1] & conaffinity[g2] non-zero. Without either, every pair is filtered
+/// out after the broad phase, which still costs about a microsecond per step (on the LWR IV,
+/// a fifth of the step).
+bool some_geoms_can_collide(const mjModel* m) {
+  if (m->npair > 0) return true;
+  int contype = 0, conaffinity = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    contype |= m->geom_contype[g];
+    conaffinity |= m->geom_conaffinity[g];
+  }
+  return (contype & conaffinity) != 0;
+}
+
 void check_size(const char* fn, const char* what, Eigen::Index size, int nv) {
   if (size != nv)
     throw DimensionError(std::string(fn) + ": " + what + " has size " + std::to_string(size) +
@@ -108,7 +122,9 @@ Simulation::Simulation(const Model& model, const std::string& mujoco_file,
       for (int i = 0; i < m_->nv; ++i) m_->dof_damping[i] = 0.0;
     if (!options.joint_friction)
       for (int i = 0; i < m_->nv; ++i) m_->dof_frictionloss[i] = 0.0;
-    if (!options.contacts) m_->opt.disableflags |= mjDSBL_CONTACT;
+    detects_contacts_ = options.contacts && some_geoms_can_collide(m_) &&
+                        !(m_->opt.disableflags & mjDSBL_CONTACT);
+    if (!detects_contacts_) m_->opt.disableflags |= mjDSBL_CONTACT;
     m_->opt.disableflags |= mjDSBL_ACTUATION;
     // Constants derived from friction loss and armature (dof_invweight0, ...) must be recomputed
     // after changing them, else the friction constraint keeps its stale regularisation.

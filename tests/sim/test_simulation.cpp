@@ -121,6 +121,81 @@ TEST(Simulation, SemiImplicitEulerStep) {
   EXPECT_EQ(sim.tau(), Eigen::VectorXd::Constant(7, 1.0));
 }
 
+// A pendulum whose tip (a sphere) swings down onto a floor 30 degrees below the horizontal.
+const char* const kPendulumUrdf = R"(<robot name="pendulum">
+  <link name="base"/>
+  <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="1"/>
+    <inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 1 0"/></joint>
+</robot>)";
+
+std::string pendulum_mjcf(const std::string& contype) {
+  return R"(<mujoco model="pendulum"><option timestep="0.001"/><worldbody>
+  <geom type="plane" size="2 2 0.1" contype=")" + contype + R"(" conaffinity="1"/>
+  <body name="arm" pos="0 0 0.3"><joint name="hinge" type="hinge" axis="0 1 0"/>
+    <inertial pos="0.5 0 0" mass="1" diaginertia="0.001 0.001 0.001"/>
+    <geom type="sphere" pos="0.55 0 0" size="0.05" contype=")" + contype + R"(" conaffinity="1"/>
+  </body></worldbody></mujoco>)";
+}
+
+TEST(Simulation, CollisionDetectionRunsWhereGeomsCanCollide) {
+  const ScratchDir dir("contacts");
+  const Model pendulum = io::load_urdf_string(kPendulumUrdf, "pendulum.urdf");
+  // The angle the pendulum swings to from the horizontal in 0.6 s (it would reach the bottom,
+  // pi / 2, in about 0.45 s).
+  auto lowest_angle = [&](const std::string& file, bool contacts, bool* detects) {
+    SimulationOptions o = rigid_body_options();
+    o.contacts = contacts;
+    Simulation sim(pendulum, file, o);
+    *detects = sim.detects_contacts();
+    double lowest = 0.0;
+    for (int k = 0; k < 600; ++k) {
+      sim.step(Eigen::VectorXd::Zero(1));
+      lowest = std::max(lowest, std::abs(sim.true_q()[0]));
+    }
+    return lowest;
+  };
+  bool detects = false;
+  const std::string colliding = write_file(dir, "colliding.xml", pendulum_mjcf("1"));
+  EXPECT_LT(lowest_angle(colliding, true, &detects), 0.6) << "the floor stops it near pi / 6";
+  EXPECT_TRUE(detects);
+  EXPECT_GT(lowest_angle(colliding, false, &detects), 1.2) << "contacts off: it swings through";
+  EXPECT_FALSE(detects);
+  const std::string ghost = write_file(dir, "ghost.xml", pendulum_mjcf("0"));  // no pair collides
+  EXPECT_GT(lowest_angle(ghost, true, &detects), 1.2);
+  EXPECT_FALSE(detects);
+
+  // The LWR IV's geoms collide with nothing (contype = conaffinity = 0): the states are bit for
+  // bit those of MuJoCo's own step with its collision detection running.
+  const Model model = lwr4();
+  Simulation sim(model, lwr4_mjcf(), SimulationOptions{});
+  EXPECT_FALSE(sim.detects_contacts());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(lwr4_mjcf().c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  m->opt.disableflags |= mjDSBL_ACTUATION;
+  mj_setConst(m, d);
+  mj_forward(m, d);
+  sim.reset(sim.true_q(), sim.true_qd());
+  bool same = true;
+  for (int k = 0; k < 500 && same; ++k) {
+    Eigen::VectorXd tau(7);
+    for (int i = 0; i < 7; ++i) tau[i] = 0.2 * std::sin(0.01 * k * (i + 1)) - 0.1 * sim.true_qd()[i];
+    sim.step(tau);
+    for (int i = 0; i < 7; ++i) d->qfrc_applied[sim.mujoco_dofs()[i]] = tau[i];
+    mj_step(m, d);
+    for (int i = 0; i < 7; ++i)
+      same = same && d->qpos[sim.mujoco_dofs()[i]] == sim.true_q()[i] &&
+             d->qvel[sim.mujoco_dofs()[i]] == sim.true_qd()[i];
+  }
+  EXPECT_TRUE(same);
+  EXPECT_NE(sim.true_qd(), Eigen::VectorXd::Zero(7)) << "the arm moved";
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
 TEST(Simulation, JointsAreMappedByName) {
   const ScratchDir dir("mapping");
   const Model model = io::load_urdf_string(kTreeUrdf, "tree3.urdf");

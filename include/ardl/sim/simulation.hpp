@@ -40,7 +40,7 @@ struct SimulationOptions {
   bool joint_damping = true;
   bool joint_friction = true;
   ///@}
-  /// Contacts as in the file, or switched off (mjDSBL_CONTACT).
+  /// Contacts as in the file, or switched off (mjDSBL_CONTACT). See Simulation::detects_contacts.
   bool contacts = true;
   /// Clip each commanded torque to the joint's effort limit of the ARDL model (joints without
   /// a limit are not clipped). The clipped torque is what acts and what applied_torque() and
@@ -96,6 +96,11 @@ class Simulation {
   double timestep() const;
   int substeps() const { return substeps_; }
   ///@}
+  /// Whether MuJoCo's collision detection runs: SimulationOptions::contacts, the file's contacts
+  /// not disabled, and some pair of geoms able to collide (an explicit `pair` element, or the
+  /// contype of one geom sharing a bit with the conaffinity of another). A file in which no pair
+  /// can collide runs without it, with the same results.
+  bool detects_contacts() const { return detects_contacts_; }
 
   /// Back to time 0 at (q0, qd0) (each of size nv, ARDL joint order), no torque applied;
   /// restarts the noise streams and runs mj_forward.
@@ -149,6 +154,7 @@ class Simulation {
   mjData_* d_ = nullptr;
   double period_ = 0.0;
   int substeps_ = 1;
+  bool detects_contacts_ = true;
   std::vector<int> dof_, qpos_;
   Eigen::VectorXd effort_;
   Eigen::VectorXd q_, qd_, applied_, qacc_, q_measured_, qd_measured_, tau_measured_;
