@@ -130,12 +130,12 @@ inline void mirror_lower(Eigen::MatrixXd& P) {
     for (Eigen::Index i = 0; i < j; ++i) P(i, j) = P(j, i);
 }
 
-/// P <- scale (P - U U^T) (P: b x b, U: b x n), in column blocks of 8; a symmetric P stays
-/// exactly symmetric. The lower triangle (with the entries above the diagonal inside each
-/// diagonal block) is computed, n multiply-adds per entry, eight to a packet, and then copied
-/// onto the upper one.
-inline void scaled_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double scale) {
-  const int b = static_cast<int>(P.rows()), n = static_cast<int>(U.cols());
+/// P <- scale (P - U U^T) (P: b x b, U: b x n, or its first `columns` columns), in column
+/// blocks of 8; a symmetric P stays exactly symmetric. The lower triangle (with the entries
+/// above the diagonal inside each diagonal block) is computed, n multiply-adds per entry, eight
+/// to a packet, and then copied onto the upper one.
+inline void scaled_downdate(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, double scale, int columns = -1) {
+  const int b = static_cast<int>(P.rows()), n = columns >= 0 ? columns : static_cast<int>(U.cols());
   for (int j0 = 0; j0 < b; j0 += 8) {
     const int w = b - j0 < 8 ? b - j0 : 8;
     // Rows j0..b of P's columns j0..j0+w: A = U(j0:b, :), B(d, c) = U(j0 + c, d).
@@ -157,7 +157,8 @@ constexpr int kFusedDowndateColumns = 8;
 /// each column d of P, the packet's NU U entries (held in registers) downdate P(rows, d), which
 /// is stored and multiplied into the NR accumulators of Y(rows, :). The last packet of a b not a
 /// multiple of 8 overlaps the one before: its lanes below first_lane hold rows already
-/// downdated, which it neither stores nor takes into Y. Below 8 rows, one row at a time.
+/// downdated, which it neither stores nor takes into Y. b >= 8 (downdate_then_multiply runs the
+/// two passes below that).
 template <int NU, int NR>
 inline void fused_downdate_product(int b, double* P, const double* U, double scale, const double* X,
                                    Eigen::Index ldx, double* Y, Eigen::Index ldy) {
@@ -205,23 +206,7 @@ inline void fused_downdate_product(int b, double* P, const double* U, double sca
   };
   int i = 0;
   for (; i + 8 <= b; i += 8) packet_rows(i, 0);
-  if (i < b && b >= 8) packet_rows(b - 8, 8 - (b - i));
-  if (b >= 8) return;
-  // Fewer than 8 rows: the whole new P first (every row reads the old P only at its own entries),
-  // then Y.
-  for (int d = 0; d < b; ++d)
-    for (int r = 0; r < b; ++r) {
-      double t = 0.0;
-      for (int c = 0; c < NU; ++c) t += U[r + c * b] * U[d + c * b];
-      double& out = P[r + d * b];
-      out = alpha * (t + ratio * out);
-    }
-  for (int r = 0; r < b; ++r) {
-    double acc[NR] = {};
-    for (int d = 0; d < b; ++d)
-      for (int c = 0; c < NR; ++c) acc[c] += P[r + d * b] * X[d + c * ldx];
-    for (int c = 0; c < NR; ++c) Y[r + c * ldy] = 1.0 * acc[c];
-  }
+  if (i < b) packet_rows(b - 8, 8 - (b - i));
 }
 
 /// fused_downdate_product for U with nu = 1..kFusedDowndateColumns columns (the first nu of U)
@@ -230,9 +215,15 @@ inline void fused_downdate_product(int b, double* P, const double* U, double sca
 inline void downdate_then_multiply(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, int nu, double scale,
                                    const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) {
   const int b = static_cast<int>(P.rows());
+  if (b < 8) {  // the two passes, one row at a time
+    scaled_downdate(P, U, scale, nu);
+    thin_product(P, X, nu + 2, Y);
+    return;
+  }
   auto run = [&](auto u) {
     constexpr int NU = decltype(u)::value;
-    fused_downdate_product<NU, NU + 2>(b, P.data(), U.data(), scale, X.data(), X.rows(), Y.data(), Y.rows());
+    fused_downdate_product<NU, NU + 2>(b, P.data(), U.data(), scale, X.data(), X.rows(), Y.data(),
+                                       Y.rows());
   };
   switch (nu) {
     case 1: run(std::integral_constant<int, 1>{}); break;

@@ -106,6 +106,34 @@ void add_joint_transpose(const Model& model, const ParameterLayout& layout, cons
   }
 }
 
+/// add_joint_torques and add_joint_transpose in one loop: each joint's tanh once.
+void add_joint_torques_and_transpose(const Model& model, const ParameterLayout& layout,
+                                     const double* x, const double* xdd, const VectorRef& theta,
+                                     const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
+                                     Eigen::Ref<Eigen::VectorXd> out) {
+  if (layout.per_joint() == 0) return;
+  for (int j = 0; j < model.nv(); ++j) {
+    const int v = model.joint_model(j).idx_v();
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
+      tau[v] += theta[c] * x[v];
+      out[c] = x[v] * s[v];
+    }
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
+      const double t = std::tanh(x[v] / layout.coulomb_width(j));
+      tau[v] += theta[c] * t;
+      out[c] = t * s[v];
+    }
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) {
+      tau[v] += theta[c];
+      out[c] = s[v];
+    }
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
+      tau[v] += theta[c] * xdd[v];
+      out[c] = xdd[v] * s[v];
+    }
+  }
+}
+
 void check_layout(const char* fn, const Model& model, const Workspace& ws,
                   const ParameterLayout& layout) {
   check_workspace(fn, model, ws);
@@ -408,8 +436,7 @@ void slotine_li_times_and_transpose_times_unchecked(const Model& model, Workspac
   // recursion.
   slotine_li_pass(model, ws.scratch(), q.data(), qd.data(), qd_r.data(), qdd_r.data(), theta.data(),
                   tau.data(), s.data(), ys.data());
-  add_joint_torques(model, layout, qd_r.data(), qdd_r.data(), theta, tau);
-  add_joint_transpose(model, layout, qd_r.data(), qdd_r.data(), s, ys);
+  add_joint_torques_and_transpose(model, layout, qd_r.data(), qdd_r.data(), theta, s, tau, ys);
 }
 
 }  // namespace detail
