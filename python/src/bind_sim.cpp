@@ -43,6 +43,8 @@ void bind_sim(py::module_& m) {
           py::arg("tau"), "applies tau for one control period")
       .def_property_readonly("time", &Simulation::time)
       .def_property_readonly("period", &Simulation::period)
+      .def_property_readonly("detects_contacts", &Simulation::detects_contacts,
+                             "whether MuJoCo's collision detection runs (some pair of geoms can collide)")
       .def_property_readonly("q", [](const Simulation& s) { return Eigen::VectorXd(s.q()); }, "measured q")
       .def_property_readonly("qd", [](const Simulation& s) { return Eigen::VectorXd(s.qd()); }, "measured qd")
       .def_property_readonly("tau", [](const Simulation& s) { return Eigen::VectorXd(s.tau()); },

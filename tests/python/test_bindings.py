@@ -321,6 +321,9 @@ class Control(unittest.TestCase):
         self.gains = ardl.TrackingGains.uniform(self.model.nv, 10.0, 1.0)
         self.gains.kd = ardl.inertia_scaled_feedback_gains(self.model, self.q_s, 20.0, self.sim.period)
 
+    def test_no_collision_detection_where_nothing_can_collide(self):
+        self.assertFalse(self.sim.detects_contacts)  # the LWR IV's geoms have contype = 0
+
     def test_direct_adaptation_lowers_the_feedback_torque(self):
         options = ardl.DirectAdaptiveOptions()
         options.dt = self.sim.period
