@@ -140,7 +140,10 @@ if(ARDL_BUILD_SIM)
     oracle/test_identification_mujoco.cpp)
   target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
   target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")
-  gtest_discover_tests(ardl_sim_tests DISCOVERY_TIMEOUT 60)
+  # COST: CTest starts the tests of a parallel run in descending cost, and a fresh build has no
+  # timings yet. The closed loops in MuJoCo take up to 40 s each under the sanitizers; started
+  # first, they do not end the run alone.
+  gtest_discover_tests(ardl_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 20)
 endif()
 
 # Every C++ block of the README and docs/ is a whole program, every Python block a whole script:
@@ -172,6 +175,9 @@ foreach(line ${ARDL_DOC_SNIPPETS})
       target_link_libraries(doc_${snippet} PRIVATE ardl::sim)
     endif()
     add_test(NAME doc_snippet_${snippet} COMMAND doc_${snippet} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    if(ARDL_BUILD_SIM)  # some simulate for a minute under the sanitizers: started first (COST)
+      set_tests_properties(doc_snippet_${snippet} PROPERTIES COST 70)
+    endif()
   elseif(ARDL_BUILD_PYTHON)
     add_test(NAME doc_snippet_${snippet}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc_snippets/${snippet}.py

@@ -43,8 +43,8 @@ if(ARDL_BUILD_TESTS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME ardl_command COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/apps/test_ardl_command.py
            $<TARGET_FILE:ardl_cli> ${CMAKE_BINARY_DIR}/ardl_command_test)
-  set_tests_properties(ardl_command PROPERTIES TIMEOUT 600)
+  set_tests_properties(ardl_command PROPERTIES TIMEOUT 600 COST 40)
   add_test(NAME long_run_60s COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/apps/test_long_run.py
            $<TARGET_FILE:ardl_cli> ${CMAKE_BINARY_DIR}/long_run_60s)
-  set_tests_properties(long_run_60s PROPERTIES TIMEOUT 600)
+  set_tests_properties(long_run_60s PROPERTIES TIMEOUT 600 COST 60)
 endif()
