@@ -81,57 +81,41 @@ void joint_columns(const Model& model, const ParameterLayout& layout, const doub
   }
 }
 
-/// tau += joint terms for theta.
-void add_joint_torques(const Model& model, const ParameterLayout& layout, const double* x,
-                       const double* xdd, const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+/// f(v, c, y) for every per-joint column c of the layout: joint row v, entry y = Fv x, Fc
+/// tanh(x / width), Fo 1, Ia xdd (each tanh once).
+template <class F>
+void for_each_joint_entry(const Model& model, const ParameterLayout& layout, const double* x,
+                          const double* xdd, F&& f) {
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) tau[v] += theta[c] * x[v];
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) tau[v] += theta[c] * std::tanh(x[v] / layout.coulomb_width(j));
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) tau[v] += theta[c] * xdd[v];
+    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) f(v, c, x[v]);
+    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) f(v, c, std::tanh(x[v] / layout.coulomb_width(j)));
+    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) f(v, c, 1.0);
+    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) f(v, c, xdd[v]);
   }
+}
+
+/// tau += joint terms for theta.
+void add_joint_torques(const Model& model, const ParameterLayout& layout, const double* x,
+                       const double* xdd, const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> tau) {
+  for_each_joint_entry(model, layout, x, xdd, [&](int v, int c, double y) { tau[v] += theta[c] * y; });
 }
 
 void add_joint_transpose(const Model& model, const ParameterLayout& layout, const double* x,
                          const double* xdd, const VectorRef& s, Eigen::Ref<Eigen::VectorXd> out) {
-  if (layout.per_joint() == 0) return;
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) out[c] = x[v] * s[v];
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) out[c] = std::tanh(x[v] / layout.coulomb_width(j)) * s[v];
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) out[c] = s[v];
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) out[c] = xdd[v] * s[v];
-  }
+  for_each_joint_entry(model, layout, x, xdd, [&](int v, int c, double y) { out[c] = y * s[v]; });
 }
 
-/// add_joint_torques and add_joint_transpose in one loop: each joint's tanh once.
+/// Both in one loop.
 void add_joint_torques_and_transpose(const Model& model, const ParameterLayout& layout,
                                      const double* x, const double* xdd, const VectorRef& theta,
                                      const VectorRef& s, Eigen::Ref<Eigen::VectorXd> tau,
                                      Eigen::Ref<Eigen::VectorXd> out) {
-  if (layout.per_joint() == 0) return;
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
-      tau[v] += theta[c] * x[v];
-      out[c] = x[v] * s[v];
-    }
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
-      const double t = std::tanh(x[v] / layout.coulomb_width(j));
-      tau[v] += theta[c] * t;
-      out[c] = t * s[v];
-    }
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) {
-      tau[v] += theta[c];
-      out[c] = s[v];
-    }
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
-      tau[v] += theta[c] * xdd[v];
-      out[c] = xdd[v] * s[v];
-    }
-  }
+  for_each_joint_entry(model, layout, x, xdd, [&](int v, int c, double y) {
+    tau[v] += theta[c] * y;
+    out[c] = y * s[v];
+  });
 }
 
 void check_layout(const char* fn, const Model& model, const Workspace& ws,
