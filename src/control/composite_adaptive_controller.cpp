@@ -72,7 +72,8 @@ CompositeAdaptiveController::CompositeAdaptiveController(const Model& model,
   P_ = Eigen::MatrixXd::Zero(b, b);
   X_ = PX_ = Eigen::MatrixXd::Zero(b, n + 2);
   U_ = Eigen::MatrixXd::Zero(b, n);
-  S_ = L_inverse_transpose_ = Eigen::MatrixXd::Zero(n, n);
+  S_ = Eigen::MatrixXd::Zero(n, n);
+  inverse_diagonal_ = Eigen::VectorXd::Zero(n);
   llt_.compute(Eigen::MatrixXd::Identity(n, n));  // sizes the factor's storage once
   reset();
 }
@@ -102,10 +103,10 @@ double CompositeAdaptiveController::induced_one_norm() const {
 /// pending in U_ (fused into the next step's product, see learn()) when nv is small enough for
 /// the fused kernel.
 void CompositeAdaptiveController::update_gain(double alpha, bool weighted, bool defer) {
-  const Eigen::Index n = S_.rows();
+  const int n = static_cast<int>(S_.rows()), b = static_cast<int>(P_.rows());
   const double c = options_.dt / alpha;
-  for (Eigen::Index i = 0; i < n; ++i)  // S = W (P W^T) + (c R)^{-1}
-    for (Eigen::Index k = 0; k <= i; ++k) S_(i, k) = S_(k, i) = X_.col(i).dot(PX_.col(k));
+  // S = W (P W^T) + (c R)^{-1}
+  ardl::detail::symmetric_cross_product(b, n, X_.data(), X_.rows(), PX_.data(), PX_.rows(), S_);
   if (weighted)
     S_.diagonal().array() += 1.0 / (c * r_.array());
   else
@@ -114,8 +115,8 @@ void CompositeAdaptiveController::update_gain(double alpha, bool weighted, bool 
   // S is positive definite while P is; a failed factorisation (P degraded by rounding) leaves P
   // as it was rather than writing a non-finite gain.
   if (llt_.info() != Eigen::Success) return;
-  ardl::detail::inverse_transpose_of_lower(llt_.matrixLLT(), L_inverse_transpose_);
-  ardl::detail::small_right_product(PX_, L_inverse_transpose_, U_);
+  ardl::detail::solve_transposed_lower_from_right(b, n, llt_.matrixLLT(), PX_.data(), PX_.rows(),
+                                                  U_.data(), U_.rows(), inverse_diagonal_.data());
   if (defer && n <= ardl::detail::kFusedDowndateColumns) {
     pending_scale_ = 1.0 / alpha;
     pending_ = true;
@@ -139,23 +140,22 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
   finish_learn();
   const Eigen::MatrixXd& W = filter_.update(q_, qd_);
   const Eigen::VectorXd& tau_f = filter_.filter_torque(tau_measured);
-  prediction_error_.noalias() = W * theta_hat_;
+  const int n = static_cast<int>(W.rows()), b = static_cast<int>(W.cols());
+  // X = [W^T, ...]: the columns every product of the step reads W from.
+  X_.leftCols(n) = W.transpose();
+  ardl::detail::columns_dot(b, n, X_.data(), b, theta_hat_.data(), prediction_error_.data());
   prediction_error_ -= tau_f;
   if (!learning_) return;
 
-  // Y_b^T s + W_b^T R e: the tracking and the prediction parts of the adaptation direction.
-  gradient_ = tracking_direction();
+  // The adaptation direction Y_b^T s + W_b^T R e: its tracking and its prediction part.
   weighted_error_ = (r_.array() * prediction_error_.array()).matrix();
-  gradient_.noalias() += W.transpose() * weighted_error_;
-  // One pass over P_{k-1} for everything the step needs from it: X = [W^T, v, g], P X =
-  // [P W^T (the gain update), P v (one power-iteration step from the last direction v),
-  // P g (the parameter step)].
-  const int n = static_cast<int>(W.rows());
-  X_.leftCols(n) = W.transpose();
   const double dt = options_.dt;
   if (options_.law == CompositeLaw::SlotineLi) {
+    // One pass over P_{k-1} for everything the step needs from it: X = [W^T, v, Y_b^T s], P X =
+    // [P W^T (the gain update), P v (one power-iteration step from the last direction v),
+    // P Y_b^T s]; the parameter step P (Y_b^T s + W^T R e) is the last column plus (P W^T) R e.
     X_.col(n) = power_v_;
-    X_.col(n + 1) = gradient_;
+    X_.col(n + 1) = tracking_direction();
     // The last step's downdate of P and the product in one pass over P when it is pending.
     if (pending_)
       ardl::detail::downdate_then_multiply(P_, U_, n, pending_scale_, X_, PX_);
@@ -168,9 +168,13 @@ void CompositeAdaptiveController::learn(const Eigen::Ref<const Eigen::VectorXd>&
     if (pv > 0.0) power_v_ = PX_.col(n) / pv;
     gain_norm_ = std::max(pv, largest_diagonal(P_));
     lambda_ = options_.lambda0 * std::max(0.0, 1.0 - gain_norm_ / options_.k0);
-    theta_hat_ -= dt * PX_.col(n + 1);
+    ardl::detail::add_columns_times(b, n, PX_.data(), b, weighted_error_.data(), PX_.col(n + 1).data(),
+                                    step_.data());
+    theta_hat_ -= dt * step_;
     update_gain(1.0 - lambda_ * dt, true, true);
   } else {
+    ardl::detail::add_columns_times(b, n, X_.data(), b, weighted_error_.data(),
+                                    tracking_direction().data(), gradient_.data());
     gain_norm_ = induced_one_norm();
     lambda_ = gain_norm_ > options_.k0 ? 0.0 : options_.lambda0;
     ardl::detail::thin_product(P_, X_, n, PX_);

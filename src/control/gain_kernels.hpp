@@ -1,5 +1,6 @@
 // Register-blocked dense kernels of the composite gain update (CompositeAdaptiveController):
-// the thin products P W^T (b x b times b x nv) and P - U U^T, nv small. Eigen's
+// the thin products P W^T (b x b times b x nv) and P - U U^T, nv small, and the b x nv
+// products and solves around them. Eigen's
 // general products reach the same speed only with blocking buffers, which they allocate on the
 // heap beyond 128 KiB; these allocate nothing at any size.
 #pragma once
@@ -117,12 +118,6 @@ inline void thin_product(const Eigen::MatrixXd& P, const Eigen::MatrixXd& X, int
   multiply_add(b, n, b, P.data(), b, X.data(), 1, X.rows(), 1.0, 0.0, Y.data(), Y.rows());
 }
 
-/// V = U T (U: b x n or wider, only its first n columns read; T: n x n; V: b x n).
-inline void small_right_product(const Eigen::MatrixXd& U, const Eigen::MatrixXd& T, Eigen::MatrixXd& V) {
-  const int b = static_cast<int>(U.rows()), n = static_cast<int>(T.rows());
-  multiply_add(b, n, n, U.data(), b, T.data(), 1, T.rows(), 1.0, 0.0, V.data(), V.rows());
-}
-
 /// Copies the lower triangle of the square P onto its upper triangle.
 inline void mirror_lower(Eigen::MatrixXd& P) {
   const Eigen::Index b = P.rows();
@@ -237,18 +232,104 @@ inline void downdate_then_multiply(Eigen::MatrixXd& P, const Eigen::MatrixXd& U,
   }
 }
 
-/// T = L^{-T} for the lower-triangular L (n x n) by forward substitution on L X = 1, X = L^{-1},
-/// written transposed. T must be n x n; no allocation.
-inline void inverse_transpose_of_lower(const Eigen::MatrixXd& L, Eigen::MatrixXd& T) {
-  const Eigen::Index n = L.rows();
-  T.setZero();
-  // Column c of X = L^{-1} is row c of T: X(i, c) = (delta_ic - sum_{c<=k<i} L(i, k) X(k, c)) / L(i, i).
-  for (Eigen::Index c = 0; c < n; ++c)
-    for (Eigen::Index i = c; i < n; ++i) {
-      double x = i == c ? 1.0 : 0.0;
-      for (Eigen::Index k = c; k < i; ++k) x -= L(i, k) * T(c, k);
-      T(c, i) = x / L(i, i);
+/// out[i] = sum_r A(r, i) x[r] for i < n (A: m x n, column-major, leading dimension lda): four
+/// columns at a time over packets of 8 rows. The m % 8 rows left over are read as the last full
+/// packet [m - 8, m) with the lanes of rows already taken masked to zero in x; below 8 rows, one
+/// row at a time.
+inline void columns_dot(int m, int n, const double* A, Eigen::Index lda, const double* x, double* out) {
+  using Packet = Eigen::Array<double, 8, 1>;
+  if (m < 8) {
+    for (int i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (int r = 0; r < m; ++r) sum += A[r + i * lda] * x[r];
+      out[i] = sum;
     }
+    return;
+  }
+  const int full = m / 8 * 8;
+  Packet tail = Eigen::Map<const Packet>(x + m - 8);
+  for (int lane = 0; lane < 8 - (m - full); ++lane) tail[lane] = 0.0;
+  auto columns = [&](int i, auto width) {
+    constexpr int G = decltype(width)::value;
+    Packet acc[G];
+    for (int g = 0; g < G; ++g) acc[g].setZero();
+    for (int r = 0; r < full; r += 8) {
+      const Packet xr = Eigen::Map<const Packet>(x + r);
+      for (int g = 0; g < G; ++g) acc[g] += Eigen::Map<const Packet>(A + r + (i + g) * lda) * xr;
+    }
+    if (full < m)
+      for (int g = 0; g < G; ++g) acc[g] += Eigen::Map<const Packet>(A + m - 8 + (i + g) * lda) * tail;
+    for (int g = 0; g < G; ++g) out[i + g] = acc[g].sum();
+  };
+  int i = 0;
+  for (; i + 4 <= n; i += 4) columns(i, std::integral_constant<int, 4>{});
+  for (; i < n; ++i) columns(i, std::integral_constant<int, 1>{});
+}
+
+/// out = y + A(:, 0:n) w (A: m x n, column-major, leading dimension lda; y, out: m entries, out
+/// apart from A, y and w), in packets of 8 rows. The last packet of an m not a multiple of 8
+/// overlaps the one before and writes its rows again with the same values; below 8 rows, one row
+/// at a time.
+inline void add_columns_times(int m, int n, const double* A, Eigen::Index lda, const double* w,
+                              const double* y, double* out) {
+  using Packet = Eigen::Array<double, 8, 1>;
+  auto rows = [&](int i) {
+    Packet acc = Eigen::Map<const Packet>(y + i);
+    for (int c = 0; c < n; ++c) acc += Eigen::Map<const Packet>(A + i + c * lda) * w[c];
+    Eigen::Map<Packet>(out + i) = acc;
+  };
+  if (m < 8) {
+    for (int i = 0; i < m; ++i) {
+      double acc = y[i];
+      for (int c = 0; c < n; ++c) acc += A[i + c * lda] * w[c];
+      out[i] = acc;
+    }
+    return;
+  }
+  int i = 0;
+  for (; i + 8 <= m; i += 8) rows(i);
+  if (i < m) rows(m - 8);
+}
+
+/// S = A(:, 0:n)^T B(:, 0:n) for a product known to be symmetric (A, B: m rows, column-major):
+/// the lower triangle by columns_dot, S(i, k) = A(:, i) . B(:, k) for i >= k, copied onto the
+/// upper one. S must be n x n.
+inline void symmetric_cross_product(int m, int n, const double* A, Eigen::Index lda, const double* B,
+                                    Eigen::Index ldb, Eigen::MatrixXd& S) {
+  for (int k = 0; k < n; ++k)
+    columns_dot(m, n - k, A + k * lda, lda, B + k * ldb, S.data() + k + static_cast<Eigen::Index>(k) * n);
+  mirror_lower(S);
+}
+
+/// U = B L^{-T}, that is U L^T = B, for the lower-triangular n x n L with a non-zero diagonal
+/// (B, U: m x n, column-major, leading dimensions ldb and ldu, U apart from B): column j of U is
+/// (B(:, j) - sum_{k<j} U(:, k) L(j, k)) / L(j, j), for 8 rows at a time. The last packet of an m
+/// not a multiple of 8 overlaps the one before and writes its rows again with the same values.
+/// inverse_diagonal: scratch for n entries.
+inline void solve_transposed_lower_from_right(int m, int n, const Eigen::MatrixXd& L, const double* B,
+                                              Eigen::Index ldb, double* U, Eigen::Index ldu,
+                                              double* inverse_diagonal) {
+  using Packet = Eigen::Array<double, 8, 1>;
+  for (int j = 0; j < n; ++j) inverse_diagonal[j] = 1.0 / L(j, j);
+  if (m < 8) {
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j) {
+        double u = B[i + j * ldb];
+        for (int k = 0; k < j; ++k) u -= U[i + k * ldu] * L(j, k);
+        U[i + j * ldu] = u * inverse_diagonal[j];
+      }
+    return;
+  }
+  auto rows = [&](int i) {
+    for (int j = 0; j < n; ++j) {
+      Packet u = Eigen::Map<const Packet>(B + i + j * ldb);
+      for (int k = 0; k < j; ++k) u -= Eigen::Map<const Packet>(U + i + k * ldu) * L(j, k);
+      Eigen::Map<Packet>(U + i + j * ldu) = u * inverse_diagonal[j];
+    }
+  };
+  int i = 0;
+  for (; i + 8 <= m; i += 8) rows(i);
+  if (i < m) rows(m - 8);
 }
 
 }  // namespace ardl::detail

@@ -36,17 +36,6 @@ TEST(GainKernels, ThinProductEqualsTheMatrixProduct) {
     }
 }
 
-TEST(GainKernels, SmallRightProductEqualsTheMatrixProduct) {
-  std::mt19937 rng(4);
-  for (int b : kRows)
-    for (int n : kColumns) {
-      const Eigen::MatrixXd U = random_matrix(rng, b, n + 2), T = random_matrix(rng, n, n);
-      Eigen::MatrixXd V(b, n);
-      ardl::detail::small_right_product(U, T, V);
-      EXPECT_LT(relative_error(V, U.leftCols(n) * T), 1e-14) << b << " x " << n;
-    }
-}
-
 TEST(GainKernels, DowndateEqualsTheFormulaAndStaysExactlySymmetric) {
   std::mt19937 rng(5);
   for (int b : kRows)
@@ -88,15 +77,52 @@ TEST(GainKernels, FusedDowndateAndProductEqualTheTwoPassesBitForBit) {
     }
 }
 
-TEST(GainKernels, InverseTransposeOfLowerEqualsTheInverse) {
+TEST(GainKernels, ColumnDotsAndColumnSumsEqualTheMatrixProducts) {
+  std::mt19937 rng(4);
+  for (int b : kRows)
+    for (int n : kColumns) {
+      const Eigen::MatrixXd A = random_matrix(rng, b, n + 1);  // a column beyond n unread
+      const Eigen::VectorXd x = random_matrix(rng, b, 1), w = random_matrix(rng, n, 1),
+                            y = random_matrix(rng, b, 1);
+      Eigen::VectorXd dots = Eigen::VectorXd::Constant(n + 1, 7.0);
+      ardl::detail::columns_dot(b, n, A.data(), b, x.data(), dots.data());
+      EXPECT_LT(relative_error(dots.head(n), A.leftCols(n).transpose() * x), 1e-14) << b << " x " << n;
+      EXPECT_EQ(dots[n], 7.0) << "entries beyond n are not written";
+      Eigen::VectorXd sums(b);
+      ardl::detail::add_columns_times(b, n, A.data(), b, w.data(), y.data(), sums.data());
+      EXPECT_LT(relative_error(sums, y + A.leftCols(n) * w), 1e-14) << b << " x " << n;
+    }
+}
+
+TEST(GainKernels, SymmetricCrossProductIsTheLowerTriangleOfTheProductMirrored) {
+  std::mt19937 rng(8);
+  for (int b : kRows)
+    for (int n : kColumns) {
+      const Eigen::MatrixXd A = random_matrix(rng, b, n + 2), B = random_matrix(rng, b, n + 2);
+      Eigen::MatrixXd S = Eigen::MatrixXd::Constant(n, n, 7.0);
+      ardl::detail::symmetric_cross_product(b, n, A.data(), b, B.data(), b, S);
+      const Eigen::MatrixXd product = A.leftCols(n).transpose() * B.leftCols(n);
+      const Eigen::MatrixXd lower = product.triangularView<Eigen::Lower>();
+      const Eigen::MatrixXd expected = lower + lower.transpose() - Eigen::MatrixXd(product.diagonal().asDiagonal());
+      EXPECT_LT(relative_error(S, expected), 1e-14) << b << " x " << n;
+      EXPECT_TRUE(S == S.transpose()) << b << " x " << n << ": bitwise symmetric";
+    }
+}
+
+TEST(GainKernels, SolveWithTransposedLowerFromTheRightInvertsTheProduct) {
   std::mt19937 rng(6);
-  for (int n : kColumns) {
-    Eigen::MatrixXd L = random_matrix(rng, n, n).triangularView<Eigen::Lower>();
-    L.diagonal().array() = L.diagonal().array().abs() + 1.0;
-    Eigen::MatrixXd T(n, n);
-    ardl::detail::inverse_transpose_of_lower(L, T);
-    EXPECT_LT(relative_error(T, L.inverse().transpose()), 1e-13) << n;
-  }
+  for (int b : kRows)
+    for (int n : kColumns) {
+      Eigen::MatrixXd L = random_matrix(rng, n, n).triangularView<Eigen::Lower>();
+      L.diagonal().array() = L.diagonal().array().abs() + 1.0;
+      const Eigen::MatrixXd B = random_matrix(rng, b, n + 2);  // columns beyond n unread
+      Eigen::MatrixXd U = Eigen::MatrixXd::Constant(b, n + 1, 7.0);
+      Eigen::VectorXd scratch(n);
+      ardl::detail::solve_transposed_lower_from_right(b, n, L, B.data(), b, U.data(), b, scratch.data());
+      EXPECT_LT(relative_error(U.leftCols(n) * L.transpose(), B.leftCols(n)), 1e-14) << b << " x " << n;
+      EXPECT_LT(relative_error(U.leftCols(n), B.leftCols(n) * L.inverse().transpose()), 1e-13) << b << " x " << n;
+      EXPECT_TRUE((U.col(n).array() == 7.0).all()) << "columns beyond n are not written";
+    }
 }
 
 }  // namespace

@@ -132,8 +132,8 @@ class CompositeAdaptiveController : public AdaptiveController {
   double pending_scale_ = 1.0;
   double gain_norm_ = 0.0, lambda_ = 0.0;
   // Scratch of a learning step, sized at construction.
-  Eigen::VectorXd prediction_error_, weighted_error_, gradient_, step_, power_v_;
-  Eigen::MatrixXd X_, PX_, U_, S_, L_inverse_transpose_;
+  Eigen::VectorXd prediction_error_, weighted_error_, gradient_, step_, power_v_, inverse_diagonal_;
+  Eigen::MatrixXd X_, PX_, U_, S_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 
   double induced_one_norm() const;
