@@ -11,6 +11,14 @@
 
 namespace ardl::detail {
 
+/// out[lane] = value[lane] for lanes first_lane..7 of a packet of 8 (the lanes below keep what
+/// out holds): a fixed trip count with a condition (a copy of lanes first_lane..7 compiles to a
+/// call of memcpy).
+inline void store_upper_lanes(double* out, const Eigen::Array<double, 8, 1>& value, int first_lane) {
+  for (int lane = 0; lane < 8; ++lane)
+    if (lane >= first_lane) out[lane] = value[lane];
+}
+
 /// C(0:m, 0:NR) = beta C + alpha sum_d A(0:m, d) B(d, 0:NR) for column-major A (leading
 /// dimension lda) and C (ldc), and B(d, c) = b[d * b_step + c * b_stride]. beta = 0 overwrites C
 /// without reading it. Rows go in packets of 8 (one AVX-512 register; narrower instruction sets
@@ -50,10 +58,7 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
       return;
     }
     // The lanes below first_lane are rows this pass has stored already: they keep their value.
-    // A fixed trip count with a condition (a copy of lanes first_lane..7 compiles to a call of
-    // memcpy per column).
-    for (int lane = 0; lane < 8; ++lane)
-      if (lane >= first_lane) C[row + lane + c * ldc] = value[lane];
+    store_upper_lanes(C + row + c * ldc, value, first_lane);
   };
   int i = 0;
   for (; i + 8 * RP <= m; i += 8 * RP) {
@@ -175,12 +180,10 @@ inline void fused_downdate_product(int b, double* P, const double* U, double sca
       for (int e = 0; e < DU; ++e) {
         Eigen::Map<Packet> out(P + i + static_cast<Eigen::Index>(d + e) * b);
         value[e] = alpha * (value[e] + ratio * out);
-        if (first_lane == 0) {
+        if (first_lane == 0)
           out = value[e];
-        } else {
-          for (int lane = 0; lane < 8; ++lane)
-            if (lane >= first_lane) out[lane] = value[e][lane];
-        }
+        else
+          store_upper_lanes(out.data(), value[e], first_lane);
       }
       for (int e = 0; e < DU; ++e)
         for (int c = 0; c < NR; ++c) acc[c] += value[e] * X[d + e + c * ldx];
@@ -191,12 +194,10 @@ inline void fused_downdate_product(int b, double* P, const double* U, double sca
     for (int c = 0; c < NR; ++c) {
       Eigen::Map<Packet> y(Y + i + c * ldy);
       const Packet value = 1.0 * acc[c];
-      if (first_lane == 0) {
+      if (first_lane == 0)
         y = value;
-      } else {
-        for (int lane = 0; lane < 8; ++lane)
-          if (lane >= first_lane) y[lane] = value[lane];
-      }
+      else
+        store_upper_lanes(y.data(), value, first_lane);
     }
   };
   int i = 0;
