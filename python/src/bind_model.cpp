@@ -12,6 +12,7 @@
 #include "ardl/model/configuration.hpp"
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/model_builder.hpp"
+#include "ardl/spatial/rotation.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -134,6 +135,35 @@ void bind_model(py::module_& m) {
       "normalize",
       [](const Model& model, const VectorArg& q) { return to_numpy(normalize(model, vector_view(q, "normalize", "q"))); },
       py::arg("model"), py::arg("q"), "q with continuous joints' angles wrapped into [-pi, pi)");
+
+  // Rotations (docs/conventions.md, "Rotations").
+  auto rotation_vector = [](const VectorArg& w, const char* fn) -> Eigen::Vector3d {
+    return sized_vector(w, 3, fn, "w");
+  };
+  m.def(
+      "rotation_exp", [=](const VectorArg& w) { return Eigen::Matrix3d(rotation_exp(rotation_vector(w, "rotation_exp"))); },
+      py::arg("w"), "exp([w]x): the rotation matrix (3, 3) of the rotation vector w (3,)");
+  m.def(
+      "rotation_log",
+      [](const MatrixArg& R) {
+        const auto view = matrix_view(R, "rotation_log", "R");
+        if (view.rows() != 3 || view.cols() != 3)
+          throw DimensionError("rotation_log(): R has shape " + shape_text(R) + ", expected (3, 3)");
+        return Eigen::Vector3d(rotation_log(Eigen::Matrix3d(view)));
+      },
+      py::arg("R"), "log(R): the rotation vector (3,) with |w| <= pi of the rotation matrix R (3, 3)");
+  m.def(
+      "rotation_right_jacobian",
+      [=](const VectorArg& w) {
+        return Eigen::Matrix3d(rotation_right_jacobian(rotation_vector(w, "rotation_right_jacobian")));
+      },
+      py::arg("w"), "J_r(w) (3, 3): exp(w + dw) = exp(w) exp(J_r dw) to first order");
+  m.def(
+      "rotation_right_jacobian_inverse",
+      [=](const VectorArg& w) {
+        return Eigen::Matrix3d(rotation_right_jacobian_inverse(rotation_vector(w, "rotation_right_jacobian_inverse")));
+      },
+      py::arg("w"), "J_r(w)^-1 (3, 3), |w| < 2 pi");
 
   py::class_<Workspace>(m, "Workspace",
                         "Scratch memory of the algorithms for one model (and one parameter layout for "

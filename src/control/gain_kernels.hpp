@@ -93,7 +93,7 @@ inline void block_multiply_add(int m, int depth, const double* A, Eigen::Index l
 /// The same for a run-time width nr: blocks of 8 columns, then the rest, with about 16
 /// accumulators in flight. Nine columns left are one block of 9: a block of 8 and one of 1 would
 /// read A twice, the second time with too few accumulators to hide the multiply-adds' latency
-/// (the composite gain step's P [W^T v g] has nine columns at seven joints).
+/// (the composite gain step's P [W^T, v, Y_b^T s] has nine columns at seven joints).
 inline void multiply_add(int m, int nr, int depth, const double* A, Eigen::Index lda, const double* b,
                          Eigen::Index b_step, Eigen::Index b_stride, double alpha, double beta,
                          double* C, Eigen::Index ldc) {
@@ -206,7 +206,7 @@ inline void fused_downdate_product(int b, double* P, const double* U, double sca
 }
 
 /// fused_downdate_product for U with nu = 1..kFusedDowndateColumns columns (the first nu of U)
-/// and X with nu + 2 columns (Y = P [W^T v g] of the composite step): P (b x b), U, X and Y
+/// and X with nu + 2 columns (Y = P [W^T, v, Y_b^T s] of the composite step): P (b x b), U, X and Y
 /// column-major with b rows.
 inline void downdate_then_multiply(Eigen::MatrixXd& P, const Eigen::MatrixXd& U, int nu, double scale,
                                    const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) {

@@ -516,6 +516,24 @@ class Errors(unittest.TestCase):
         with self.assertRaises(ardl.DimensionError):
             ardl.integrate(self.model, q0, np.zeros(6))
 
+    def test_rotations(self):
+        w = np.array([0.3, -0.2, 0.9])
+        R = ardl.rotation_exp(w)
+        np.testing.assert_allclose(R.T @ R, np.eye(3), rtol=0, atol=1e-15)
+        np.testing.assert_allclose(ardl.rotation_log(R), w, rtol=0, atol=1e-15)
+        Jr = ardl.rotation_right_jacobian(w)
+        h = 1e-6
+        for k in range(3):  # exp(w + dw) = exp(w) exp(J_r dw)
+            dw = h * np.eye(3)[k]
+            fd = (ardl.rotation_log(R.T @ ardl.rotation_exp(w + dw)) -
+                  ardl.rotation_log(R.T @ ardl.rotation_exp(w - dw))) / (2 * h)
+            np.testing.assert_allclose(fd, Jr[:, k], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(Jr @ ardl.rotation_right_jacobian_inverse(w), np.eye(3), rtol=0, atol=1e-14)
+        with self.assertRaises(ardl.DimensionError):
+            ardl.rotation_exp(np.zeros(4))
+        with self.assertRaises(ardl.InvalidArgumentError):
+            ardl.rotation_log(2.0 * np.eye(3))
+
     def test_load_mjcf_matches_mujoco(self):
         if not hasattr(ardl, "load_mjcf"):
             self.skipTest("built without ardl::sim")
