@@ -74,6 +74,7 @@ add_library(ardl SHARED
   src/learning/semi_parametric_rbf_network.cpp
   src/learning/sobol_sequence.cpp
   src/regressors/regressors.cpp
+  src/spatial/pose_exp.cpp
   src/spatial/rotation.cpp
 )
 add_library(ardl::ardl ALIAS ardl)

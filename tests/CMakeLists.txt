@@ -58,6 +58,7 @@ set(ARDL_TEST_SOURCES
   unit/test_semi_parametric_controller.cpp
   unit/test_gain_kernels.cpp
   unit/test_rotation.cpp
+  unit/test_pose_exp.cpp
   unit/test_fuzz_regressions.cpp
   unit/test_api_input_table.cpp
   unit/test_physical_identification.cpp

@@ -45,6 +45,7 @@
 #include "ardl/identification/least_squares.hpp"
 #include "ardl/identification/physical_identification.hpp"
 #include "ardl/regressors/regressors.hpp"
+#include "ardl/spatial/pose_exp.hpp"
 #include "ardl/spatial/rotation.hpp"
 #include "ardl/spatial/spatial.hpp"
 #include "ardl/version.hpp"

@@ -12,6 +12,7 @@
 #include "ardl/model/configuration.hpp"
 #include "ardl/model/inertial_parameters.hpp"
 #include "ardl/model/model_builder.hpp"
+#include "ardl/spatial/pose_exp.hpp"
 #include "ardl/spatial/rotation.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
 #include "arrays.hpp"
@@ -164,6 +165,42 @@ void bind_model(py::module_& m) {
         return Eigen::Matrix3d(rotation_right_jacobian_inverse(rotation_vector(w, "rotation_right_jacobian_inverse")));
       },
       py::arg("w"), "J_r(w)^-1 (3, 3), |w| < 2 pi");
+  // Twists xi (6,) = (angular, linear) and poses as homogeneous matrices (4, 4).
+  auto twist = [](const VectorArg& xi, const char* fn) {
+    const auto v = sized_vector(xi, 6, fn, "xi");
+    return Motion{v.head<3>(), v.tail<3>()};
+  };
+  m.def(
+      "pose_exp",
+      [=](const VectorArg& xi) { return Eigen::Matrix4d(pose_exp(twist(xi, "pose_exp")).homogeneous()); },
+      py::arg("xi"), "exp(xi): the pose (4, 4) reached moving with the body-frame twist xi (6,) = (w, v) for unit time");
+  m.def(
+      "pose_log",
+      [](const MatrixArg& T) {
+        const auto view = matrix_view(T, "pose_log", "T");
+        if (view.rows() != 4 || view.cols() != 4)
+          throw DimensionError("pose_log(): T has shape " + shape_text(T) + ", expected (4, 4)");
+        Pose pose;
+        pose.rotation = view.topLeftCorner<3, 3>();
+        pose.translation = view.topRightCorner<3, 1>();
+        const Motion xi = pose_log(pose);
+        Eigen::Matrix<double, 6, 1> out;
+        out << xi.angular, xi.linear;
+        return out;
+      },
+      py::arg("T"), "log(T): the twist (6,) = (w, v), |w| <= pi, of the pose T (4, 4; its last row is not read)");
+  m.def(
+      "pose_right_jacobian",
+      [=](const VectorArg& xi) {
+        return Eigen::Matrix<double, 6, 6>(pose_right_jacobian(twist(xi, "pose_right_jacobian")));
+      },
+      py::arg("xi"), "J_r(xi) (6, 6): exp(xi + dxi) = exp(xi) exp(J_r dxi) to first order");
+  m.def(
+      "pose_right_jacobian_inverse",
+      [=](const VectorArg& xi) {
+        return Eigen::Matrix<double, 6, 6>(pose_right_jacobian_inverse(twist(xi, "pose_right_jacobian_inverse")));
+      },
+      py::arg("xi"), "J_r(xi)^-1 (6, 6), |w| < 2 pi");
 
   py::class_<Workspace>(m, "Workspace",
                         "Scratch memory of the algorithms for one model (and one parameter layout for "

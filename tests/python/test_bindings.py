@@ -533,6 +533,14 @@ class Errors(unittest.TestCase):
             ardl.rotation_exp(np.zeros(4))
         with self.assertRaises(ardl.InvalidArgumentError):
             ardl.rotation_log(2.0 * np.eye(3))
+        xi = np.array([0.3, -0.2, 0.9, 1.0, -2.0, 0.5])
+        T = ardl.pose_exp(xi)
+        np.testing.assert_allclose(T[:3, :3], R, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(ardl.pose_log(T), xi, rtol=0, atol=1e-14)
+        np.testing.assert_allclose(ardl.pose_right_jacobian(xi) @ ardl.pose_right_jacobian_inverse(xi), np.eye(6),
+                                   rtol=0, atol=1e-14)
+        with self.assertRaises(ardl.DimensionError):
+            ardl.pose_log(np.eye(3))
 
     def test_load_mjcf_matches_mujoco(self):
         if not hasattr(ardl, "load_mjcf"):

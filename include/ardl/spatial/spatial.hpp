@@ -166,6 +166,8 @@ struct Pose {
   Pose operator*(const Pose& o) const {
     return {rotation * o.rotation, rotation * o.translation + translation};
   }
+  /// The reference frame's pose in this frame: (R^T, -R^T p).
+  Pose inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }
   /// The 4x4 homogeneous matrix [R p; 0 1].
   Eigen::Matrix4d homogeneous() const {
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
