@@ -147,10 +147,7 @@ void bind_model(py::module_& m) {
   m.def(
       "rotation_log",
       [](const MatrixArg& R) {
-        const auto view = matrix_view(R, "rotation_log", "R");
-        if (view.rows() != 3 || view.cols() != 3)
-          throw DimensionError("rotation_log(): R has shape " + shape_text(R) + ", expected (3, 3)");
-        return Eigen::Vector3d(rotation_log(Eigen::Matrix3d(view)));
+        return Eigen::Vector3d(rotation_log(Eigen::Matrix3d(sized_matrix(R, 3, 3, "rotation_log", "R"))));
       },
       py::arg("R"), "log(R): the rotation vector (3,) with |w| <= pi of the rotation matrix R (3, 3)");
   m.def(
@@ -177,9 +174,7 @@ void bind_model(py::module_& m) {
   m.def(
       "pose_log",
       [](const MatrixArg& T) {
-        const auto view = matrix_view(T, "pose_log", "T");
-        if (view.rows() != 4 || view.cols() != 4)
-          throw DimensionError("pose_log(): T has shape " + shape_text(T) + ", expected (4, 4)");
+        const auto view = sized_matrix(T, 4, 4, "pose_log", "T");
         Pose pose;
         pose.rotation = view.topLeftCorner<3, 3>();
         pose.translation = view.topRightCorner<3, 1>();

@@ -8,6 +8,7 @@
 
 #include "../model/check_inputs.hpp"
 #include "ardl/spatial/rotation.hpp"
+#include "rotation_coefficients.hpp"
 
 namespace ardl {
 
@@ -26,10 +27,7 @@ void check_twist(const char* fn, const Motion& xi) {
 /// about 1e-16 / theta^2, 1e-16 / theta^4 and 1e-16 / theta^4 in a1, a2, a3, stays below that too.
 Eigen::Matrix3d left_coupling(const Eigen::Vector3d& rho, const Eigen::Vector3d& phi) {
   const double theta = phi.norm(), t2 = theta * theta, t4 = t2 * t2;
-  // (theta - sin theta) / theta^3, which multiplies terms of first order in theta
-  const double a1 = theta < 0.2 ? 1.0 / 6.0 - t2 / 120.0 + t4 / 5040.0 - t4 * t2 / 362880.0 +
-                                      t4 * t4 / 39916800.0
-                                : (theta - std::sin(theta)) / (t2 * theta);
+  const double a1 = detail::theta_minus_sin_over_cube(theta);
   // (theta^2 / 2 + cos theta - 1) / theta^4 = 2 (x - sin x)(x + sin x) / theta^4, x = theta / 2
   double a2;
   if (theta < 1e-2) {
@@ -49,6 +47,15 @@ Eigen::Matrix3d left_coupling(const Eigen::Vector3d& rho, const Eigen::Vector3d&
          a3 * (PRP * P + P * PRP);
 }
 
+/// [A 0; C A] (angular rows and columns first).
+Matrix6d lower_block_triangular(const Eigen::Matrix3d& A, const Eigen::Matrix3d& C) {
+  Matrix6d out = Matrix6d::Zero();
+  out.topLeftCorner<3, 3>() = A;
+  out.bottomRightCorner<3, 3>() = A;
+  out.bottomLeftCorner<3, 3>() = C;
+  return out;
+}
+
 }  // namespace
 
 Pose pose_exp(const Motion& xi) {
@@ -66,22 +73,13 @@ Motion pose_log(const Pose& T) {
 Eigen::Matrix<double, 6, 6> pose_right_jacobian(const Motion& xi) {
   check_twist("pose_right_jacobian", xi);
   // J_r(xi) = J_l(-xi).
-  const Eigen::Matrix3d J = rotation_right_jacobian(xi.angular);
-  Matrix6d out = Matrix6d::Zero();
-  out.topLeftCorner<3, 3>() = J;
-  out.bottomRightCorner<3, 3>() = J;
-  out.bottomLeftCorner<3, 3>() = left_coupling(-xi.linear, -xi.angular);
-  return out;
+  return lower_block_triangular(rotation_right_jacobian(xi.angular), left_coupling(-xi.linear, -xi.angular));
 }
 
 Eigen::Matrix<double, 6, 6> pose_right_jacobian_inverse(const Motion& xi) {
   check_twist("pose_right_jacobian_inverse", xi);
   const Eigen::Matrix3d J_inverse = rotation_right_jacobian_inverse(xi.angular);
-  Matrix6d out = Matrix6d::Zero();
-  out.topLeftCorner<3, 3>() = J_inverse;
-  out.bottomRightCorner<3, 3>() = J_inverse;
-  out.bottomLeftCorner<3, 3>() = -J_inverse * left_coupling(-xi.linear, -xi.angular) * J_inverse;
-  return out;
+  return lower_block_triangular(J_inverse, -J_inverse * left_coupling(-xi.linear, -xi.angular) * J_inverse);
 }
 
 }  // namespace ardl

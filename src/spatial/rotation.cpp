@@ -1,29 +1,19 @@
-// SO(3)'s exponential, logarithm and right Jacobian (include/ardl/spatial/rotation.hpp). Every
-// coefficient that is 0/0 at theta = 0 switches to its Taylor series below a threshold where the
-// series' first omitted term is below 1e-17 relative; above it the closed form has no
-// cancellation worse than 1e-11 relative on a term of size theta^2.
+// SO(3)'s exponential, logarithm and right Jacobian (include/ardl/spatial/rotation.hpp). The
+// coefficients that are 0/0 at theta = 0 are in rotation_coefficients.hpp; the one only the
+// inverse Jacobian needs is here.
 #include "ardl/spatial/rotation.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "../model/check_inputs.hpp"
+#include "rotation_coefficients.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/spatial/spatial.hpp"
 
 namespace ardl {
 
 namespace {
-
-/// (1 - cos theta) / theta^2, written 2 sin^2(theta / 2) / theta^2 (no cancellation near 0).
-double one_minus_cos_over_square(double theta) {
-  if (theta < 1e-4) return 0.5 - theta * theta / 24.0;
-  const double h = std::sin(0.5 * theta) / theta;
-  return 2.0 * h * h;
-}
-
-/// sin theta / theta.
-double sinc(double theta) { return theta < 1e-4 ? 1.0 - theta * theta / 6.0 : std::sin(theta) / theta; }
 
 /// log of the unit quaternion (w, v), |w| <= pi: the sign that puts w >= 0 (the shorter way).
 Eigen::Vector3d unit_quaternion_log(double w, Eigen::Vector3d v) {
@@ -40,14 +30,14 @@ Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w) {
   detail::check_finite("rotation_exp", "w", w);
   const double theta = w.norm();
   const Eigen::Matrix3d K = skew(w);
-  return Eigen::Matrix3d::Identity() + sinc(theta) * K + one_minus_cos_over_square(theta) * K * K;
+  return Eigen::Matrix3d::Identity() + detail::sinc(theta) * K + detail::one_minus_cos_over_square(theta) * K * K;
 }
 
 Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& w) {
   detail::check_finite("quaternion_exp", "w", w);
   const double theta = w.norm();
   // sin(theta / 2) / theta = sinc(theta / 2) / 2.
-  const Eigen::Vector3d v = 0.5 * sinc(0.5 * theta) * w;
+  const Eigen::Vector3d v = 0.5 * detail::sinc(0.5 * theta) * w;
   return Eigen::Quaterniond(std::cos(0.5 * theta), v.x(), v.y(), v.z());
 }
 
@@ -81,12 +71,10 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
 
 Eigen::Matrix3d rotation_right_jacobian(const Eigen::Vector3d& w) {
   detail::check_finite("rotation_right_jacobian", "w", w);
-  const double theta = w.norm(), t2 = theta * theta;
-  const double b = theta < 1e-2 ? 0.5 - t2 / 24.0 + t2 * t2 / 720.0 : one_minus_cos_over_square(theta);
-  const double c = theta < 1e-2 ? 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0
-                                : (theta - std::sin(theta)) / (t2 * theta);
+  const double theta = w.norm();
   const Eigen::Matrix3d K = skew(w);
-  return Eigen::Matrix3d::Identity() - b * K + c * K * K;
+  return Eigen::Matrix3d::Identity() - detail::one_minus_cos_over_square(theta) * K +
+         detail::theta_minus_sin_over_cube(theta) * K * K;
 }
 
 Eigen::Matrix3d rotation_right_jacobian_inverse(const Eigen::Vector3d& w) {

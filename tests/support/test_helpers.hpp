@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ardl/ardl.hpp"
@@ -89,6 +90,21 @@ inline Model planar_2r_model(const Planar2RSpec& a) {
 /// references: small matrices are compared at their own scale).
 inline double entrywise_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
+}
+
+/// The Jacobian of f at x by central differences, column k = (f(x + h e_k) - f(x - h e_k)) / 2h
+/// (x and f(x) fixed-size Eigen vectors).
+template <class F, class Derived>
+auto central_difference(F f, const Eigen::MatrixBase<Derived>& at, double h) {
+  using Vector = typename Derived::PlainObject;
+  const Vector x = at;
+  using Out = typename std::decay_t<decltype(f(x))>::PlainObject;
+  Eigen::Matrix<double, Out::RowsAtCompileTime, Vector::RowsAtCompileTime> J;
+  for (int k = 0; k < x.size(); ++k) {
+    const Vector e = h * Vector::Unit(k);
+    J.col(k) = (f(x + e) - f(x - e)) / (2.0 * h);
+  }
+  return J;
 }
 
 /// max |a - b| / max(1, max |b|).

@@ -10,11 +10,13 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "support/test_helpers.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/spatial/pose_exp.hpp"
 
 namespace {
 
+using ardl::test::central_difference;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
@@ -62,16 +64,6 @@ TEST(PoseExp, LogarithmInvertsTheExponentialBelowPi) {
   const ardl::Pose T = ardl::pose_exp({Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(1.0, 2.0, 3.0)});
   const ardl::Pose identity = T * T.inverse();
   EXPECT_LT(max_abs(identity.homogeneous() - Eigen::Matrix4d::Identity()), 1e-15);
-}
-
-template <class F>
-Matrix6d central_difference(F f, const Vector6d& x, double h) {
-  Matrix6d J;
-  for (int k = 0; k < 6; ++k) {
-    const Vector6d e = h * Vector6d::Unit(k);
-    J.col(k) = (f(x + e) - f(x - e)) / (2.0 * h);
-  }
-  return J;
 }
 
 TEST(PoseExp, RightJacobianIsTheDerivativeOfTheExponentialInTheBodyFrame) {

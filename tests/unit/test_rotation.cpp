@@ -10,11 +10,13 @@
 
 #include <Eigen/Geometry>
 
+#include "support/test_helpers.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/spatial/rotation.hpp"
 
 namespace {
 
+using ardl::test::central_difference;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
@@ -74,17 +76,6 @@ TEST(Rotation, LogarithmAtAndPastPiIsTheShorterRotation) {
     EXPECT_LT((ardl::rotation_log(angle_axis(theta * a)) - expected).norm(), 1e-14) << theta;
     EXPECT_LT((ardl::quaternion_log(ardl::quaternion_exp(theta * a)) - expected).norm(), 1e-14) << theta;
   }
-}
-
-/// Central difference of f: R^3 -> R^3 at x, column k.
-template <class F>
-Matrix3d central_difference(F f, const Vector3d& x, double h) {
-  Matrix3d J;
-  for (int k = 0; k < 3; ++k) {
-    const Vector3d e = h * Vector3d::Unit(k);
-    J.col(k) = (f(x + e) - f(x - e)) / (2.0 * h);
-  }
-  return J;
 }
 
 TEST(Rotation, RightJacobianIsTheDerivativeOfTheExponentialInTheBodyFrame) {
