@@ -59,6 +59,7 @@ set(ARDL_TEST_SOURCES
   unit/test_gain_kernels.cpp
   unit/test_rotation.cpp
   unit/test_pose_exp.cpp
+  unit/test_floating_base.cpp
   unit/test_fuzz_regressions.cpp
   unit/test_api_input_table.cpp
   unit/test_physical_identification.cpp
@@ -139,6 +140,7 @@ if(ARDL_BUILD_SIM)
     sim/test_sim_no_allocation.cpp
     sim/test_adaptive_control_mujoco.cpp
     sim/test_semi_parametric_mujoco.cpp
+    sim/test_floating_base_mujoco.cpp
     oracle/test_identification_mujoco.cpp)
   target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
   target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")

@@ -209,7 +209,10 @@ void bind_model(py::module_& m) {
       .value("Revolute", JointType::Revolute)
       .value("Continuous", JointType::Continuous, "revolute without position limits")
       .value("Prismatic", JointType::Prismatic)
-      .value("Fixed", JointType::Fixed, "merges the child link into its parent's body");
+      .value("Fixed", JointType::Fixed, "merges the child link into its parent's body")
+      .value("Spherical", JointType::Spherical, "unit quaternion (x, y, z, w); body angular velocity")
+      .value("Floating", JointType::Floating,
+             "position and unit quaternion (x, y, z, w); body twist [angular; linear]");
   py::class_<ModelBuilder>(m, "ModelBuilder",
                            "Builds a Model in code, validated like a URDF file (the loader uses it).")
       .def(py::init<std::string, std::string>(), py::arg("model_name") = "model", py::arg("source_file") = "")

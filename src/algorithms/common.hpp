@@ -12,8 +12,11 @@
 
 namespace ardl::detail {
 
-/// The workspace must have been made for a model of this shape.
+/// The workspace must have been made for a model of this shape; models with Spherical or
+/// Floating joints are refused (ModelError) by every function that calls this.
 void check_workspace(const char* function, const Model& model, const Workspace& ws);
+/// The same for the functions that take every joint kind (src/algorithms/multi_dof_dynamics.hpp).
+void check_workspace_any_joints(const char* function, const Model& model, const Workspace& ws);
 
 /// Size check (always) and finiteness check (when the workspace asks for it) of one argument.
 inline void check_arg(const char* function, const char* argument,
@@ -26,6 +29,7 @@ inline void check_arg(const char* function, const char* argument,
 inline void check_q(const char* f, const Eigen::Ref<const Eigen::VectorXd>& q, const Model& m,
                     const Workspace& ws) {
   check_arg(f, "q", q, m.nq(), "model.nq()", m, ws);
+  check_quaternions(f, "q", q.data(), m);
 }
 inline void check_v(const char* f, const char* name, const Eigen::Ref<const Eigen::VectorXd>& x,
                     const Model& m, const Workspace& ws) {
@@ -41,10 +45,19 @@ void check_output(const char* function, const char* argument, Eigen::Index rows,
                   Eigen::Index expected_rows, Eigen::Index expected_cols, const Model& model);
 int check_frame(const char* function, const Model& model, int frame);
 
-/// Fills scratch.X (X_i(q) = X_J(q) X_T) and scratch.S (the motion subspaces) for all bodies.
+/// Fills scratch.X (X_i(q) = X_J(q) X_T) and scratch.S (the motion subspaces of the
+/// single-coordinate joints; zero for the others, whose S is JointModel::subspace()) for all
+/// bodies.
 inline void update_joint_transforms(const Model& model, Scratch& s,
                                     const Eigen::Ref<const Eigen::VectorXd>& q) {
   const auto& joints = model.joint_models();
+  if (model.has_multi_dof_joints()) {
+    for (int i = 0; i < model.num_bodies(); ++i) {
+      s.X[i] = joints[i].transform(q.data());
+      s.S[i] = joints[i].single_dof() ? joints[i].motion_subspace() : Motion{};
+    }
+    return;
+  }
   compute_joint_sines(model, s.sines, q.data());
   for (int i = 0; i < model.num_bodies(); ++i) {
     s.X[i] = joint_transform(joints[i], s.sines, i, q.data());

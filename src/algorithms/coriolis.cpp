@@ -5,6 +5,7 @@
 #include "../spatial/matrix6.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "coriolis_base_frame.hpp"
 #include "../workspace/workspace_results.hpp"
 
@@ -121,12 +122,16 @@ namespace {
 void checked_coriolis_times_velocity(const char* fn, const Model& model, Workspace& ws,
                                      const VectorRef& q, const VectorRef& qd,
                                      const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> out) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "out", out.size(), 1, model.nv(), 1, model);
-  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, out);
+  if (model.has_multi_dof_joints())
+    detail::multi_dof_inverse_dynamics(model, ws.scratch(), q.data(), qd.data(), nullptr,
+                                       theta.data(), false, out.data());
+  else
+    detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, out);
 }
 
 /// coriolis_transpose_times_velocity_into() with the checks naming `fn`:

@@ -12,7 +12,7 @@ void velocities(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::Ve
 double kinetic_energy(const Model& model, Workspace& ws, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& theta) {
   const char* fn = "kinetic_energy";
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
@@ -32,7 +32,7 @@ double kinetic_energy(const Model& model, Workspace& ws, const VectorRef& q, con
 double potential_energy(const Model& model, Workspace& ws, const VectorRef& q,
                         const VectorRef& theta) {
   const char* fn = "potential_energy";
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
   auto& s = ws.scratch();

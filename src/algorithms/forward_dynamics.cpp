@@ -14,6 +14,7 @@
 #include "ardl/algorithms/dynamics.hpp"
 #include "../kernels/joint_motion.hpp"
 #include "common.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "forward_dynamics_reference.hpp"
 
 namespace ardl {
@@ -354,13 +355,16 @@ namespace {
 void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                               const VectorRef& qd, const VectorRef& tau, const VectorRef& theta,
                               Eigen::Ref<Eigen::VectorXd> qdd) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "tau", tau, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "qdd", qdd.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
+  if (model.has_multi_dof_joints())
+    return detail::multi_dof_forward_dynamics(fn, model, s, q.data(), qd.data(), tau.data(),
+                                              theta.data(), qdd.data());
   if (!detail::articulated_body_fast(model, s, q, qd, tau, theta, qdd))
     detail::forward_dynamics_reference(fn, model, s, q, qd, tau, theta, qdd);
 }

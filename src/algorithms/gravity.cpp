@@ -1,6 +1,7 @@
 // Gravity torques: RNEA with qd = qdd = 0, where only the linear accelerations are non-zero.
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "../workspace/workspace_results.hpp"
 
 namespace ardl {
@@ -10,11 +11,16 @@ namespace {
 /// gravity_torques_into() with the checks naming `fn`.
 void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                              const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> g) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "g", g.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
+  if (model.has_multi_dof_joints()) {
+    detail::multi_dof_inverse_dynamics(model, s, q.data(), nullptr, nullptr, theta.data(), true,
+                                       g.data());
+    return;
+  }
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   const Eigen::Vector3d a0 = -model.gravity();

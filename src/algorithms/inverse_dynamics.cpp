@@ -1,6 +1,7 @@
 // Recursive Newton-Euler inverse dynamics and its Slotine-Li form (docs/algorithms.md §1.2, §3.2).
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "../kernels/inertia_products.hpp"
 #include "../kernels/joint_motion.hpp"
 #include "rnea_passes.hpp"
@@ -99,13 +100,17 @@ namespace {
 void checked_inverse_dynamics(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                               const VectorRef& qd, const VectorRef& qdd, const VectorRef& theta,
                               Eigen::Ref<Eigen::VectorXd> tau) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
-  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
+  if (model.has_multi_dof_joints())
+    detail::multi_dof_inverse_dynamics(model, ws.scratch(), q.data(), qd.data(), qdd.data(),
+                                       theta.data(), true, tau.data());
+  else
+    detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
 }
 
 }  // namespace

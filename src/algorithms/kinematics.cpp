@@ -28,7 +28,7 @@ void velocities(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::Ve
   const auto& bodies = model.bodies();
   for (int i = 0; i < model.num_bodies(); ++i) {
     const int p = bodies[i].parent;
-    s.v[i] = s.S[i] * qd[model.joint_model(i).idx_v()];
+    s.v[i] = model.joint_model(i).velocity(qd.data());
     if (p >= 0) s.v[i] += s.X[i].apply(s.v[p]);
   }
 }
@@ -43,7 +43,7 @@ Pose frame_world_pose(const Model& model, const Scratch& s, int frame) {
 
 const std::vector<Pose>& forward_kinematics(const Model& model, Workspace& ws,
                                             const Eigen::Ref<const Eigen::VectorXd>& q) {
-  detail::check_workspace("forward_kinematics", model, ws);
+  detail::check_workspace_any_joints("forward_kinematics", model, ws);
   detail::check_q("forward_kinematics", q, model, ws);
   detail::world_poses(model, ws.scratch(), q);
   detail::results(ws).body_poses = ws.scratch().world;
@@ -52,7 +52,7 @@ const std::vector<Pose>& forward_kinematics(const Model& model, Workspace& ws,
 
 Pose frame_pose(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                 int frame) {
-  detail::check_workspace("frame_pose", model, ws);
+  detail::check_workspace_any_joints("frame_pose", model, ws);
   detail::check_q("frame_pose", q, model, ws);
   detail::check_frame("frame_pose", model, frame);
   detail::world_poses(model, ws.scratch(), q);
@@ -62,7 +62,7 @@ Pose frame_pose(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen:
 const std::vector<Motion>& body_velocities(const Model& model, Workspace& ws,
                                            const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const Eigen::Ref<const Eigen::VectorXd>& qd) {
-  detail::check_workspace("body_velocities", model, ws);
+  detail::check_workspace_any_joints("body_velocities", model, ws);
   detail::check_q("body_velocities", q, model, ws);
   detail::check_v("body_velocities", "qd", qd, model, ws);
   detail::update_joint_transforms(model, ws.scratch(), q);
@@ -74,7 +74,7 @@ const std::vector<Motion>& body_velocities(const Model& model, Workspace& ws,
 Motion frame_velocity(const Model& model, Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, int frame,
                       ReferenceFrame reference) {
-  detail::check_workspace("frame_velocity", model, ws);
+  detail::check_workspace_any_joints("frame_velocity", model, ws);
   detail::check_q("frame_velocity", q, model, ws);
   detail::check_v("frame_velocity", "qd", qd, model, ws);
   detail::check_frame("frame_velocity", model, frame);

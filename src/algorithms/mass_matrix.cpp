@@ -4,6 +4,7 @@
 #include "ardl/algorithms/dynamics.hpp"
 #include "../kernels/axis_products.hpp"
 #include "common.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "mass_matrix_base_frame.hpp"
 #include "../workspace/workspace_results.hpp"
 
@@ -55,11 +56,14 @@ namespace {
 /// mass_matrix_into() with the checks naming `fn`.
 void checked_mass_matrix(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                          const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> M) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "M", M.rows(), M.cols(), model.nv(), model.nv(), model);
-  detail::mass_matrix_base_frame(model, ws.scratch(), q.data(), theta.data(), M);
+  if (model.has_multi_dof_joints())
+    detail::multi_dof_mass_matrix(model, ws.scratch(), q.data(), theta.data(), M);
+  else
+    detail::mass_matrix_base_frame(model, ws.scratch(), q.data(), theta.data(), M);
 }
 
 }  // namespace

@@ -34,6 +34,8 @@ void check_positive_gains(const char* who, const char* argument, const Eigen::Ve
 
 Controller::Controller(const Model& model, const TrackingGains& gains, const char* who)
     : model_(model), gains_(gains) {
+  // The tracking errors q_d - q and the laws built on them are those of single-coordinate joints.
+  if (model.has_multi_dof_joints()) detail::throw_multi_dof_unsupported(who, model);
   check_positive_gains(who, "gains.lambda", gains.lambda, model);
   check_positive_gains(who, "gains.kd", gains.kd, model);
   const int n = model.nv();

@@ -21,7 +21,7 @@ Workspace::Workspace(const Model& model, int regressor_columns)
       regressor_product_(Eigen::VectorXd::Zero(regressor_columns)),
       nv_(model.nv()),
       nb_(model.num_bodies()),
-      scratch_(std::make_unique<detail::Scratch>(model.num_bodies())) {}
+      scratch_(std::make_unique<detail::Scratch>(model.num_bodies(), model.has_multi_dof_joints())) {}
 
 Workspace::~Workspace() = default;
 Workspace::Workspace(Workspace&&) noexcept = default;

@@ -153,9 +153,11 @@ JointType joint_type_of(const urdf::Joint& j, const std::string& type_text, cons
     case urdf::Joint::CONTINUOUS: return JointType::Continuous;
     case urdf::Joint::PRISMATIC: return JointType::Prismatic;
     case urdf::Joint::FIXED: return JointType::Fixed;
+    case urdf::Joint::FLOATING: return JointType::Floating;
     default:
       throw ModelError("joint type '" + type_text +
-                           "' is not supported (supported: revolute, continuous, prismatic, fixed)",
+                           "' is not supported (supported: revolute, continuous, prismatic, fixed, "
+                           "floating)",
                        file, "joint '" + j.name + "'", line);
   }
 }

@@ -12,6 +12,32 @@ void throw_size(const char* function, const char* argument, Eigen::Index actual,
   throw DimensionError(s.str());
 }
 
+void throw_non_unit_quaternion(const char* function, const char* argument, const Model& model,
+                               int body, double norm) {
+  const JointModel& J = model.joint_model(body);
+  const int at = J.idx_q() + (J.type() == JointType::Floating ? 3 : 0);
+  std::ostringstream s;
+  s.precision(17);
+  s << function << "(): the quaternion of " << to_string(J.type()) << " joint '"
+    << model.bodies()[static_cast<std::size_t>(body)].joint_name << "' (" << argument << "[" << at
+    << ".." << at + 3 << "]) has norm " << norm << ", not 1 within " << kQuaternionNormTolerance
+    << " (normalize() makes it a unit quaternion) (model \"" << model.name() << "\")";
+  throw InvalidArgumentError(s.str());
+}
+
+void throw_multi_dof_unsupported(const char* function, const Model& model) {
+  std::string joint;
+  for (const Body& b : model.bodies())
+    if (!is_single_dof(b.joint_type)) {
+      joint = std::string(to_string(b.joint_type)) + " joint '" + b.joint_name + "'";
+      break;
+    }
+  throw ModelError(std::string(function) + "(): supports revolute, continuous and prismatic joints "
+                   "only, and model \"" + model.name() + "\" has the " + joint +
+                   " (docs/conventions.md, \"Floating base\", lists the functions that take "
+                   "spherical and floating joints)");
+}
+
 void throw_non_finite(const char* function, const char* argument, Eigen::Index index,
                       double value, const Model& model) {
   std::ostringstream s;

@@ -52,6 +52,29 @@ void check_finite(const char* function, const char* argument, const Eigen::Dense
     }
 }
 
+[[noreturn]] void throw_non_unit_quaternion(const char* function, const char* argument,
+                                            const Model& model, int body, double norm);
+
+/// Every Spherical and Floating joint's quaternion in q (size nq, finite) has | |q_i| - 1 | <=
+/// kQuaternionNormTolerance; InvalidArgumentError naming the joint otherwise. Free for models
+/// without such joints.
+inline void check_quaternions(const char* function, const char* argument, const double* q,
+                              const Model& model) {
+  if (!model.has_multi_dof_joints()) return;
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& J = model.joint_model(i);
+    if (J.single_dof()) continue;
+    const double* c = q + J.idx_q() + (J.type() == JointType::Floating ? 3 : 0);
+    const double norm = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance))
+      throw_non_unit_quaternion(function, argument, model, i, norm);
+  }
+}
+
+/// ModelError for a model with Spherical or Floating joints in a function that supports only
+/// single-coordinate joints (docs/conventions.md, "Floating base", lists the ones that do).
+[[noreturn]] void throw_multi_dof_unsupported(const char* function, const Model& model);
+
 /// value > 0 and finite; InvalidArgumentError otherwise.
 inline void check_positive_finite(const char* function, const char* argument, double value) {
   if (!(value > 0.0 && std::isfinite(value)))

@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
+#include "ardl/spatial/pose_exp.hpp"
+#include "ardl/spatial/rotation.hpp"
 #include "check_inputs.hpp"
 #include "sampling_range.hpp"
 
@@ -21,6 +25,28 @@ double wrapped_angle(double x) {
 void check_configuration(const char* fn, const char* name, const VectorRef& q, const Model& model) {
   detail::check_size(fn, name, q.size(), model.nq(), "model.nq()", model);
   detail::check_finite(fn, name, q, model);
+  detail::check_quaternions(fn, name, q.data(), model);
+}
+
+/// The joint's quaternion in q (x, y, z, w at q[at..at + 3]), normalised.
+Eigen::Quaterniond quaternion_at(const VectorRef& q, int at) {
+  return Eigen::Quaterniond(q[at + 3], q[at], q[at + 1], q[at + 2]).normalized();
+}
+
+void store_quaternion(const Eigen::Quaterniond& r, Eigen::Ref<Eigen::VectorXd> q, int at) {
+  q.segment<4>(at) = r.coeffs();  // Eigen's coefficient order is (x, y, z, w)
+}
+
+/// A floating joint's pose in q: rotation and position of the body frame in the joint frame.
+Pose pose_at(const VectorRef& q, int at) {
+  return {quaternion_at(q, at + 3).toRotationMatrix(), q.segment<3>(at)};
+}
+
+/// The joint's velocity coordinates as a body twist (Spherical: angular only).
+Motion twist_at(const JointModel& joint, const VectorRef& v, double dt) {
+  const int iv = joint.idx_v();
+  if (joint.type() == JointType::Spherical) return {v.segment<3>(iv) * dt, Eigen::Vector3d::Zero()};
+  return {v.segment<3>(iv) * dt, v.segment<3>(iv + 3) * dt};
 }
 
 void check_velocity(const char* fn, const char* name, const VectorRef& v, const Model& model) {
@@ -30,7 +56,12 @@ void check_velocity(const char* fn, const char* name, const VectorRef& v, const 
 
 }  // namespace
 
-Eigen::VectorXd neutral_configuration(const Model& model) { return Eigen::VectorXd::Zero(model.nq()); }
+Eigen::VectorXd neutral_configuration(const Model& model) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
+  for (const JointModel& joint : model.joint_models())
+    if (!joint.single_dof()) q[joint.idx_q() + joint.nq() - 1] = 1.0;  // the identity quaternion's w
+  return q;
+}
 
 void integrate_into(const Model& model, const VectorRef& q, const VectorRef& v, double dt,
                     Eigen::Ref<Eigen::VectorXd> q_out) {
@@ -48,6 +79,21 @@ void integrate_into(const Model& model, const VectorRef& q, const VectorRef& v, 
       case JointType::Fixed:
         q_out[iq] = q[iq] + v[iv] * dt;
         break;
+      case JointType::Spherical:
+        // R exp(w dt): the body-frame angular velocity turns the body about its own axes.
+        store_quaternion((quaternion_at(q, iq) * quaternion_exp(v.segment<3>(iv) * dt)).normalized(),
+                         q_out, iq);
+        break;
+      case JointType::Floating: {
+        // T exp(xi dt): the body twist moves the body along its own axes (docs/conventions.md).
+        // The rotation part of exp(xi dt) is exp(w dt), composed as quaternions so that the
+        // quaternion moves continuously (no sign jump).
+        const Eigen::Quaterniond r = quaternion_at(q, iq + 3);
+        const Pose step = pose_exp(twist_at(joint, v, dt));
+        q_out.segment<3>(iq) = q.segment<3>(iq) + r.toRotationMatrix() * step.translation;
+        store_quaternion((r * quaternion_exp(v.segment<3>(iv) * dt)).normalized(), q_out, iq + 3);
+        break;
+      }
     }
   }
 }
@@ -75,6 +121,15 @@ void difference_into(const Model& model, const VectorRef& q0, const VectorRef& q
       case JointType::Fixed:
         v_out[iv] = q1[iq] - q0[iq];
         break;
+      case JointType::Spherical:
+        v_out.segment<3>(iv) = quaternion_log(quaternion_at(q0, iq).conjugate() * quaternion_at(q1, iq));
+        break;
+      case JointType::Floating: {
+        const Motion xi = pose_log(pose_at(q0, iq).inverse() * pose_at(q1, iq));
+        v_out.segment<3>(iv) = xi.angular;
+        v_out.segment<3>(iv + 3) = xi.linear;
+        break;
+      }
     }
   }
 }
@@ -85,8 +140,27 @@ Eigen::VectorXd difference(const Model& model, const VectorRef& q0, const Vector
   return out;
 }
 
+namespace {
+
+/// A rotation drawn uniformly (Haar measure on SO(3)): a normalised 4-vector of independent
+/// standard normal entries.
+Eigen::Quaterniond uniform_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Vector4d x;
+  do {
+    for (int k = 0; k < 4; ++k) x[k] = normal(rng);
+  } while (x.norm() < 1e-6);
+  x.normalize();
+  return Eigen::Quaterniond(x[3], x[0], x[1], x[2]);
+}
+
+}  // namespace
+
 Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng) {
   Eigen::VectorXd q(model.nq());
+  // A floating joint's position: within 1 m of its joint frame's origin on each axis (the 2 m
+  // window of translations).
+  std::uniform_real_distribution<double> position(-1.0, 1.0);
   for (int i = 0; i < model.num_bodies(); ++i) {
     const JointModel& joint = model.joint_model(i);
     const detail::SamplingRange r = detail::sampling_range(model.body(i));
@@ -98,16 +172,43 @@ Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng) {
       case JointType::Fixed:
         q[joint.idx_q()] = window(rng);
         break;
+      case JointType::Floating:
+        for (int k = 0; k < 3; ++k) q[joint.idx_q() + k] = position(rng);
+        store_quaternion(uniform_rotation(rng), q, joint.idx_q() + 3);
+        break;
+      case JointType::Spherical:
+        store_quaternion(uniform_rotation(rng), q, joint.idx_q());
+        break;
     }
   }
   return q;
 }
 
 Eigen::VectorXd normalize(const Model& model, const VectorRef& q) {
-  check_configuration("normalize", "q", q, model);
+  const char* fn = "normalize";
+  detail::check_size(fn, "q", q.size(), model.nq(), "model.nq()", model);
+  detail::check_finite(fn, "q", q, model);
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& joint = model.joint_model(i);
+    if (joint.single_dof()) continue;
+    const double norm = q.segment<4>(joint.idx_q() + joint.nq() - 4).norm();
+    if (!(norm > 1e-6))
+      throw InvalidArgumentError("normalize(): the quaternion of " +
+                                 std::string(to_string(joint.type())) + " joint '" +
+                                 model.body(i).joint_name + "' has norm " + std::to_string(norm) +
+                                 ": it gives no rotation (model \"" + model.name() + "\")");
+  }
   Eigen::VectorXd out = q;
-  for (const JointModel& joint : model.joint_models())
+  for (const JointModel& joint : model.joint_models()) {
     if (joint.type() == JointType::Continuous) out[joint.idx_q()] = wrapped_angle(q[joint.idx_q()]);
+    if (!joint.single_dof()) {
+      // The quaternion with unit norm and w >= 0 (q and -q are the same rotation).
+      const int at = joint.idx_q() + joint.nq() - 4;
+      Eigen::Quaterniond r = quaternion_at(q, at);
+      if (r.w() < 0.0) r.coeffs() = -r.coeffs();
+      store_quaternion(r, out, at);
+    }
+  }
   return out;
 }
 

@@ -3,6 +3,8 @@
 #include "ardl/core/errors.hpp"
 #include "check_inputs.hpp"
 
+#include <limits>
+
 namespace ardl {
 
 const char* to_string(JointType type) {
@@ -11,6 +13,8 @@ const char* to_string(JointType type) {
     case JointType::Continuous: return "continuous";
     case JointType::Prismatic: return "prismatic";
     case JointType::Fixed: return "fixed";
+    case JointType::Spherical: return "spherical";
+    case JointType::Floating: return "floating";
   }
   return "unknown";
 }
@@ -108,34 +112,48 @@ Model Model::with_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta) con
 }
 
 namespace {
+/// get(body) on each of the body's velocity coordinates (size nv).
 template <class Get>
-Eigen::VectorXd per_joint(const std::vector<Body>& bodies, Get get) {
-  Eigen::VectorXd x(bodies.size());
-  for (std::size_t i = 0; i < bodies.size(); ++i) x[i] = get(bodies[i]);
+Eigen::VectorXd per_velocity(const Model& model, Get get) {
+  Eigen::VectorXd x(model.nv());
+  for (int i = 0; i < model.num_bodies(); ++i)
+    x.segment(model.idx_vs()[i], model.nvs()[i]).setConstant(get(model.bodies()[i]));
   return x;
 }
+/// get(body) on a single-coordinate joint's position, +-infinity (`none`) on the coordinates of
+/// spherical and floating joints (size nq).
+template <class Get>
+Eigen::VectorXd per_position(const Model& model, Get get, double none) {
+  Eigen::VectorXd x(model.nq());
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = model.bodies()[i];
+    x.segment(model.idx_qs()[i], model.nqs()[i]).setConstant(is_single_dof(b.joint_type) ? get(b) : none);
+  }
+  return x;
+}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 Eigen::VectorXd Model::lower_position_limits() const {
-  return per_joint(bodies_, [](const Body& b) { return b.limits.lower; });
+  return per_position(*this, [](const Body& b) { return b.limits.lower; }, -kInf);
 }
 Eigen::VectorXd Model::upper_position_limits() const {
-  return per_joint(bodies_, [](const Body& b) { return b.limits.upper; });
+  return per_position(*this, [](const Body& b) { return b.limits.upper; }, kInf);
 }
 Eigen::VectorXd Model::velocity_limits() const {
-  return per_joint(bodies_, [](const Body& b) { return b.limits.velocity; });
+  return per_velocity(*this, [](const Body& b) { return b.limits.velocity; });
 }
 Eigen::VectorXd Model::effort_limits() const {
-  return per_joint(bodies_, [](const Body& b) { return b.limits.effort; });
+  return per_velocity(*this, [](const Body& b) { return b.limits.effort; });
 }
 Eigen::VectorXd Model::damping() const {
-  return per_joint(bodies_, [](const Body& b) { return b.dynamics.damping; });
+  return per_velocity(*this, [](const Body& b) { return b.dynamics.damping; });
 }
 Eigen::VectorXd Model::friction() const {
-  return per_joint(bodies_, [](const Body& b) { return b.dynamics.friction; });
+  return per_velocity(*this, [](const Body& b) { return b.dynamics.friction; });
 }
 Eigen::VectorXd Model::armature() const {
-  return per_joint(bodies_, [](const Body& b) { return b.dynamics.armature; });
+  return per_velocity(*this, [](const Body& b) { return b.dynamics.armature; });
 }
 
 void Model::index_joints() {
@@ -144,6 +162,7 @@ void Model::index_joints() {
   idx_qs_.assign(nb, 0), idx_vs_.assign(nb, 0), nqs_.assign(nb, 0), nvs_.assign(nb, 0);
   parents_.assign(nb, -1), depths_.assign(nb, 0), subtree_ends_.assign(nb, 0);
   nq_ = nv_ = 0;
+  multi_dof_ = false;
   chain_prefix_ = 0;
   bool chain = true;
   for (std::size_t i = 0; i < nb; ++i) {
@@ -152,6 +171,7 @@ void Model::index_joints() {
     const JointModel& J = joints_.back();
     idx_qs_[i] = J.idx_q(), idx_vs_[i] = J.idx_v(), nqs_[i] = J.nq(), nvs_[i] = J.nv();
     nq_ += J.nq(), nv_ += J.nv();
+    multi_dof_ = multi_dof_ || !is_single_dof(b.joint_type);
     parents_[i] = b.parent;
     depths_[i] = b.parent >= 0 ? depths_[static_cast<std::size_t>(b.parent)] + 1 : 0;
     subtree_ends_[i] = b.subtree_end;

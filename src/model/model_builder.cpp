@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -101,6 +102,17 @@ void check_joint(const JointSpec& j, const std::string& file,
       j.origin.rotation.determinant() < 0)
     fail("origin rotation is not a rotation matrix");
   if (j.type == JointType::Fixed) return;
+  const auto& L = j.limits;
+  if (std::isnan(L.velocity) || std::isnan(L.effort)) fail("limits contain NaN");
+  if (L.velocity < 0 || L.effort < 0) fail("velocity and effort limits must be non-negative");
+  if (!std::isfinite(j.dynamics.damping) || !std::isfinite(j.dynamics.friction) ||
+      !std::isfinite(j.dynamics.armature) || j.dynamics.damping < 0 || j.dynamics.friction < 0 ||
+      j.dynamics.armature < 0)
+    fail("damping, friction and armature must be finite and non-negative");
+  // Spherical and floating joints have no axis and no position limits (an axis or position
+  // limits, if given, are not used); their velocity and effort limits and dynamics apply to each
+  // coordinate.
+  if (!is_single_dof(j.type)) return;
   const double n = j.axis.norm();
   const std::string axis = "axis (" + format_number(j.axis.x()) + ", " + format_number(j.axis.y()) +
                            ", " + format_number(j.axis.z()) + ")";
@@ -110,9 +122,7 @@ void check_joint(const JointSpec& j, const std::string& file,
   if (std::abs(n - 1.0) > 1e-6)
     remark(ModelDiagnostic::Kind::NormalizedAxis,
            axis + " has norm " + format_number(n) + "; normalised to unit length");
-  const auto& L = j.limits;
-  if (std::isnan(L.lower) || std::isnan(L.upper) || std::isnan(L.velocity) || std::isnan(L.effort))
-    fail("limits contain NaN");
+  if (std::isnan(L.lower) || std::isnan(L.upper)) fail("limits contain NaN");
   if (L.lower > L.upper)
     fail("lower limit " + format_number(L.lower) + " is above upper limit " + format_number(L.upper));
   if (L.lower == L.upper && j.type != JointType::Continuous)
@@ -120,11 +130,6 @@ void check_joint(const JointSpec& j, const std::string& file,
            "lower = upper = " + format_number(L.lower) +
                " (an exporter's placeholder?): read as no position limits where states are sampled "
                "(base parameters, excitation)");
-  if (L.velocity < 0 || L.effort < 0) fail("velocity and effort limits must be non-negative");
-  if (!std::isfinite(j.dynamics.damping) || !std::isfinite(j.dynamics.friction) ||
-      !std::isfinite(j.dynamics.armature) || j.dynamics.damping < 0 || j.dynamics.friction < 0 ||
-      j.dynamics.armature < 0)
-    fail("damping, friction and armature must be finite and non-negative");
 }
 
 /// A mimic joint: refused (MimicJoints::Reject), or kept as an independent coordinate with a
@@ -143,6 +148,9 @@ void check_mimic(const JointSpec& j, const std::vector<JointSpec>& joints,
   if (m.joint == j.name) fail("<mimic> names the joint itself");
   if (j.type == JointType::Fixed || joints[followed->second].type == JointType::Fixed)
     fail("<mimic> couples a fixed joint ('" + (j.type == JointType::Fixed ? j.name : m.joint) + "')");
+  if (!is_single_dof(j.type) || !is_single_dof(joints[followed->second].type))
+    fail("<mimic> couples a joint with several coordinates ('" +
+         (!is_single_dof(j.type) ? j.name : m.joint) + "')");
   if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset))
     fail("<mimic> multiplier " + format_number(m.multiplier) + " and offset " +
          format_number(m.offset) + " must be finite");
@@ -161,7 +169,44 @@ void check_mimic(const JointSpec& j, const std::vector<JointSpec>& joints,
 
 }  // namespace
 
+ModelBuilder ModelBuilder::with_root_joint(JointType type) const {
+  if (type != JointType::Floating && type != JointType::Spherical)
+    throw ModelError(std::string("root joint '") + to_string(type) +
+                         "' is not a choice (fixed, floating or spherical)",
+                     source_);
+  // The root link: the one link that is no joint's child (build() reports any other topology).
+  std::set<std::string> children;
+  for (const JointSpec& j : joints_) children.insert(j.child);
+  std::vector<std::string> roots;
+  for (const LinkSpec& l : links_)
+    if (!children.count(l.name)) roots.push_back(l.name);
+  if (roots.size() != 1) return *this;
+  auto taken = [&](const std::string& name, auto member) {
+    for (const auto& x : member) if (x.name == name) return true;
+    return false;
+  };
+  std::string world = "world", joint = "root_joint";
+  while (taken(world, links_)) world += "_";
+  while (taken(joint, joints_)) joint += "_";
+  ModelBuilder b = *this;
+  LinkSpec base;
+  base.name = world;
+  b.add_link(base);
+  JointSpec root;
+  root.name = joint;
+  root.type = type;
+  root.parent = world;
+  root.child = roots.front();
+  b.add_joint(root);
+  return b;
+}
+
 Model ModelBuilder::build(const ModelCheckOptions& options) const {
+  if (options.root_joint != JointType::Fixed) {
+    ModelCheckOptions fixed = options;
+    fixed.root_joint = JointType::Fixed;
+    return with_root_joint(options.root_joint).build(fixed);
+  }
   const std::string& file = source_;
   std::vector<ModelDiagnostic> diagnostics;
   auto remark = [&](ModelDiagnostic::Kind kind, const std::string& element, int line,
@@ -267,9 +312,9 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
       b.joint_type = j.type;
       b.parent = host;
       b.joint_placement = Transform::from_pose(joint_pose.rotation, joint_pose.translation);
-      b.axis = j.axis.normalized();
+      b.axis = is_single_dof(j.type) ? Eigen::Vector3d(j.axis.normalized()) : Eigen::Vector3d::UnitZ();
       b.limits = j.limits;
-      if (j.type == JointType::Continuous) {
+      if (j.type != JointType::Revolute && j.type != JointType::Prismatic) {
         b.limits.lower = -std::numeric_limits<double>::infinity();
         b.limits.upper = std::numeric_limits<double>::infinity();
       }

@@ -5,6 +5,7 @@
 
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
+#include "../model/check_inputs.hpp"
 
 namespace ardl {
 
@@ -18,6 +19,8 @@ ParameterLayout ParameterLayout::inertial(const Model& model) {
 ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
                                                        const JointParameterOptions& o) {
   const char* fn = "ParameterLayout::with_joint_parameters()";
+  if (model.has_multi_dof_joints())
+    detail::throw_multi_dof_unsupported("ParameterLayout::with_joint_parameters", model);
   if (o.coulomb && !(o.coulomb_width > 0.0 && std::isfinite(o.coulomb_width)))
     throw InvalidArgumentError(std::string(fn) + ": coulomb_width must be positive and finite");
   if (!o.coulomb_widths.empty() && static_cast<int>(o.coulomb_widths.size()) != model.nv())

@@ -15,6 +15,9 @@ bool positive(double x) { return x > 0.0 && !std::isnan(x); }
 
 FourierTrajectory::FourierTrajectory(const Model& model, const FourierTrajectoryOptions& o) {
   const char* fn = "FourierTrajectory";
+  if (model.has_multi_dof_joints())
+    throw ModelError(std::string(fn) + ": a joint-space Fourier series needs single-coordinate "
+                     "joints; model \"" + model.name() + "\" has spherical or floating ones");
   if (!(positive(o.period) && std::isfinite(o.period)) || o.harmonics < 1 ||
       !(positive(o.position_margin) && o.position_margin <= 1.0) ||
       !(positive(o.velocity_margin) && o.velocity_margin <= 1.0) || !positive(o.max_amplitude))

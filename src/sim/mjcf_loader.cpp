@@ -36,13 +36,14 @@ void check_representable(const mjModel* m, const std::string& file) {
   if (m->neq > 0)
     throw ModelError("equality constraints are not supported (closed loops, coupled joints)", file,
                      "equality '" + name_of(m, mjOBJ_EQUALITY, 0, "0") + "'");
-  for (int j = 0; j < m->njnt; ++j) {
-    const int type = m->jnt_type[j];
-    if (type == mjJNT_FREE || type == mjJNT_BALL)
-      throw ModelError(std::string(type == mjJNT_FREE ? "free" : "ball") +
-                           " joints are not supported yet (fixed-base models with hinge and "
-                           "slide joints only)",
-                       file, "joint '" + name_of(m, mjOBJ_JOINT, j, std::to_string(j)) + "'");
+}
+
+JointType joint_type(const mjModel* m, int j) {
+  switch (m->jnt_type[j]) {
+    case mjJNT_FREE: return JointType::Floating;
+    case mjJNT_BALL: return JointType::Spherical;
+    case mjJNT_SLIDE: return JointType::Prismatic;
+    default: return m->jnt_limited[j] ? JointType::Revolute : JointType::Continuous;
   }
 }
 
@@ -78,19 +79,26 @@ Model load_mjcf(const std::string& path, const ModelCheckOptions& options) {
       const int j = first + k;
       const int dof = m->jnt_dofadr[j];
       const std::string joint = name_of(m.get(), mjOBJ_JOINT, j, body + "_joint" + std::to_string(k));
-      const Eigen::Vector3d joint_anchor = vector(m->jnt_pos + 3 * j);
+      // A free joint's anchor does not move its body (MuJoCo ignores it in the kinematics).
+      const Eigen::Vector3d joint_anchor =
+          m->jnt_type[j] == mjJNT_FREE ? Eigen::Vector3d::Zero() : vector(m->jnt_pos + 3 * j);
       JointSpec spec;
       spec.name = joint;
-      spec.type = m->jnt_type[j] == mjJNT_SLIDE ? JointType::Prismatic
-                  : m->jnt_limited[j]           ? JointType::Revolute
-                                                : JointType::Continuous;
+      spec.type = joint_type(m.get(), j);
       spec.parent = from;
       spec.child = k + 1 == count ? body : body + "/" + joint;
       spec.origin.rotation = k == 0 ? placement.rotation : Eigen::Matrix3d::Identity();
       spec.origin.translation = k == 0 ? Eigen::Vector3d(placement.translation + placement.rotation * joint_anchor)
                                        : Eigen::Vector3d(joint_anchor - at);
+      if (spec.type == JointType::Floating) {
+        // The body frame is the free joint's pose in the world (MuJoCo's qpos; its compiler
+        // allows free joints only alone in a child of the world, at most 6 dofs per body).
+        spec.origin = Pose{};
+        placement = Pose{};
+      }
       spec.axis = vector(m->jnt_axis + 3 * j);
-      if (m->jnt_limited[j]) {
+      // A ball joint's range bounds its rotation angle: not a coordinate's window (not carried).
+      if (m->jnt_limited[j] && is_single_dof(spec.type)) {
         spec.limits.lower = m->jnt_range[2 * j];
         spec.limits.upper = m->jnt_range[2 * j + 1];
       }

@@ -60,6 +60,9 @@ const char* mujoco_joint_kind(int type) {
 Simulation::Simulation(const Model& model, const std::string& mujoco_file,
                        const SimulationOptions& options)
     : model_(model), options_(options) {
+  if (model.has_multi_dof_joints())
+    throw ModelError("Simulation: models with spherical or floating joints are not simulated yet "
+                     "(model \"" + model.name() + "\")");
   const int nv = model.nv();
   if (!(options.control_rate_hz > 0.0 && std::isfinite(options.control_rate_hz)))
     throw InvalidArgumentError("Simulation: control_rate_hz (" + text(options.control_rate_hz) +

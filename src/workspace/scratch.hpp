@@ -8,6 +8,7 @@
 #include "ardl/spatial/spatial.hpp"
 #include "../kernels/joint_sines.hpp"
 #include "articulated_body_scratch.hpp"
+#include "multi_dof_scratch.hpp"
 #include "../spatial/matrix6.hpp"
 
 namespace ardl::detail {
@@ -110,12 +111,13 @@ struct CoriolisScratch {
 };
 
 struct Scratch {
-  explicit Scratch(int nb)
+  /// Scratch for a model of nb bodies; `multi_dof`: it has Spherical or Floating joints.
+  Scratch(int nb, bool multi_dof)
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb), gravity_blocks(nb),
         row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), crba(nb),
-        coriolis(nb), articulated(nb) {}
+        coriolis(nb), articulated(nb), multi_dof(multi_dof ? nb : 0) {}
 
   std::vector<Transform> X;      // parent -> body at the current q
   std::vector<Motion> S;         // joint motion subspace (body coordinates)
@@ -140,6 +142,7 @@ struct Scratch {
   MassMatrixScratch crba;        // mass matrix; its stage also serves the Coriolis matrix
   CoriolisScratch coriolis;      // Coriolis matrix
   ArticulatedBodyScratch articulated;  // fast forward dynamics
+  std::vector<MultiDofBody> multi_dof;  // models with Spherical or Floating joints only
 };
 
 }  // namespace ardl::detail

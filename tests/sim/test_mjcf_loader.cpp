@@ -98,11 +98,6 @@ TEST(Mjcf, WhatArdlCannotRepresentIsAModelErrorNamingTheElement) {
       {"<mujoco><worldbody>" + body + "</worldbody><equality><joint name=\"same\" joint1=\"j\" joint2=\"k\"/>"
        "</equality></mujoco>",
        "equality 'same': equality constraints are not supported"},
-      {"<mujoco><worldbody><body name=\"f\"><freejoint name=\"root\"/><geom size=\"0.1\"/></body></worldbody></mujoco>",
-       "joint 'root': free joints are not supported yet"},
-      {"<mujoco><worldbody><body name=\"f\"><joint name=\"ball\" type=\"ball\"/><geom size=\"0.1\"/></body>"
-       "</worldbody></mujoco>",
-       "joint 'ball': ball joints are not supported yet"},
       {"<mujoco><worldbody><body name=\"f\"><joint name=\"j\" axis=\"0 0 1\"/>", "MuJoCo could not load the file"},
   };
   int k = 0;

@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing_link.urdf", "link_missing", false},
         BadCase{"negative_mass.urdf", "link 'link2': mass -0.5 is negative", true},
         BadCase{"unknown_joint_type.urdf", "screw", false},
-        BadCase{"floating_joint.urdf", "joint 'joint2': joint type 'floating' is not supported", false},
+        BadCase{"planar_joint.urdf", "joint 'joint2': joint type 'planar' is not supported", false},
         BadCase{"zero_axis.urdf", "joint 'joint2': axis (0, 0, 0) has no direction (norm 0)", false},
         BadCase{"bad_xml.urdf", "malformed XML", false},
         BadCase{"empty.urdf", "empty.urdf: the file is empty", false},

@@ -14,13 +14,16 @@
 namespace ardl {
 
 /// The configuration with every joint at its zero: q = 0 for revolute, continuous and prismatic
-/// joints (the pose the URDF describes), whatever the limits say. Size nq.
+/// joints (the pose the URDF describes), whatever the limits say; the identity quaternion
+/// (0, 0, 0, 1) and zero position for spherical and floating joints. Size nq.
 Eigen::VectorXd neutral_configuration(const Model& model);
 
 /// q (+) v dt, the configuration reached from q (size nq) moving with the constant velocity v
-/// (size nv) for dt seconds: q + v dt for revolute, continuous and prismatic joints. Throws
-/// DimensionError for wrong sizes, NonFiniteError for a NaN or infinite entry of q or v and
-/// InvalidArgumentError for a non-finite dt.
+/// (size nv) for dt seconds: q + v dt for revolute, continuous and prismatic joints; for a
+/// spherical joint R exp(w dt), for a floating joint T exp(xi dt) with its body twist xi
+/// (pose_exp(); the quaternion of the result is normalised). Throws DimensionError for wrong
+/// sizes, NonFiniteError for a NaN or infinite entry of q or v and InvalidArgumentError for a
+/// non-finite dt or a quaternion in q whose norm is off 1 by more than kQuaternionNormTolerance.
 Eigen::VectorXd integrate(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& v, double dt);
 /// The same into a caller's q_out (size nq; it may be q itself). No allocation.
@@ -31,7 +34,8 @@ void integrate_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>&
 /// q1 (-) q0: the velocity v (size nv) with integrate(q0, v, 1) = q1. Revolute and prismatic
 /// joints: q1 - q0. Continuous joints: the shortest rotation from q0 to q1, wrapped into
 /// [-pi, pi), so that q0 and q0 + 2 pi are the same configuration (integrate(q0, v, 1) then
-/// equals q1 up to whole turns). Throws as integrate().
+/// equals q1 up to whole turns). Spherical joints: log(R0^T R1) (rotation_log(), at most pi);
+/// floating joints: the body twist pose_log(T0^-1 T1). Throws as integrate().
 Eigen::VectorXd difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
                            const Eigen::Ref<const Eigen::VectorXd>& q1);
 /// The same into a caller's v_out (size nv). No allocation.
@@ -41,11 +45,15 @@ void difference_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>
 /// A configuration drawn uniformly from each joint's position window, the window base
 /// parameters and excitation sample from (docs/loading_models.md, "Sampling ranges"): within
 /// the joint's limits, at most one turn wide for rotation (a continuous joint: [-pi, pi)) and
-/// 2 m for translation. Size nq.
+/// 2 m for translation. Spherical and floating joints: a rotation drawn uniformly over all
+/// rotations and, for floating joints, a position within 1 m of the joint frame's origin along
+/// each axis. Size nq.
 Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng);
 
-/// q in its canonical form: continuous joints' angles wrapped into [-pi, pi), every other
-/// coordinate as it is. Throws as integrate().
+/// q in its canonical form: continuous joints' angles wrapped into [-pi, pi), the quaternions of
+/// spherical and floating joints scaled to unit norm with w >= 0, every other coordinate as it
+/// is. Throws DimensionError for a wrong size, NonFiniteError for a NaN or infinite entry and
+/// InvalidArgumentError for a quaternion of norm below 1e-6 (no rotation).
 Eigen::VectorXd normalize(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace ardl

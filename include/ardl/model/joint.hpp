@@ -17,15 +17,33 @@ enum class JointType {
   Revolute,    ///< rotation by q (rad) about the axis, with position limits (data, not enforced)
   Continuous,  ///< rotation by q (rad) about the axis, without position limits
   Prismatic,   ///< translation along the axis by q (m)
-  Fixed        ///< no motion: merged into the parent body by ModelBuilder::build()
+  Fixed,       ///< no motion: merged into the parent body by ModelBuilder::build()
+  /// Free rotation about the joint frame's origin (MJCF ball): q = unit quaternion (x, y, z, w)
+  /// of the rotation from the body frame to the joint frame (4 coordinates), velocity = the
+  /// body's angular velocity relative to its parent in body coordinates (3). No axis, no limits.
+  Spherical,
+  /// Six degrees of freedom (URDF floating, MJCF free, Pinocchio's free-flyer): q = position of
+  /// the body origin in the joint frame, then the unit quaternion (x, y, z, w) of the rotation
+  /// from the body frame to the joint frame (7 coordinates); velocity = the body twist relative
+  /// to the parent, in body coordinates, [angular; linear] (6). docs/conventions.md, "Floating
+  /// base".
+  Floating,
 };
 
-/// "revolute", "continuous", "prismatic", "fixed" ("unknown" for a value outside the enum).
+/// "revolute", "continuous", "prismatic", "fixed", "spherical", "floating" ("unknown" for a
+/// value outside the enum).
 const char* to_string(JointType type);
 
 /// True for the joint kinds that turn about their axis (Revolute, Continuous).
 inline bool is_rotational(JointType type) {
   return type == JointType::Revolute || type == JointType::Continuous;
+}
+
+/// True for the joint kinds with one coordinate and one velocity (Revolute, Continuous,
+/// Prismatic): the kinds every algorithm accepts. Spherical and Floating joints have several.
+inline bool is_single_dof(JointType type) {
+  return type == JointType::Revolute || type == JointType::Continuous ||
+         type == JointType::Prismatic;
 }
 
 /// Limits of one joint in its coordinate (rad or m); infinite where the model gives none.

@@ -5,11 +5,17 @@
 #include <cstdint>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "ardl/model/joint.hpp"
 #include "ardl/spatial/spatial.hpp"
 
 namespace ardl {
+
+/// How far from 1 the norm of a joint's quaternion in q may be: | |q_i| - 1 | above this is an
+/// InvalidArgumentError in every algorithm (normalize() or integrate() give a unit one); within
+/// it the quaternion is normalised before use.
+inline constexpr double kQuaternionNormTolerance = 1e-6;
 
 /// A joint axis as ModelBuilder::build() classifies it: exactly +-e_x, +-e_y, +-e_z, or any
 /// other unit vector. The classification picks the joint computation (a rotation about a
@@ -17,12 +23,16 @@ namespace ardl {
 /// Rodrigues matrix); results do not depend on it.
 enum class AxisAlignment : std::int8_t { X = 0, Y = 1, Z = 2, General = 3 };
 
+/// A joint's motion subspace S: 6 x nv, rows [angular; linear], at most 6 columns (stored in
+/// place, never on the heap).
+using JointSubspace = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
+
 /// One joint of a Model: its kind and axis, where its coordinates sit in q and in the velocity
 /// vectors (qd, qdd, tau), and the joint computations every algorithm calls: the transform
 /// X_i(q) = X_J(q) X_T from the parent body to the body, the motion subspace S (6 x nv()), the
 /// joint velocity S qd_i and the bias c_J = dS/dt qd_i. Made by ModelBuilder::build(); read
 /// through Model::joint_model(). Revolute, Continuous and Prismatic joints have nq() = nv() = 1;
-/// the addresses and counts are there for joints with several coordinates.
+/// Spherical joints 4 and 3, Floating joints 7 and 6 (JointType says what the coordinates are).
 class JointModel {
  public:
   JointModel() = default;
@@ -36,8 +46,10 @@ class JointModel {
     placement_rotates_ = !placement.rotation.isIdentity(0.0);
   }
 
-  /// Revolute, Continuous or Prismatic.
+  /// Revolute, Continuous, Prismatic, Spherical or Floating.
   JointType type() const { return type_; }
+  /// True for the kinds with one coordinate (Revolute, Continuous, Prismatic).
+  bool single_dof() const { return is_single_dof(type_); }
   /// True for the joints that turn about their axis (Revolute, Continuous).
   bool rotational() const { return type_ != JointType::Prismatic; }
   /// The unit axis in the body frame.
@@ -54,22 +66,55 @@ class JointModel {
   /// The joint's first position coordinate in q and how many it has; its first velocity
   /// coordinate in qd, qdd and tau and how many it has.
   int idx_q() const { return idx_q_; }
-  int nq() const { return 1; }
+  int nq() const { return type_ == JointType::Floating ? 7 : type_ == JointType::Spherical ? 4 : 1; }
   int idx_v() const { return idx_v_; }
-  int nv() const { return 1; }
+  int nv() const { return type_ == JointType::Floating ? 6 : type_ == JointType::Spherical ? 3 : 1; }
   ///@}
 
-  /// S: the joint's motion subspace in body coordinates ([axis; 0] for a rotation, [0; axis]
+  /// S of a single-coordinate joint in body coordinates ([axis; 0] for a rotation, [0; axis]
   /// for a translation). Constant in the body frame, so the bias c_J = dS/dt qd_i is zero.
+  /// Spherical and Floating joints: see subspace().
   Motion motion_subspace() const {
     if (type_ == JointType::Prismatic) return {Eigen::Vector3d::Zero(), axis_};
     return {axis_, Eigen::Vector3d::Zero()};
   }
-  /// v_J = S qd_i, with qd_i = v[idx_v()] (v: a velocity-sized array).
-  Motion velocity(const double* v) const { return motion_subspace() * v[idx_v_]; }
+  /// S for every kind, 6 x nv() in body coordinates: motion_subspace() as one column; [1; 0]
+  /// (6 x 3) for a Spherical joint and the 6 x 6 identity for a Floating one (the velocity
+  /// coordinates are the body's relative angular velocity or twist in body coordinates). Constant
+  /// in the body frame for every kind, so c_J = dS/dt qd_i = 0 throughout.
+  JointSubspace subspace() const {
+    switch (type_) {
+      case JointType::Spherical: return Eigen::Matrix<double, 6, 3>::Identity();
+      case JointType::Floating: return Eigen::Matrix<double, 6, 6>::Identity();
+      default: {
+        const Motion m = motion_subspace();
+        JointSubspace S(6, 1);
+        S << m.angular, m.linear;
+        return S;
+      }
+    }
+  }
 
-  /// X_i(q) = X_J(q) X_T: parent body coordinates -> body coordinates, with q_i = q[idx_q()].
+  /// v_J = S qd_i, with qd_i the joint's nv() entries from v[idx_v()] (v: a velocity-sized array).
+  Motion velocity(const double* v) const {
+    if (single_dof()) return motion_subspace() * v[idx_v_];
+    const Eigen::Vector3d w(v[idx_v_], v[idx_v_ + 1], v[idx_v_ + 2]);
+    if (type_ == JointType::Spherical) return {w, Eigen::Vector3d::Zero()};
+    return {w, Eigen::Vector3d(v[idx_v_ + 3], v[idx_v_ + 4], v[idx_v_ + 5])};
+  }
+
+  /// The rotation from the body frame to the joint frame of a Spherical or Floating joint: its
+  /// quaternion (x, y, z, w) at q[idx_q() + offset], normalised (the algorithms refuse one whose
+  /// norm is off 1 by more than kQuaternionNormTolerance, so this removes rounding only).
+  Eigen::Matrix3d quaternion_rotation(const double* q) const {
+    const double* c = q + idx_q_ + (type_ == JointType::Floating ? 3 : 0);
+    return Eigen::Quaterniond(c[3], c[0], c[1], c[2]).normalized().toRotationMatrix();
+  }
+
+  /// X_i(q) = X_J(q) X_T: parent body coordinates -> body coordinates, with the joint's
+  /// coordinates from q[idx_q()].
   __attribute__((always_inline)) Transform transform(const double* q) const {
+    if (!single_dof()) return multi_dof_transform(q);
     const double qi = q[idx_q_];
     if (type_ == JointType::Prismatic)
       return {placement_.rotation,
@@ -101,6 +146,19 @@ class JointModel {
   }
 
  private:
+  /// transform() of a Spherical or Floating joint: the joint frame rotated by R (body -> joint
+  /// frame) and, for Floating, moved by p (in joint-frame coordinates).
+  Transform multi_dof_transform(const double* q) const {
+    Transform X;
+    X.rotation.noalias() = quaternion_rotation(q).transpose() * placement_.rotation;
+    X.translation = placement_.translation;
+    if (type_ == JointType::Floating) {
+      const Eigen::Vector3d p(q[idx_q_], q[idx_q_ + 1], q[idx_q_ + 2]);
+      X.translation.noalias() += placement_.rotation.transpose() * p;
+    }
+    return X;
+  }
+
   /// E = R_J^T E_T for a rotation by q about sign e_k (sk = sign sin q): rows k1 and k2 of E_T
   /// turn, row k stays. k is a compile-time constant, so every index is.
   template <int k>

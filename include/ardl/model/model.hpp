@@ -19,7 +19,8 @@ namespace ardl {
 struct Body {
   std::string name;          ///< the link name (of the URDF link that carries the joint)
   std::string joint_name;    ///< name of the joint from the parent body to this one
-  /// Revolute, Continuous or Prismatic (fixed joints are merged away by the builder).
+  /// Revolute, Continuous, Prismatic, Spherical or Floating (fixed joints are merged away by the
+  /// builder).
   JointType joint_type = JointType::Revolute;
   int parent = -1;           ///< index of the parent body (< this body's index); -1: the base
   /// Constant transform from the parent body frame to the joint frame at q = 0 (URDF joint
@@ -85,11 +86,14 @@ class Model {
   const std::string& name() const { return name_; }
   ///@{
   /// Number of position coordinates (nq) and of velocity coordinates (nv): the sums of the
-  /// joints' JointModel::nq() and nv(). Equal for the joint kinds supported today (one per
-  /// body); kept apart for multi-coordinate joints.
+  /// joints' JointModel::nq() and nv(). Equal to the number of bodies when every joint has one
+  /// coordinate; a spherical joint adds 4 and 3, a floating one 7 and 6.
   int nq() const { return nq_; }
   int nv() const { return nv_; }
   ///@}
+  /// True when some joint is Spherical or Floating (several coordinates). Such models run the
+  /// algorithms that docs/conventions.md, "Floating base", lists; the others throw ModelError.
+  bool has_multi_dof_joints() const { return multi_dof_; }
   /// Number of moving bodies nb (fixed-joint children merged).
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
   /// Number of inertial parameters, 10 per body.
@@ -145,7 +149,7 @@ class Model {
   std::optional<int> find_joint(const std::string& joint_name) const;
   std::optional<int> find_frame(const std::string& frame_name) const;
   ///@}
-  /// Body::joint_name of every body (size nv, joint order); allocates.
+  /// Body::joint_name of every body (size num_bodies(), body order); allocates.
   std::vector<std::string> joint_names() const;
 
   /// Nominal inertial parameters theta (size 10 nb: ARDL order, body frame, about its origin;
@@ -166,17 +170,20 @@ class Model {
   const Eigen::Vector3d& gravity() const { return gravity_; }
 
   ///@{
-  /// One entry per joint (size nv, joint order), read from Body::limits: position limits
-  /// (+-infinity where there are none, and for continuous joints), velocity and effort limits
-  /// (+infinity where there are none). Each call allocates the returned vector.
+  /// Read from Body::limits: position limits per position coordinate (size nq; +-infinity where
+  /// there are none, for continuous joints and for the coordinates of spherical and floating
+  /// joints), velocity and effort limits per velocity coordinate (size nv; +infinity where there
+  /// are none; a multi-coordinate joint's value on each of its coordinates). Each call allocates
+  /// the returned vector.
   Eigen::VectorXd lower_position_limits() const;
   Eigen::VectorXd upper_position_limits() const;
   Eigen::VectorXd velocity_limits() const;
   Eigen::VectorXd effort_limits() const;
   ///@}
   ///@{
-  /// The file's joint damping and Coulomb friction per joint (size nv, from Body::dynamics; zero
-  /// where none is given). Each call allocates the returned vector.
+  /// The file's joint damping, Coulomb friction and armature per velocity coordinate (size nv,
+  /// from Body::dynamics; zero where none is given; a multi-coordinate joint's value on each of
+  /// its coordinates). Each call allocates the returned vector.
   Eigen::VectorXd damping() const;
   Eigen::VectorXd friction() const;
   Eigen::VectorXd armature() const;
@@ -206,6 +213,7 @@ class Model {
   int chain_prefix_ = 0;
   int nq_ = 0;
   int nv_ = 0;
+  bool multi_dof_ = false;
   std::vector<Frame> frames_;
   Eigen::VectorXd parameters_;
   double base_mass_ = 0.0;

@@ -67,6 +67,12 @@ struct ModelCheckOptions {
   bool strict = false;
   /// Mimic joints: refused by default, or loaded as independent coordinates with a diagnostic.
   MimicJoints mimic_joints = MimicJoints::Reject;
+  /// How the root link moves relative to the world. Fixed (default): it is the fixed base, and
+  /// its inertia is not part of the dynamics (Model::base_mass()). Floating or Spherical: build()
+  /// adds a base link "world" and a joint "root_joint" of that kind from it to the root link
+  /// (names suffixed with "_" while taken), so the root link becomes the first moving body, with
+  /// its inertia. Any other kind is a ModelError.
+  JointType root_joint = JointType::Fixed;
   /// Called once for every diagnostic as it is found (e.g. a logging hook); may be empty.
   std::function<void(const ModelDiagnostic&)> on_diagnostic;
 };
@@ -111,6 +117,9 @@ class ModelBuilder {
   Model build(const ModelCheckOptions& options = {}) const;
 
  private:
+  /// A copy with a world link and a root joint of `type` above the root link (unchanged when the
+  /// links do not have exactly one root: build() reports that).
+  ModelBuilder with_root_joint(JointType type) const;
   std::string name_;
   std::string source_;
   std::vector<LinkSpec> links_;

@@ -21,7 +21,7 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2" upper="2" effort="10" velocity="1"/>
   </joint>
-  <joint name="joint2" type="floating">
+  <joint name="joint2" type="planar">
     <parent link="link1"/>
     <child link="link2"/>
     <origin xyz="0 0 0.3" rpy="0 0 0"/>

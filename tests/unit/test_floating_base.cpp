@@ -1,0 +1,282 @@
+// Spherical and floating joints: the configuration operations, the dynamics identities on a
+// floating tree, the floating model's agreement with the fixed-base model of the same file where
+// the base is at rest, and the functions that refuse such models. MuJoCo's own M and bias forces
+// on floating MJCF models: tests/sim/test_floating_base_mujoco.cpp.
+#include <Eigen/Eigenvalues>
+
+#include "support/test_helpers.hpp"
+
+namespace ardl::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+/// A floating torso with two arms on spherical shoulders (each with an elbow hinge) and a leg
+/// of a hinge and a slider: every joint kind, with anchors away from the body origins.
+Model floating_tree() {
+  ModelBuilder b("floating_tree");
+  auto link = [&](const std::string& name, double m, Eigen::Vector3d c, Eigen::Vector3d d) {
+    Eigen::Matrix3d I = d.asDiagonal();
+    I(0, 1) = I(1, 0) = 0.1 * d.minCoeff();
+    b.add_link(name, m, c, I);
+  };
+  b.add_link(LinkSpec{"world"});
+  link("torso", 8.0, {0.02, -0.01, 0.1}, {0.30, 0.25, 0.12});
+  link("upper_l", 1.5, {0.0, 0.1, -0.02}, {0.02, 0.005, 0.02});
+  link("lower_l", 1.0, {0.01, 0.12, 0.0}, {0.015, 0.004, 0.015});
+  link("upper_r", 1.4, {0.0, -0.1, 0.01}, {0.02, 0.006, 0.021});
+  link("lower_r", 0.9, {0.0, -0.11, 0.02}, {0.012, 0.003, 0.013});
+  link("thigh", 2.0, {0.0, 0.0, -0.2}, {0.04, 0.04, 0.01});
+  link("shin", 1.2, {0.01, 0.0, -0.15}, {0.03, 0.03, 0.008});
+  auto joint = [&](const std::string& name, JointType type, const std::string& parent,
+                   const std::string& child, Eigen::Vector3d at, Eigen::Vector3d axis) {
+    JointSpec j;
+    j.name = name;
+    j.type = type;
+    j.parent = parent;
+    j.child = child;
+    j.origin.translation = at;
+    j.origin.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    j.axis = axis;
+    b.add_joint(j);
+  };
+  joint("root", JointType::Floating, "world", "torso", {0.1, 0.0, 1.0}, {0, 0, 1});
+  joint("shoulder_l", JointType::Spherical, "torso", "upper_l", {0.0, 0.2, 0.3}, {0, 0, 1});
+  joint("elbow_l", JointType::Revolute, "upper_l", "lower_l", {0.0, 0.25, 0.0}, {1, 0, 0});
+  joint("shoulder_r", JointType::Spherical, "torso", "upper_r", {0.0, -0.2, 0.3}, {0, 0, 1});
+  joint("elbow_r", JointType::Continuous, "upper_r", "lower_r", {0.0, -0.25, 0.0}, {0.6, 0, 0.8});
+  joint("hip", JointType::Revolute, "torso", "thigh", {0.0, 0.0, -0.1}, {0, 1, 0});
+  joint("knee", JointType::Prismatic, "thigh", "shin", {0.0, 0.0, -0.4}, {0, 0, 1});
+  return b.build();
+}
+
+Eigen::VectorXd random_velocity(const Model& m, std::mt19937_64& rng, double scale = 1.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(m.nv());
+  for (Eigen::Index k = 0; k < v.size(); ++k) v[k] = u(rng);
+  return v;
+}
+
+TEST(FloatingBase, ModelCountsCoordinatesPerJoint) {
+  const Model m = floating_tree();
+  EXPECT_TRUE(m.has_multi_dof_joints());
+  EXPECT_EQ(m.num_bodies(), 7);
+  EXPECT_EQ(m.nq(), 7 + 4 + 1 + 4 + 1 + 1 + 1);
+  EXPECT_EQ(m.nv(), 6 + 3 + 1 + 3 + 1 + 1 + 1);
+  const std::vector<int> idx_q{0, 7, 11, 12, 16, 17, 18}, idx_v{0, 6, 9, 10, 13, 14, 15};
+  EXPECT_EQ(m.idx_qs(), idx_q);
+  EXPECT_EQ(m.idx_vs(), idx_v);
+  EXPECT_EQ(m.joint_model(0).subspace(), (Eigen::Matrix<double, 6, 6>::Identity()));
+  EXPECT_EQ(m.upper_position_limits().size(), m.nq());
+  EXPECT_EQ(m.velocity_limits().size(), m.nv());
+  EXPECT_TRUE(std::isinf(m.upper_position_limits()[3]));
+  const Eigen::VectorXd q0 = neutral_configuration(m);
+  EXPECT_EQ(q0.segment<4>(3), Eigen::Vector4d(0, 0, 0, 1));  // (x, y, z, w)
+  EXPECT_EQ(q0.segment<4>(7), Eigen::Vector4d(0, 0, 0, 1));
+  EXPECT_TRUE(m.joint_model(2).single_dof());
+  EXPECT_FALSE(m.joint_model(1).single_dof());
+}
+
+TEST(FloatingBase, IntegrateAndDifferenceAreInverse) {
+  const Model m = floating_tree();
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng);
+    const Eigen::VectorXd v = random_velocity(m, rng, 1.5);  // rotations below pi
+    const Eigen::VectorXd q1 = integrate(m, q, v, 1.0);
+    EXPECT_LT((difference(m, q, q1) - v).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((difference(m, q, q) ).cwiseAbs().maxCoeff(), 1e-15);
+    for (int k : {3, 7, 12}) EXPECT_NEAR(q1.segment<4>(k).norm(), 1.0, 2e-16 * 4);
+    // integrate(q0, difference(q0, q1), 1) is q1 (the same rotations, quaternions up to sign).
+    const Eigen::VectorXd q2 = random_configuration(m, rng);
+    const Eigen::VectorXd back = integrate(m, q, difference(m, q, q2), 1.0);
+    EXPECT_LT((normalize(m, back) - normalize(m, q2)).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(FloatingBase, IntegrateMovesAlongTheBodyTwist) {
+  // A floating body turning at w and moving at u in its own axes: after dt its position moved
+  // by R (exp of the twist's translation part), the rotation is R exp(w dt).
+  const Model m = floating_tree();
+  std::mt19937_64 rng(6);
+  const Eigen::VectorXd q = random_configuration(m, rng);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv());
+  v.segment<3>(3) << 0.3, -0.2, 0.5;  // linear only: a straight line along R u
+  const double dt = 0.7;
+  const Eigen::VectorXd q1 = integrate(m, q, v, dt);
+  const Eigen::Quaterniond r(q[6], q[3], q[4], q[5]);
+  EXPECT_LT((q1.head<3>() - (q.head<3>() + r.toRotationMatrix() * v.segment<3>(3) * dt)).norm(), 1e-15);
+  EXPECT_LT((q1.segment<4>(3) - q.segment<4>(3)).norm(), 1e-15);
+  // A spherical joint turning about its body z axis.
+  v.setZero();
+  v[8] = 0.9;
+  const Eigen::VectorXd q2 = integrate(m, q, v, dt);
+  const Eigen::Quaterniond s(q[10], q[7], q[8], q[9]);
+  const Eigen::Quaterniond expected = s * Eigen::Quaterniond(Eigen::AngleAxisd(0.9 * dt, Eigen::Vector3d::UnitZ()));
+  EXPECT_LT(std::min((q2.segment<4>(7) - expected.coeffs()).norm(), (q2.segment<4>(7) + expected.coeffs()).norm()), 1e-15);
+}
+
+TEST(FloatingBase, DifferenceTakesTheShortRotationAndIgnoresTheQuaternionSign) {
+  const Model m = floating_tree();
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd q = random_configuration(m, rng);
+  Eigen::VectorXd flipped = q;
+  flipped.segment<4>(3) *= -1.0;
+  flipped.segment<4>(7) *= -1.0;
+  EXPECT_LT(difference(m, q, flipped).cwiseAbs().maxCoeff(), 1e-15);
+  // A turn by pi - 1e-9 about x, and one just past pi, which is the shorter turn the other way.
+  for (const double angle : {M_PI - 1e-9, M_PI + 1e-6}) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv());
+    v[6] = angle;
+    const Eigen::VectorXd d = difference(m, q, integrate(m, q, v, 1.0));
+    const double expected = angle <= M_PI ? angle : angle - 2.0 * M_PI;
+    EXPECT_NEAR(d[6], expected, 1e-8) << angle;
+    EXPECT_LT(d.segment<2>(7).norm(), 1e-8);
+  }
+}
+
+TEST(FloatingBase, NormalizeAndNonUnitQuaternions) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  Eigen::VectorXd q = neutral_configuration(m);
+  q.segment<4>(7) << 0.0, 0.0, 0.6, -0.8;  // unit, w < 0
+  q.segment<4>(3) *= 1.0 + 1e-7;            // within the tolerance: used normalised
+  const Eigen::VectorXd n = normalize(m, q);
+  EXPECT_EQ(n.segment<4>(7), Eigen::Vector4d(0.0, 0.0, -0.6, 0.8));
+  EXPECT_NEAR(n.segment<4>(3).norm(), 1.0, 1e-16);
+  EXPECT_NO_THROW(mass_matrix(m, ws, q));
+  q.segment<4>(3) *= 1.001;
+  try {
+    mass_matrix(m, ws, q);
+    ADD_FAILURE() << "a quaternion of norm 1.001 was accepted";
+  } catch (const InvalidArgumentError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("floating joint 'root' (q[3..6]) has norm 1.001"));
+  }
+  EXPECT_THROW(integrate(m, q, Eigen::VectorXd::Zero(m.nv()), 0.1), InvalidArgumentError);
+  EXPECT_NO_THROW(mass_matrix(m, ws, normalize(m, q)));
+  q.segment<4>(7).setZero();
+  EXPECT_THROW(normalize(m, q), InvalidArgumentError);
+  // nq and nv are not interchangeable.
+  EXPECT_THROW(inverse_dynamics(m, ws, Eigen::VectorXd::Zero(m.nv()), Eigen::VectorXd::Zero(m.nv()),
+                                Eigen::VectorXd::Zero(m.nv())),
+               DimensionError);
+  EXPECT_THROW(integrate(m, neutral_configuration(m), Eigen::VectorXd::Zero(m.nq()), 0.1), DimensionError);
+}
+
+TEST(FloatingBase, DynamicsIdentities) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng);
+    const Eigen::VectorXd v = random_velocity(m, rng), qdd = random_velocity(m, rng, 3.0);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nv());
+    const Eigen::MatrixXd M = mass_matrix(m, ws, q);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-15 * M.cwiseAbs().maxCoeff());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
+    const Eigen::VectorXd bias = inverse_dynamics(m, ws, q, v, zero);
+    const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, qdd);
+    EXPECT_LT((M * qdd + bias - tau).cwiseAbs().maxCoeff(), 1e-12 * tau.cwiseAbs().maxCoeff());
+    const Eigen::VectorXd g = gravity_torques(m, ws, q);
+    EXPECT_LT((coriolis_times_velocity(m, ws, q, v) + g - bias).cwiseAbs().maxCoeff(), 1e-13 * bias.cwiseAbs().maxCoeff());
+    EXPECT_LT((inverse_dynamics(m, ws, q, zero, zero) - g).cwiseAbs().maxCoeff(), 1e-15 * g.cwiseAbs().maxCoeff());
+    EXPECT_LT((forward_dynamics(m, ws, q, v, tau) - qdd).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_NEAR(kinetic_energy(m, ws, q, v), 0.5 * v.dot(M * v), 1e-13 * v.dot(M * v));
+  }
+}
+
+TEST(FloatingBase, EnergyIsConservedWithoutTorques) {
+  // d(T + V)/dt = qd^T tau = 0 at tau = 0, by central differences along the motion: the state
+  // h before and after is q exp(+-h (v +- h qdd / 2)), v +- h qdd (exact to h^3 on the group).
+  const Model m = floating_tree();
+  Workspace ws(m);
+  std::mt19937_64 rng(9);
+  const double h = 1e-4;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+    const Eigen::VectorXd qdd = forward_dynamics(m, ws, q, v, Eigen::VectorXd::Zero(m.nv()));
+    auto energy = [&](double t) {
+      const Eigen::VectorXd qt = integrate(m, q, v + 0.5 * t * qdd, t);
+      const Eigen::VectorXd vt = v + t * qdd;
+      return kinetic_energy(m, ws, qt, vt) + potential_energy(m, ws, qt);
+    };
+    const double power = (energy(h) - energy(-h)) / (2.0 * h);
+    EXPECT_LT(std::abs(power), 1e-6 * (1.0 + kinetic_energy(m, ws, q, v))) << trial;
+  }
+}
+
+TEST(FloatingBase, AtRestTheFloatingModelIsTheFixedOneOfTheSameFile) {
+  // The bundled LWR loaded with a floating root: with the base at the identity and at rest, the
+  // arm's rows of M, of the torques and of gravity are the fixed-base model's (computed by the
+  // fast passes), and the arm's accelerations under the fixed model's torques with the base
+  // held are the fixed model's.
+  ModelCheckOptions floating;
+  floating.root_joint = JointType::Floating;
+  const Model fixed = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  const Model free = io::load_urdf(model_path("kuka_lwr4.urdf"), floating);
+  ASSERT_EQ(free.nv(), fixed.nv() + 6);
+  ASSERT_EQ(free.num_bodies(), fixed.num_bodies() + 1);
+  EXPECT_EQ(free.base_name(), "world");
+  EXPECT_EQ(free.body(0).name, fixed.base_name());
+  EXPECT_EQ(free.body(0).joint_name, "root_joint");
+  EXPECT_EQ(free.body(0).joint_type, JointType::Floating);
+  Workspace wf(fixed), ws(free);
+  std::mt19937_64 rng(10);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(fixed, rng), v = random_velocity(fixed, rng);
+    const Eigen::VectorXd qdd = random_velocity(fixed, rng, 2.0);
+    Eigen::VectorXd qf = neutral_configuration(free), vf = Eigen::VectorXd::Zero(free.nv());
+    Eigen::VectorXd qddf = vf;
+    qf.tail(fixed.nq()) = q, vf.tail(fixed.nv()) = v, qddf.tail(fixed.nv()) = qdd;
+    const int n = fixed.nv();
+    const double scale = mass_matrix(fixed, wf, q).cwiseAbs().maxCoeff();
+    EXPECT_LT((mass_matrix(free, ws, qf).bottomRightCorner(n, n) - mass_matrix(fixed, wf, q)).cwiseAbs().maxCoeff(), 1e-14 * scale);
+    const Eigen::VectorXd tau = inverse_dynamics(fixed, wf, q, v, qdd);
+    EXPECT_LT((inverse_dynamics(free, ws, qf, vf, qddf).tail(n) - tau).cwiseAbs().maxCoeff(), 1e-13 * tau.cwiseAbs().maxCoeff());
+    EXPECT_LT((gravity_torques(free, ws, qf).tail(n) - gravity_torques(fixed, wf, q)).cwiseAbs().maxCoeff(), 1e-13 * tau.cwiseAbs().maxCoeff());
+    EXPECT_NEAR(kinetic_energy(free, ws, qf, vf), kinetic_energy(fixed, wf, q, v), 1e-14 * (1 + kinetic_energy(fixed, wf, q, v)));
+    // The root link's weight is part of the floating model's energy.
+    const double root = -free.gravity().dot(free.body_parameters(0).segment<3>(1));
+    EXPECT_NEAR(potential_energy(free, ws, qf), potential_energy(fixed, wf, q) + root, 1e-12 * std::abs(potential_energy(fixed, wf, q)));
+    for (int b = 0; b < fixed.num_bodies(); ++b)
+      EXPECT_LT((forward_kinematics(free, ws, qf)[b + 1].translation - forward_kinematics(fixed, wf, q)[b].translation).norm(), 1e-15);
+  }
+}
+
+TEST(FloatingBase, UrdfFloatingJointsLoad) {
+  const std::string urdf = R"(<robot name="r">
+    <link name="a"/>
+    <link name="b"><inertial><mass value="2"/><inertia ixx="0.1" iyy="0.2" izz="0.3" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="free" type="floating"><parent link="a"/><child link="b"/><origin xyz="0 0 1"/></joint>
+  </robot>)";
+  const Model m = io::load_urdf_string(urdf);
+  EXPECT_EQ(m.body(0).joint_type, JointType::Floating);
+  EXPECT_EQ(m.nq(), 7);
+  EXPECT_EQ(m.nv(), 6);
+  // A free body: M is its spatial inertia, and gravity is its weight in body coordinates.
+  Workspace ws(m);
+  const Eigen::VectorXd q = neutral_configuration(m);
+  EXPECT_LT((mass_matrix(m, ws, q) - spatial_inertia_matrix(m.body_parameters(0))).cwiseAbs().maxCoeff(), 1e-16);
+  EXPECT_LT((gravity_torques(m, ws, q) - (Eigen::VectorXd(6) << 0, 0, 0, 0, 0, 2 * 9.81).finished()).norm(), 1e-14);
+  EXPECT_EQ(frame_pose(m, ws, q, m.frame_index("b")).translation, Eigen::Vector3d(0, 0, 1));
+}
+
+TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  const Eigen::VectorXd q = neutral_configuration(m), v = Eigen::VectorXd::Zero(m.nv());
+  try {
+    ParameterLayout::inertial(m);  // the regressors, identification and adaptive control need one
+    ADD_FAILURE() << "a parameter layout was made for a floating model";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("ParameterLayout::with_joint_parameters(): supports revolute, "
+                                    "continuous and prismatic joints only"));
+    EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
+  }
+  EXPECT_THROW(coriolis_matrix(m, ws, q, v), ModelError);
+  EXPECT_THROW(frame_jacobian(m, ws, q, 1), ModelError);
+  EXPECT_THROW(slotine_li_torques(m, ws, q, v, v, v), ModelError);
+}
+
+}  // namespace
+}  // namespace ardl::test
