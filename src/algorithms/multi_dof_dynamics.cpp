@@ -5,7 +5,8 @@
 // coordinate per body) do not take.
 #include "multi_dof_dynamics.hpp"
 
-#include <Eigen/Cholesky>
+#include <cmath>
+#include <string>
 
 #include "ardl/core/errors.hpp"
 #include "common.hpp"
@@ -40,22 +41,46 @@ void joint_transforms(const Model& model, Scratch& s, const double* q) {
 /// Throws PhysicalConsistencyError unless D = S^T IA S (nv_i x nv_i) is positive definite with
 /// every pivot of its Cholesky factor above kSingularRatio of the subtree's rigid-body inertia
 /// along that coordinate (which bounds the articulated inertia from above), and returns D^-1.
+/// Written out (at most 6 x 6): Eigen's triangular solves allocate their blocking space.
 Block checked_inverse(const char* fn, const Model& model, int i, const Block& D,
                       const Block& rigid) {
-  const Eigen::LLT<Block> llt(D);
-  const std::string head = std::string(fn) + "(): ", joint = model.bodies()[i].joint_name;
-  for (Eigen::Index k = 0; k < D.rows(); ++k) {
+  const Eigen::Index n = D.rows();
+  const std::string& joint = model.bodies()[i].joint_name;
+  Block L = Block::Zero(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
     if (rigid(k, k) == 0.0)
-      throw PhysicalConsistencyError(head + "M is singular: joint '" + joint +
+      throw PhysicalConsistencyError(std::string(fn) + "(): M is singular: joint '" + joint +
                                      "' moves no mass (a massless subtree)");
-    const double pivot = llt.info() == Eigen::Success ? llt.matrixLLT()(k, k) : 0.0;
-    if (!(pivot * pivot > kSingularRatio * rigid(k, k)))
+    double pivot = D(k, k);
+    for (Eigen::Index c = 0; c < k; ++c) pivot -= L(k, c) * L(k, c);
+    if (!(pivot > kSingularRatio * rigid(k, k)))
       throw PhysicalConsistencyError(
-          head + "M is singular to working precision along joint '" + joint + "' (coordinate " +
-          std::to_string(k) + " of " + std::to_string(D.rows()) +
+          std::string(fn) + "(): M is singular to working precision along joint '" + joint +
+          "' (coordinate " + std::to_string(k) + " of " + std::to_string(n) +
           "), or the inertial parameters are not physical");
+    L(k, k) = std::sqrt(pivot);
+    for (Eigen::Index r = k + 1; r < n; ++r) {
+      double x = D(r, k);
+      for (Eigen::Index c = 0; c < k; ++c) x -= L(r, c) * L(k, c);
+      L(r, k) = x / L(k, k);
+    }
   }
-  return llt.solve(Block::Identity(D.rows(), D.rows()));
+  // D^-1 = L^-T L^-1, column by column: forward then back substitution on e_j.
+  Block inverse(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double y[6];
+    for (Eigen::Index r = 0; r < n; ++r) {
+      double x = r == j ? 1.0 : 0.0;
+      for (Eigen::Index c = 0; c < r; ++c) x -= L(r, c) * y[c];
+      y[r] = x / L(r, r);
+    }
+    for (Eigen::Index r = n - 1; r >= 0; --r) {
+      double x = y[r];
+      for (Eigen::Index c = r + 1; c < n; ++c) x -= L(c, r) * inverse(c, j);
+      inverse(r, j) = x / L(r, r);
+    }
+  }
+  return inverse;
 }
 
 }  // namespace
@@ -140,14 +165,25 @@ void multi_dof_forward_dynamics(const char* fn, const Model& model, Scratch& s, 
     const JointModel& J = model.joint_model(i);
     MultiDofBody& b = s.multi_dof[i];
     b.F.noalias() = s.IA[i] * b.S;  // U_i
-    const Block D = b.S.transpose() * b.F;
-    const Block rigid = b.S.transpose() * b.composite * b.S;
+    // Every temporary is written out with its fixed maximum size: Eigen's nested products of
+    // dynamic-size factors allocate.
+    Block D(J.nv(), J.nv()), rigid(J.nv(), J.nv());
+    D.noalias() = b.S.transpose() * b.F;
+    JointSubspace CS(6, J.nv());
+    CS.noalias() = b.composite * b.S;
+    rigid.noalias() = b.S.transpose() * CS;
     b.D_inverse = checked_inverse(fn, model, i, D, rigid);
-    b.u = segment(J, tau) - b.S.transpose() * s.f[i].vector();
+    b.u = segment(J, tau);
+    b.u.noalias() -= b.S.transpose() * s.f[i].vector();
     const int p = model.parents()[i];
     if (p < 0) continue;
-    const Matrix6d Ia = s.IA[i] - b.F * b.D_inverse * b.F.transpose();
-    const Vector6d pa = s.f[i].vector() + Ia * s.a[i].vector() + b.F * (b.D_inverse * b.u);
+    JointSubspace UD(6, J.nv());  // U_i D_i^-1
+    UD.noalias() = b.F * b.D_inverse;
+    Matrix6d Ia = s.IA[i];
+    Ia.noalias() -= UD * b.F.transpose();
+    Vector6d pa = s.f[i].vector();
+    pa.noalias() += Ia * s.a[i].vector();
+    pa.noalias() += UD * b.u;
     add_symmetric_congruence(s.X[i], Ia, s.IA[p]);
     add_symmetric_congruence(s.X[i], b.composite, s.multi_dof[p].composite);
     s.f[p] += s.X[i].apply_transpose(Force::from_vector(pa));
@@ -160,7 +196,9 @@ void multi_dof_forward_dynamics(const char* fn, const Model& model, Scratch& s, 
     const int p = model.parents()[i];
     const Motion a = s.X[i].apply(p >= 0 ? s.a[p] : a0) + s.a[i];
     auto qddi = Eigen::Map<Eigen::VectorXd>(qdd + J.idx_v(), J.nv());
-    qddi.noalias() = b.D_inverse * (b.u - b.F.transpose() * a.vector());
+    MultiDofBody::Coordinates r = b.u;
+    r.noalias() -= b.F.transpose() * a.vector();
+    qddi.noalias() = b.D_inverse * r;
     s.a[i] = a + Motion::from_vector(b.S * qddi);
   }
 }

@@ -202,5 +202,36 @@ TEST(NoAllocation, DynamicsAndKinematicsDoNotAllocate) {
   }
 }
 
+TEST(NoAllocation, FloatingBaseDynamicsAndConfigurationDoNotAllocate) {
+  // The LWR on a floating root: the algorithms over multi-coordinate joints and the Lie-group
+  // configuration operations.
+  ModelCheckOptions floating;
+  floating.root_joint = JointType::Floating;
+  const Model r = io::load_urdf(model_path("kuka_lwr4.urdf"), floating);
+  ASSERT_TRUE(r.has_multi_dof_joints());
+  Workspace ws(r);
+  std::mt19937_64 rng(53);
+  Eigen::VectorXd q = ardl::random_configuration(r, rng);
+  const Eigen::VectorXd q1 = ardl::random_configuration(r, rng);
+  const Eigen::VectorXd qd = Eigen::VectorXd::Constant(r.nv(), 0.3), qdd = Eigen::VectorXd::Constant(r.nv(), -0.2);
+  Eigen::VectorXd out(r.nv());
+  const long n = allocations_during([&] {
+    inverse_dynamics(r, ws, q, qd, qdd);
+    inverse_dynamics_into(r, ws, q, qd, qdd, out);
+    mass_matrix(r, ws, q);
+    coriolis_times_velocity(r, ws, q, qd);
+    gravity_torques(r, ws, q);
+    forward_dynamics(r, ws, q, qd, qdd);
+    kinetic_energy(r, ws, q, qd);
+    potential_energy(r, ws, q);
+    forward_kinematics(r, ws, q);
+    body_velocities(r, ws, q, qd);
+    frame_pose(r, ws, q, 3);
+    integrate_into(r, q, qd, 0.01, q);
+    difference_into(r, q, q1, out);
+  });
+  if (n >= 0) EXPECT_EQ(n, 0);
+}
+
 }  // namespace
 }  // namespace ardl::test
