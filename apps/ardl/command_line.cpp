@@ -122,6 +122,8 @@ CLI::App* add_info_command(CLI::App& app, InfoOptions& options) {
   info->add_option("--qdd", options.qdd, "joint accelerations [rad/s^2 or m/s^2]");
   info->add_flag("--strict", options.strict, "refuse physically impossible inertias");
   add_mimic_option(*info, options.mimic_independent);
+  info->add_flag("--floating-base", options.floating_base,
+                 "load the root link on a floating joint (its inertia then moves with it)");
   return info;
 }
 

@@ -59,6 +59,7 @@ int run_info(const InfoOptions& o) {
   ModelCheckOptions check;
   check.strict = o.strict;
   check.mimic_joints = o.mimic_independent ? MimicJoints::Independent : MimicJoints::Reject;
+  if (o.floating_base) check.root_joint = JointType::Floating;
   const bool mjcf = o.model.size() > 4 && o.model.compare(o.model.size() - 4, 4, ".xml") == 0;
   const Model model = mjcf ? sim::load_mjcf(o.model, check) : io::load_urdf(o.model, check);
   Workspace ws(model);
@@ -89,8 +90,11 @@ int run_info(const InfoOptions& o) {
     std::cout << "  " << std::setw(2) << std::left << i << " " << std::setw(17) << b.name << " "
               << std::setw(16) << b.joint_name << " " << std::setw(11) << to_string(b.joint_type) << " "
               << std::setw(18) << (b.parent < 0 ? model.base_name() : model.body(b.parent).name)
-              << std::right << column(model.body_parameters(i)[0], 11, 6) << "  (" << sig(b.axis.x())
-              << ", " << sig(b.axis.y()) << ", " << sig(b.axis.z()) << ")\n";
+              << std::right << column(model.body_parameters(i)[0], 11, 6) << "  "
+              << (is_single_dof(b.joint_type) ? "(" + sig(b.axis.x()) + ", " + sig(b.axis.y()) + ", " +
+                                                    sig(b.axis.z()) + ")"
+                                              : std::string("-"))
+              << "\n";
   }
   std::cout << "\ninertial parameters theta (" << model.num_parameters()
             << " = 10 per body, about each body origin, in body axes):\n";
@@ -101,24 +105,32 @@ int run_info(const InfoOptions& o) {
               << unit_of(names[k]) << std::right << ((k % 2) ? "\n" : "");
   std::cout << "\n";
 
-  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(n, 0.1, 0.7), qd = Eigen::VectorXd::Constant(n, 0.5),
-                  qdd = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
-  if (!o.q.empty()) q = parse_vector(o.q, n, "--q");
+  // The sample state: each velocity coordinate moved by 0.1 ... 0.7 from the neutral
+  // configuration (for single-coordinate joints, q itself; quaternions stay unit).
+  Eigen::VectorXd q = integrate(model, neutral_configuration(model), Eigen::VectorXd::LinSpaced(n, 0.1, 0.7), 1.0),
+                  qd = Eigen::VectorXd::Constant(n, 0.5), qdd = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  if (!o.q.empty()) q = parse_vector(o.q, model.nq(), "--q");
   if (!o.qd.empty()) qd = parse_vector(o.qd, n, "--qd");
   if (!o.qdd.empty()) qdd = parse_vector(o.qdd, n, "--qdd");
   print_matrix("state:\n q [rad, m]", q.transpose());
   print_matrix(" qd [rad/s, m/s]", qd.transpose());
   print_matrix(" qdd [rad/s^2, m/s^2]", qdd.transpose());
   const Eigen::MatrixXd M = mass_matrix(model, ws, q);
-  const Eigen::MatrixXd C = coriolis_matrix(model, ws, q, qd);
   const Eigen::VectorXd g = gravity_torques(model, ws, q);
   const Eigen::VectorXd tau = inverse_dynamics(model, ws, q, qd, qdd);
   print_matrix("\nM(q) [kg m^2, kg m, kg]", M);
-  print_matrix("\nC(q, qd) [kg m^2/s, ...]", C);
+  Eigen::VectorXd Cqd = coriolis_times_velocity(model, ws, q, qd);
+  if (model.has_multi_dof_joints()) {  // the Coriolis matrix takes single-coordinate joints only
+    print_matrix("\nC(q, qd) qd [N m, N]", Cqd.transpose());
+  } else {
+    const Eigen::MatrixXd C = coriolis_matrix(model, ws, q, qd);
+    print_matrix("\nC(q, qd) [kg m^2/s, ...]", C);
+    Cqd = C * qd;
+  }
   print_matrix("\ng(q)^T [N m, N]", g.transpose());
   print_matrix("\ntau = M qdd + C qd + g (RNEA)^T [N m, N]", tau.transpose());
   const Pose flange = frame_pose(model, ws, q, static_cast<int>(model.frames().size()) - 1);
-  std::cout << "\ncheck |M qdd + C qd + g - tau|_max = " << sig((M * qdd + C * qd + g - tau).cwiseAbs().maxCoeff(), 3)
+  std::cout << "\ncheck |M qdd + C qd + g - tau|_max = " << sig((M * qdd + Cqd + g - tau).cwiseAbs().maxCoeff(), 3)
             << " N m\nlast frame \"" << model.frames().back().name << "\" at (" << sig(flange.translation.x())
             << ", " << sig(flange.translation.y()) << ", " << sig(flange.translation.z()) << ") m\n";
   return 0;

@@ -64,11 +64,12 @@ TEST(CommandLine, DemoOptionsReachTheirFields) {
 }
 
 TEST(CommandLine, InfoTakesAModelAndAState) {
-  const CommandLine c = parse("info\nrobot.urdf\n--q\n0,1\n--strict");
+  const CommandLine c = parse("info\nrobot.urdf\n--q\n0,1\n--strict\n--floating-base");
   ASSERT_EQ(c.command, CommandLine::Command::Info) << c.err;
   EXPECT_EQ(c.info.model, "robot.urdf");
   EXPECT_EQ(c.info.q, "0,1");
   EXPECT_TRUE(c.info.strict);
+  EXPECT_TRUE(c.info.floating_base);
 }
 
 TEST(CommandLine, CheckTakesAnExistingFile) {
