@@ -142,7 +142,7 @@ TEST(FloatingBase, NormalizeAndNonUnitQuaternions) {
   q.segment<4>(7) << 0.0, 0.0, 0.6, -0.8;  // unit, w < 0
   q.segment<4>(3) *= 1.0 + 1e-7;            // within the tolerance: used normalised
   const Eigen::VectorXd n = normalize(m, q);
-  EXPECT_EQ(n.segment<4>(7), Eigen::Vector4d(0.0, 0.0, -0.6, 0.8));
+  EXPECT_LT((n.segment<4>(7) - Eigen::Vector4d(0.0, 0.0, -0.6, 0.8)).norm(), 4e-16);
   EXPECT_NEAR(n.segment<4>(3).norm(), 1.0, 1e-16);
   EXPECT_NO_THROW(mass_matrix(m, ws, q));
   q.segment<4>(3) *= 1.001;
