@@ -18,6 +18,8 @@
 #                    mixture at the LWR IV shapes (D = 28) with 10, 50 and 200 components.
 #   bench_semi_parametric one control tick of SemiParametricController (RBF network, Gaussian
 #                    mixture) on the LWR IV, composite adaptation alongside.
+#   bench_floating_base a humanoid-like tree on a fixed, a six-joint and a floating root: RNEA,
+#                    CRBA, ABA and the regressor.
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -85,5 +87,6 @@ ardl_add_benchmark(bench_controllers)
 ardl_add_benchmark(bench_learning)
 ardl_add_benchmark(bench_gaussian_mixture)
 ardl_add_benchmark(bench_semi_parametric)
+ardl_add_benchmark(bench_floating_base)
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

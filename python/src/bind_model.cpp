@@ -23,7 +23,8 @@ namespace ardl::python {
 namespace {
 
 /// The loading options of load_urdf and load_urdf_string.
-ModelCheckOptions load_options(bool strict, const std::string& mimic_joints) {
+ModelCheckOptions load_options(bool strict, const std::string& mimic_joints,
+                               const std::string& root_joint) {
   ModelCheckOptions o;
   o.strict = strict;
   if (mimic_joints == "independent")
@@ -31,6 +32,13 @@ ModelCheckOptions load_options(bool strict, const std::string& mimic_joints) {
   else if (mimic_joints != "reject")
     throw InvalidArgumentError("load_urdf(): mimic_joints is '" + mimic_joints +
                                "', expected 'reject' or 'independent'");
+  if (root_joint == "floating")
+    o.root_joint = JointType::Floating;
+  else if (root_joint == "spherical")
+    o.root_joint = JointType::Spherical;
+  else if (root_joint != "fixed")
+    throw InvalidArgumentError("load_urdf(): root_joint is '" + root_joint +
+                               "', expected 'fixed', 'floating' or 'spherical'");
   return o;
 }
 
@@ -42,7 +50,9 @@ void bind_model(py::module_& m) {
                     "about each body origin in body axes: m, mcx, mcy, mcz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz).")
       .def_property_readonly("name", &Model::name)
       .def_property_readonly("nq", &Model::nq, "number of position coordinates")
-      .def_property_readonly("nv", &Model::nv, "number of velocity coordinates (joints)")
+      .def_property_readonly("nv", &Model::nv, "number of velocity coordinates")
+      .def_property_readonly("has_multi_dof_joints", &Model::has_multi_dof_joints,
+                             "True when a joint is spherical or floating (nq != nv)")
       .def_property_readonly("num_bodies", &Model::num_bodies, "moving bodies")
       .def_property_readonly("num_parameters", &Model::num_parameters, "10 * num_bodies")
       .def_property_readonly("base_name", &Model::base_name)
@@ -84,27 +94,31 @@ void bind_model(py::module_& m) {
           },
           py::arg("theta"), "the same tree with other inertial parameters (checked as a file's)")
       .def("__repr__", [](const Model& model) {
-        return "<ardl.Model '" + model.name() + "': " + std::to_string(model.nv()) + " joints>";
+        return "<ardl.Model '" + model.name() + "': nq " + std::to_string(model.nq()) + ", nv " +
+               std::to_string(model.nv()) + ">";
       });
 
   m.def(
       "load_urdf",
-      [](const std::string& path, bool strict, const std::string& mimic_joints) {
-        return io::load_urdf(path, load_options(strict, mimic_joints));
+      [](const std::string& path, bool strict, const std::string& mimic_joints,
+         const std::string& root_joint) {
+        return io::load_urdf(path, load_options(strict, mimic_joints, root_joint));
       },
       py::arg("path"), py::kw_only(), py::arg("strict") = false, py::arg("mimic_joints") = "reject",
+      py::arg("root_joint") = "fixed",
       "Loads a URDF file (fixed joints merged). strict=True refuses physically impossible inertias; "
       "mimic_joints='independent' loads mimic joints as independent coordinates (diagnostic "
-      "'mimic joint') instead of refusing them. Raises ModelError (with file and line) or "
-      "PhysicalConsistencyError.");
+      "'mimic joint') instead of refusing them; root_joint='floating' (or 'spherical') puts the "
+      "root link on such a joint from a base link 'world'. Raises ModelError (with file and line) "
+      "or PhysicalConsistencyError.");
   m.def(
       "load_urdf_string",
       [](const std::string& xml, const std::string& source_name, bool strict,
-         const std::string& mimic_joints) {
-        return io::load_urdf_string(xml, source_name, load_options(strict, mimic_joints));
+         const std::string& mimic_joints, const std::string& root_joint) {
+        return io::load_urdf_string(xml, source_name, load_options(strict, mimic_joints, root_joint));
       },
       py::arg("xml"), py::arg("source_name") = "<string>", py::kw_only(), py::arg("strict") = false,
-      py::arg("mimic_joints") = "reject",
+      py::arg("mimic_joints") = "reject", py::arg("root_joint") = "fixed",
       "Loads URDF text; source_name stands in for the file name in messages.");
 
   // Configuration-space operations (docs/conventions.md, "Configurations").

@@ -84,12 +84,15 @@ namespace {
 void checked_coriolis_matrix(const char* fn, const Model& model, Workspace& ws, const VectorRef& q,
                              const VectorRef& qd, const VectorRef& theta,
                              Eigen::Ref<Eigen::MatrixXd> C) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "C", C.rows(), C.cols(), model.nv(), model.nv(), model);
-  detail::coriolis_matrix_base_frame(model, ws.scratch(), q.data(), qd.data(), theta.data(), C);
+  if (model.has_multi_dof_joints())
+    detail::multi_dof_coriolis_matrix(model, ws.scratch(), q.data(), qd.data(), theta.data(), C);
+  else
+    detail::coriolis_matrix_base_frame(model, ws.scratch(), q.data(), qd.data(), theta.data(), C);
 }
 
 }  // namespace
@@ -127,11 +130,7 @@ void checked_coriolis_times_velocity(const char* fn, const Model& model, Workspa
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "out", out.size(), 1, model.nv(), 1, model);
-  if (model.has_multi_dof_joints())
-    detail::multi_dof_inverse_dynamics(model, ws.scratch(), q.data(), qd.data(), nullptr,
-                                       theta.data(), false, out.data());
-  else
-    detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, out);
+  detail::rnea(model, ws.scratch(), q, qd, nullptr, theta.data(), false, out);
 }
 
 /// coriolis_transpose_times_velocity_into() with the checks naming `fn`:

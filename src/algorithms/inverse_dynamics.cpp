@@ -44,9 +44,13 @@ __attribute__((always_inline)) inline void forward_body(const JointModel& J, con
 }  // namespace
 
 /// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero. Fills s.X;
-/// s.f, and s.v and s.a where the model is not a chain, serve as scratch.
+/// s.f, and s.v and s.a where the model is not a chain, serve as scratch. Models with
+/// multi-coordinate joints go to multi_dof_inverse_dynamics().
 void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
           const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
+  if (model.has_multi_dof_joints())
+    return multi_dof_inverse_dynamics(model, s, q.data(), qd.data(), qdd, theta, with_gravity,
+                                      tau.data());
   const int nb = model.num_bodies();
   const auto& parents = model.parents();
   const bool chain = model.is_chain();
@@ -106,11 +110,7 @@ void checked_inverse_dynamics(const char* fn, const Model& model, Workspace& ws,
   detail::check_v(fn, "qdd", qdd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
-  if (model.has_multi_dof_joints())
-    detail::multi_dof_inverse_dynamics(model, ws.scratch(), q.data(), qd.data(), qdd.data(),
-                                       theta.data(), true, tau.data());
-  else
-    detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
+  detail::rnea(model, ws.scratch(), q, qd, qdd.data(), theta.data(), true, tau);
 }
 
 }  // namespace
@@ -146,7 +146,7 @@ void checked_slotine_li_torques(const char* fn, const Model& model, Workspace& w
                                 const VectorRef& q, const VectorRef& qd, const VectorRef& qd_r,
                                 const VectorRef& qdd_r, const VectorRef& theta,
                                 Eigen::Ref<Eigen::VectorXd> tau) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_v(fn, "qd_r", qd_r, model, ws);

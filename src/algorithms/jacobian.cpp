@@ -13,10 +13,26 @@ Pose frame_world_pose(const Model& model, const Scratch& s, int frame);
 
 namespace {
 
+/// The columns of a Spherical or Floating joint j in world axes about the point p: each column
+/// (w_s, v_s) of S_j (body coordinates) gives [z; R_j v_s + z x (p - p_j)] with z = R_j w_s.
+void multi_dof_world_columns(const Model& model, const detail::Scratch& s, int j,
+                             const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> J) {
+  const JointModel& joint = model.joint_model(j);
+  const JointSubspace S = joint.subspace();
+  const Pose& X = s.world[j];
+  for (int k = 0; k < joint.nv(); ++k) {
+    const Eigen::Vector3d z = X.rotation * S.col(k).head<3>();
+    J.col(joint.idx_v() + k).head<3>() = z;
+    J.col(joint.idx_v() + k).tail<3>() = X.rotation * S.col(k).tail<3>() + z.cross(p - X.translation);
+  }
+}
+
 /// Column of joint j in world axes about the point p: [z; z x (p - p_j)] for rotation,
-/// [0; z] for translation, z the joint axis in world axes.
+/// [0; z] for translation, z the joint axis in world axes (several columns for a Spherical or
+/// Floating joint).
 void world_column(const Model& model, const detail::Scratch& s, int j, const Eigen::Vector3d& p,
                   Eigen::Ref<Eigen::MatrixXd> J) {
+  if (!model.joint_model(j).single_dof()) return multi_dof_world_columns(model, s, j, p, J);
   const Body& b = model.bodies()[j];
   const Eigen::Vector3d z = s.world[j].rotation * b.axis;
   const int c = model.joint_model(j).idx_v();
@@ -45,7 +61,7 @@ namespace {
 void checked_frame_jacobian(const char* fn, const Model& model, Workspace& ws,
                             const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
                             ReferenceFrame reference, Eigen::Ref<Eigen::MatrixXd> J) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_frame(fn, model, frame);
   detail::check_output(fn, "J", J.rows(), J.cols(), 6, model.nv(), model);
@@ -81,7 +97,7 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
                                             const Eigen::Ref<const Eigen::VectorXd>& qd, int frame,
                                             ReferenceFrame reference,
                                             Eigen::Ref<Eigen::MatrixXd> Jdot) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_frame(fn, model, frame);
@@ -103,6 +119,21 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
       origin_velocity(f.body) + wf.cross(Xf.translation - s.world[f.body].translation);
   for (int j = f.body; j >= 0; j = model.bodies()[j].parent) {
     const Body& b = model.bodies()[j];
+    if (!is_single_dof(b.joint_type)) {
+      // d/dt of [z; R_j v_s + z x (p - p_j)]: z and R_j v_s turn with the body (w_j x).
+      const JointModel& joint = model.joint_model(j);
+      const JointSubspace S = joint.subspace();
+      for (int k = 0; k < joint.nv(); ++k) {
+        const Eigen::Vector3d z = s.world[j].rotation * S.col(k).head<3>();
+        const Eigen::Vector3d z_dot = omega(j).cross(z);
+        const Eigen::Vector3d u = s.world[j].rotation * S.col(k).tail<3>();
+        Jdot.col(joint.idx_v() + k).head<3>() = z_dot;
+        Jdot.col(joint.idx_v() + k).tail<3>() = omega(j).cross(u) +
+                                                 z_dot.cross(Xf.translation - s.world[j].translation) +
+                                                 z.cross(pf_dot - origin_velocity(j));
+      }
+      continue;
+    }
     const Eigen::Vector3d z = s.world[j].rotation * b.axis;
     const Eigen::Vector3d z_dot = omega(j).cross(z);
     const int c = model.joint_model(j).idx_v();
@@ -121,9 +152,11 @@ void checked_frame_jacobian_time_derivative(const char* fn, const Model& model, 
     for (int j = f.body; j >= 0; j = model.bodies()[j].parent)
       world_column(model, s, j, Xf.translation, J);
     for (int j = f.body; j >= 0; j = model.bodies()[j].parent) {
-      const int c = model.joint_model(j).idx_v();
-      Jdot.col(c).head<3>() -= wf.cross(J.col(c).head<3>().eval());
-      Jdot.col(c).tail<3>() -= wf.cross(J.col(c).tail<3>().eval());
+      const JointModel& joint = model.joint_model(j);
+      for (int c = joint.idx_v(); c < joint.idx_v() + joint.nv(); ++c) {
+        Jdot.col(c).head<3>() -= wf.cross(J.col(c).head<3>().eval());
+        Jdot.col(c).tail<3>() -= wf.cross(J.col(c).tail<3>().eval());
+      }
     }
     to_local(Xf.rotation, Jdot);
   }

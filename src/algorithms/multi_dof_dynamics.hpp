@@ -31,4 +31,22 @@ void multi_dof_forward_dynamics(const char* fn, const Model& model, Scratch& s, 
                                 const double* qd, const double* tau, const double* theta,
                                 double* qdd);
 
+/// The Slotine-Li pass (docs/algorithms.md §3.2, §3.3) from one forward recursion: with theta,
+/// tau = M qdd_r + C(q, qd) qd_r + g (the Christoffel C); with u (size nv), ys = Y_SL^T u
+/// (10 per body, the inertial columns). Either output may be nullptr. qd_r = qd and qdd_r = qdd
+/// give the standard forms. Fills s.X, s.v, s.w, s.a, s.f and (with u) s.Sd.
+void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const double* qd,
+                          const double* qd_r, const double* qdd_r, const double* theta, double* tau,
+                          const double* u, double* ys);
+
+/// The inertial columns (the first 10 nb) of Y_SL(q, qd, qd_r, qdd_r), every entry written.
+void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double* q,
+                                    const double* qd, const double* qd_r, const double* qdd_r,
+                                    Eigen::Ref<Eigen::MatrixXd> C);
+
+/// The Christoffel Coriolis matrix C(q, qd) (docs/algorithms.md §3.4 with nv_i-column joint
+/// blocks), every entry written.
+void multi_dof_coriolis_matrix(const Model& model, Scratch& s, const double* q, const double* qd,
+                               const double* theta, Eigen::Ref<Eigen::MatrixXd> C);
+
 }  // namespace ardl::detail

@@ -1,4 +1,5 @@
 #include "rnea_passes.hpp"
+#include "multi_dof_dynamics.hpp"
 
 #include "../kernels/inertia_products.hpp"
 #include "../kernels/joint_motion.hpp"
@@ -56,6 +57,8 @@ __attribute__((always_inline)) inline void slotine_li_body(const JointModel& J, 
 void slotine_li_pass(const Model& model, Scratch& s, const double* q, const double* qd,
                      const double* qd_r, const double* qdd_r, const double* theta,
                      double* tau, const double* sv, double* ys) {
+  if (model.has_multi_dof_joints())
+    return multi_dof_slotine_li(model, s, q, qd, qd_r, qdd_r, theta, tau, sv, ys);
   const int nb = model.num_bodies();
   const auto& parents = model.parents();
   const bool chain = model.is_chain();

@@ -25,15 +25,15 @@ void throw_non_unit_quaternion(const char* function, const char* argument, const
   throw InvalidArgumentError(s.str());
 }
 
-void throw_multi_dof_unsupported(const char* function, const Model& model) {
+void throw_multi_dof_unsupported(const char* function, const Model& model, const char* what) {
   std::string joint;
   for (const Body& b : model.bodies())
     if (!is_single_dof(b.joint_type)) {
       joint = std::string(to_string(b.joint_type)) + " joint '" + b.joint_name + "'";
       break;
     }
-  throw ModelError(std::string(function) + "(): supports revolute, continuous and prismatic joints "
-                   "only, and model \"" + model.name() + "\" has the " + joint +
+  throw ModelError(std::string(function) + "(): " + what + ", and model \"" + model.name() +
+                   "\" has the " + joint +
                    " (docs/conventions.md, \"Floating base\", lists the functions that take "
                    "spherical and floating joints)");
 }

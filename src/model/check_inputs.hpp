@@ -73,7 +73,10 @@ inline void check_quaternions(const char* function, const char* argument, const 
 
 /// ModelError for a model with Spherical or Floating joints in a function that supports only
 /// single-coordinate joints (docs/conventions.md, "Floating base", lists the ones that do).
-[[noreturn]] void throw_multi_dof_unsupported(const char* function, const Model& model);
+/// `what` replaces the default "supports revolute, continuous and prismatic joints only".
+[[noreturn]] void throw_multi_dof_unsupported(
+    const char* function, const Model& model,
+    const char* what = "supports revolute, continuous and prismatic joints only");
 
 /// value > 0 and finite; InvalidArgumentError otherwise.
 inline void check_positive_finite(const char* function, const char* argument, double value) {

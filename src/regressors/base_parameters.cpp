@@ -8,6 +8,7 @@
 #include "../algorithms/common.hpp"
 #include "../core/format_number.hpp"
 #include "../model/sampling_range.hpp"
+#include "ardl/model/configuration.hpp"
 #include "ardl/regressors/regressors.hpp"
 
 namespace ardl {
@@ -19,6 +20,18 @@ namespace {
 void random_state(const Model& model, std::mt19937& rng, Eigen::VectorXd& q, Eigen::VectorXd& qd,
                   Eigen::VectorXd& qdd) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  if (model.has_multi_dof_joints()) {
+    // Rotations uniform over SO(3), floating positions within 1 m (random_configuration()),
+    // velocities within each joint's bound.
+    std::mt19937_64 draw(rng());
+    q = random_configuration(model, draw);
+    for (int i = 0; i < model.num_bodies(); ++i) {
+      const detail::SamplingRange r = detail::sampling_range(model.body(i));
+      for (int k = model.idx_vs()[i]; k < model.idx_vs()[i] + model.nvs()[i]; ++k)
+        qd[k] = r.velocity * u(rng), qdd[k] = 2.0 * u(rng);
+    }
+    return;
+  }
   for (int i = 0; i < model.nv(); ++i) {
     const detail::SamplingRange r = detail::sampling_range(model.body(i));
     q[i] = 0.5 * (r.lower + r.upper) + 0.5 * (r.upper - r.lower) * u(rng);

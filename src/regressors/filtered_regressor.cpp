@@ -12,6 +12,7 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
                                      double cutoff_hz, double dt, FilterStart start)
     : model_(model), layout_(layout), ws_(model, layout), cutoff_hz_(cutoff_hz), dt_(dt),
       start_(start) {
+  if (model.has_multi_dof_joints()) detail::throw_multi_dof_unsupported("FilteredRegressor", model);
   if (!layout.fits(model))
     throw DimensionError("FilteredRegressor: the parameter layout was made for another model than \"" +
                          model.name() + "\"");

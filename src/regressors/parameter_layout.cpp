@@ -19,8 +19,13 @@ ParameterLayout ParameterLayout::inertial(const Model& model) {
 ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
                                                        const JointParameterOptions& o) {
   const char* fn = "ParameterLayout::with_joint_parameters()";
-  if (model.has_multi_dof_joints())
-    detail::throw_multi_dof_unsupported("ParameterLayout::with_joint_parameters", model);
+  // Joint columns are per velocity coordinate of a single-coordinate joint: a model with spherical
+  // or floating joints has the inertial columns only.
+  if (model.has_multi_dof_joints() && (o.viscous || o.coulomb || o.offset || o.armature))
+    detail::throw_multi_dof_unsupported(
+        "ParameterLayout::with_joint_parameters", model,
+        "joint columns are per coordinate of a revolute, continuous or prismatic joint (use "
+        "ParameterLayout::inertial())");
   if (o.coulomb && !(o.coulomb_width > 0.0 && std::isfinite(o.coulomb_width)))
     throw InvalidArgumentError(std::string(fn) + ": coulomb_width must be positive and finite");
   if (!o.coulomb_widths.empty() && static_cast<int>(o.coulomb_widths.size()) != model.nv())
@@ -74,7 +79,7 @@ Eigen::VectorXd ParameterLayout::parameters(const Model& model) const {
                          "than \"" + model.name() + "\"");
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(size());
   theta.head(num_inertial()) = model.parameters();
-  for (int j = 0; j < nv_; ++j) {
+  for (int j = 0; j < nv_ && per_joint_ > 0; ++j) {
     const auto& d = model.body(j).dynamics;
     if (offset_[0] >= 0) theta[joint_column(j, "Fv")] = d.damping;
     if (offset_[1] >= 0) theta[joint_column(j, "Fc")] = d.friction;

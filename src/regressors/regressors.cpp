@@ -10,6 +10,7 @@
 
 #include "../algorithms/common.hpp"
 #include "../kernels/axis_products.hpp"
+#include "../algorithms/multi_dof_dynamics.hpp"
 #include "../algorithms/rnea_passes.hpp"
 #include "base_frame_blocks.hpp"
 #include "regressor_entries.hpp"
@@ -62,6 +63,9 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForce
 void assemble(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
               const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y,
               bool write_zeros) {
+  if (model.has_multi_dof_joints())
+    return multi_dof_slotine_li_regressor(model, s, q.data(), qd.data(), qd_r ? qd_r : qd.data(),
+                                          qdd_r, Y);
   base_frame_force_blocks(qd_r ? BlockKind::kSlotineLi : BlockKind::kStandard, model, s, q.data(),
                           qd.data(), qd_r, qdd_r);
   assemble_blocks(model, s.Sw, s.blocks, Y, write_zeros);
@@ -120,7 +124,7 @@ void add_joint_torques_and_transpose(const Model& model, const ParameterLayout& 
 
 void check_layout(const char* fn, const Model& model, const Workspace& ws,
                   const ParameterLayout& layout) {
-  check_workspace(fn, model, ws);
+  check_workspace_any_joints(fn, model, ws);
   if (!layout.fits(model))
     throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
                          "than \"" + model.name() + "\"");

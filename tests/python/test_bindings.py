@@ -51,6 +51,23 @@ class Dynamics(unittest.TestCase):
         np.testing.assert_allclose(M @ qdd + C @ qd + g, tau, atol=1e-12)
         np.testing.assert_allclose(ardl.coriolis_times_velocity(self.model, self.ws, q, qd), C @ qd, atol=1e-12)
 
+    def test_floating_base(self):
+        m = ardl.load_urdf(str(MODELS / "kuka_lwr4.urdf"), root_joint="floating")
+        self.assertEqual((m.nq, m.nv, m.has_multi_dof_joints), (14, 13, True))
+        ws = ardl.Workspace(m)
+        q = ardl.neutral_configuration(m)
+        np.testing.assert_array_equal(q[3:7], [0, 0, 0, 1])  # quaternion (x, y, z, w)
+        qd, qdd = self.rng.uniform(-1, 1, m.nv), self.rng.uniform(-1, 1, m.nv)
+        q = ardl.integrate(m, q, qd, 0.3)
+        np.testing.assert_allclose(ardl.difference(m, ardl.neutral_configuration(m), q), 0.3 * qd, atol=1e-12)
+        tau = ardl.inverse_dynamics(m, ws, q, qd, qdd)
+        np.testing.assert_allclose(ardl.forward_dynamics(m, ws, q, qd, tau), qdd, atol=1e-10)
+        q[3:7] *= 1.01
+        with self.assertRaises(ardl.InvalidArgumentError):
+            ardl.mass_matrix(m, ws, q)
+        with self.assertRaises(ardl.InvalidArgumentError):
+            ardl.load_urdf(str(MODELS / "kuka_lwr4.urdf"), root_joint="planar")
+
     def test_forward_dynamics_inverts_inverse_dynamics(self):
         q, qd, qdd = random_state(self.model, self.rng)
         tau = ardl.inverse_dynamics(self.model, self.ws, q, qd, qdd)

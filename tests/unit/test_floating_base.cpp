@@ -259,23 +259,149 @@ TEST(FloatingBase, UrdfFloatingJointsLoad) {
   EXPECT_LT((mass_matrix(m, ws, q) - spatial_inertia_matrix(m.body_parameters(0))).cwiseAbs().maxCoeff(), 1e-16);
   EXPECT_LT((gravity_torques(m, ws, q) - (Eigen::VectorXd(6) << 0, 0, 0, 0, 0, 2 * 9.81).finished()).norm(), 1e-14);
   EXPECT_EQ(frame_pose(m, ws, q, m.frame_index("b")).translation, Eigen::Vector3d(0, 0, 1));
+  // One free body: M = I is constant, so C is skew; Newton-Euler in body coordinates gives
+  // C(v) v = v x* I v; and C(v) = I (v x) + B(I, v) has C(v) w - C(w) v = I (v x w).
+  std::mt19937_64 rng(3);
+  const Eigen::VectorXd qr = random_configuration(m, rng);
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(6), w = Eigen::VectorXd::Random(6);
+  const Eigen::Matrix<double, 6, 6> I = spatial_inertia_matrix(m.body_parameters(0));
+  const Motion mv = Motion::from_vector(v), mw = Motion::from_vector(w);
+  const Eigen::MatrixXd Cv = coriolis_matrix(m, ws, qr, v), Cw = coriolis_matrix(m, ws, qr, w);
+  EXPECT_LT((Cv * v - cross(mv, Force::from_vector(I * v)).vector()).norm(), 1e-14);
+  EXPECT_LT((Cv + Cv.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((Cv * w - Cw * v - I * cross(mv, mw).vector()).norm(), 1e-14);
+}
+
+/// The matrix function f along the motion q(t) = q exp(t v) (velocity coordinates constant):
+/// d/dt f by central differences.
+template <class F>
+Eigen::MatrixXd rate_along(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& v, F f) {
+  const double h = 1e-6;
+  return (f(integrate(m, q, v, h)) - f(integrate(m, q, v, -h))) / (2.0 * h);
+}
+
+TEST(FloatingBase, JacobiansMapVelocitiesAndTheirRateIsTheTimeDerivative) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+    for (const int frame : {m.frame_index("lower_l"), m.frame_index("shin"), m.frame_index("torso")})
+      for (const ReferenceFrame reference : {ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned}) {
+        const Eigen::MatrixXd J = frame_jacobian(m, ws, q, frame, reference);
+        const Motion expected = frame_velocity(m, ws, q, v, frame, reference);
+        EXPECT_LT((J * v - expected.vector()).norm(), 1e-14 * (1.0 + expected.vector().norm()));
+        const Eigen::MatrixXd Jdot = frame_jacobian_time_derivative(m, ws, q, v, frame, reference);
+        const Eigen::MatrixXd rate = rate_along(m, q, v, [&](const Eigen::VectorXd& x) {
+          return Eigen::MatrixXd(frame_jacobian(m, ws, x, frame, reference));
+        });
+        EXPECT_LT((Jdot - rate).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + Jdot.cwiseAbs().maxCoeff()));
+      }
+    // The world-aligned linear rows at the frame origin are the derivative of its position.
+    const int frame = m.frame_index("lower_r");
+    const Eigen::MatrixXd J = frame_jacobian(m, ws, q, frame, ReferenceFrame::LocalWorldAligned);
+    const Eigen::MatrixXd rate = rate_along(m, q, v, [&](const Eigen::VectorXd& x) {
+      return Eigen::MatrixXd(frame_pose(m, ws, x, frame).translation);
+    });
+    EXPECT_LT((J.bottomRows<3>() * v - rate).norm(), 1e-8);
+  }
+}
+
+TEST(FloatingBase, ChristoffelCoriolisMatrixAndSlotineLiTorques) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  std::mt19937_64 rng(12);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+    const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0);
+    const Eigen::MatrixXd C = coriolis_matrix(m, ws, q, v);
+    const Eigen::VectorXd Cv = coriolis_times_velocity(m, ws, q, v);
+    EXPECT_LT((C * v - Cv).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Cv.cwiseAbs().maxCoeff()));
+    // Mdot = C + C^T (the Christoffel C), Mdot by central differences along the motion.
+    const Eigen::MatrixXd Mdot = rate_along(m, q, v, [&](const Eigen::VectorXd& x) {
+      return Eigen::MatrixXd(mass_matrix(m, ws, x));
+    });
+    EXPECT_LT((Mdot - C - C.transpose()).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + Mdot.cwiseAbs().maxCoeff()));
+    // Unlike a fixed-base robot's, it is not symmetric in its velocity arguments: the velocity
+    // coordinates of a spherical or floating joint are not derivatives of coordinates (for one
+    // free body, C(v) w - C(w) v = I (v x w)).
+    const Eigen::MatrixXd M = mass_matrix(m, ws, q);
+    const Eigen::VectorXd g = gravity_torques(m, ws, q);
+    const Eigen::VectorXd sl = slotine_li_torques(m, ws, q, v, v_r, a_r);
+    EXPECT_LT((sl - (M * a_r + C * v_r + g)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + sl.cwiseAbs().maxCoeff()));
+    const Eigen::VectorXd id = inverse_dynamics(m, ws, q, v, a_r);
+    EXPECT_LT((slotine_li_torques(m, ws, q, v, v, a_r) - id).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + id.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(FloatingBase, RegressorsGiveTheTorquesAndTheirProducts) {
+  const Model m = floating_tree();
+  const ParameterLayout layout = ParameterLayout::inertial(m);
+  Workspace ws(m, layout);
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+    const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0);
+    const Eigen::VectorXd u = random_velocity(m, rng);
+    Eigen::VectorXd theta = m.parameters();
+    for (Eigen::Index k = 0; k < theta.size(); ++k) theta[k] += 0.1 * normal(rng);  // any theta
+    const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, layout, q, v, a_r);
+    const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a_r, theta);
+    const double scale = 1.0 + tau.cwiseAbs().maxCoeff();
+    EXPECT_LT((Y * theta - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    EXPECT_LT((inverse_dynamics_regressor_times(m, ws, layout, q, v, a_r, theta) - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    EXPECT_LT((inverse_dynamics_regressor_transpose_times(m, ws, layout, q, v, a_r, u) - Y.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Y.cwiseAbs().maxCoeff()));
+    const Eigen::MatrixXd Ysl = slotine_li_regressor(m, ws, layout, q, v, v_r, a_r);
+    const Eigen::VectorXd sl = slotine_li_torques(m, ws, q, v, v_r, a_r, theta);
+    EXPECT_LT((Ysl * theta - sl).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + sl.cwiseAbs().maxCoeff()));
+    EXPECT_LT((slotine_li_regressor_transpose_times(m, ws, layout, q, v, v_r, a_r, u) - Ysl.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ysl.cwiseAbs().maxCoeff()));
+    EXPECT_LT((slotine_li_regressor(m, ws, layout, q, v, v, a_r) - Y).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + Y.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(FloatingBase, BaseParametersIncludeTheRootBody) {
+  // On a fixed base the first link's mass, first moments and most of its inertia do not enter
+  // the dynamics; floating, every parameter of the root body moves the robot.
+  ModelCheckOptions floating;
+  floating.root_joint = JointType::Floating;
+  const Model fixed = io::load_urdf(model_path("kuka_lwr4.urdf"));
+  const Model free = io::load_urdf(model_path("kuka_lwr4.urdf"), floating);
+  const BaseParameters b_fixed = compute_base_parameters(fixed, ParameterLayout::inertial(fixed));
+  const ParameterLayout layout = ParameterLayout::inertial(free);
+  const BaseParameters b_free = compute_base_parameters(free, layout);
+  std::printf("[ base parameters ] LWR fixed %d, floating %d\n", b_fixed.size(), b_free.size());
+  EXPECT_GT(b_free.size(), b_fixed.size());
+  // Each of the root body's 10 parameters enters some base parameter; those about axes no joint
+  // shares with it are identifiable alone (its m, mcz, Ixx, Iyy regroup with the first link's
+  // along the first joint's axis, z).
+  for (int k = 0; k < 10; ++k)
+    EXPECT_GT(b_free.regrouping_matrix().col(k).cwiseAbs().maxCoeff(), 0.5) << layout.names()[k];
+  for (const char* name : {"mcx", "mcy", "Ixy", "Ixz", "Iyz", "Izz"})
+    EXPECT_TRUE(b_free.identifiable_alone(layout.column(free.body(0).name + "." + name))) << name;
 }
 
 TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
   const Model m = floating_tree();
   Workspace ws(m);
   const Eigen::VectorXd q = neutral_configuration(m), v = Eigen::VectorXd::Zero(m.nv());
+  JointParameterOptions friction;
+  friction.viscous = true;
   try {
-    ParameterLayout::inertial(m);  // the regressors, identification and adaptive control need one
-    ADD_FAILURE() << "a parameter layout was made for a floating model";
+    ParameterLayout::with_joint_parameters(m, friction);
+    ADD_FAILURE() << "joint columns were made for a floating model";
   } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("ParameterLayout::with_joint_parameters(): supports revolute, "
-                                    "continuous and prismatic joints only"));
+    EXPECT_THAT(e.what(), HasSubstr("ParameterLayout::with_joint_parameters(): joint columns are "
+                                    "per coordinate of a revolute, continuous or prismatic joint"));
     EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
   }
-  EXPECT_THROW(coriolis_matrix(m, ws, q, v), ModelError);
-  EXPECT_THROW(frame_jacobian(m, ws, q, 1), ModelError);
-  EXPECT_THROW(slotine_li_torques(m, ws, q, v, v, v), ModelError);
+  EXPECT_THROW(coriolis_transpose_times_velocity(m, ws, q, v), ModelError);
+  Eigen::MatrixXd d(m.nv(), m.nv());
+  EXPECT_THROW(inverse_dynamics_derivatives(m, ws, q, v, v, d, d), ModelError);
+  const ParameterLayout inertial = ParameterLayout::inertial(m);
+  EXPECT_THROW(FilteredRegressor(m, inertial, 5.0, 1e-3), ModelError);
+  EXPECT_THROW(control::FeedbackController(m, control::TrackingGains::uniform(m.nv(), 1.0, 1.0)),
+               ModelError);
 }
 
 }  // namespace

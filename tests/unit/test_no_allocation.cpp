@@ -209,7 +209,9 @@ TEST(NoAllocation, FloatingBaseDynamicsAndConfigurationDoNotAllocate) {
   floating.root_joint = JointType::Floating;
   const Model r = io::load_urdf(model_path("kuka_lwr4.urdf"), floating);
   ASSERT_TRUE(r.has_multi_dof_joints());
-  Workspace ws(r);
+  const ParameterLayout layout = ParameterLayout::inertial(r);
+  const Eigen::VectorXd theta = layout.parameters(r);
+  Workspace ws(r, layout);
   std::mt19937_64 rng(53);
   Eigen::VectorXd q = ardl::random_configuration(r, rng);
   const Eigen::VectorXd q1 = ardl::random_configuration(r, rng);
@@ -227,6 +229,13 @@ TEST(NoAllocation, FloatingBaseDynamicsAndConfigurationDoNotAllocate) {
     forward_kinematics(r, ws, q);
     body_velocities(r, ws, q, qd);
     frame_pose(r, ws, q, 3);
+    frame_jacobian(r, ws, q, 3);
+    frame_jacobian_time_derivative(r, ws, q, qd, 3, ReferenceFrame::Local);
+    coriolis_matrix(r, ws, q, qd);
+    slotine_li_torques(r, ws, q, qd, qd, qdd);
+    inverse_dynamics_regressor(r, ws, layout, q, qd, qdd);
+    slotine_li_regressor(r, ws, layout, q, qd, qd, qdd);
+    slotine_li_regressor_times_and_transpose_times(r, ws, layout, q, qd, qd, qdd, theta, qd);
     integrate_into(r, q, qd, 0.01, q);
     difference_into(r, q, q1, out);
   });

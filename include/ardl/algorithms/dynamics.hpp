@@ -66,8 +66,10 @@ void mass_matrix_into(const Model& model, Workspace& ws, const VectorRef& q, con
 
 ///@{
 /// The Christoffel-consistent Coriolis matrix C(q, qd): C_ij = sum_k Gamma_ijk qd_k, so that
-/// dM/dt - 2C is skew-symmetric and C(q, u) w = C(q, w) u. Recursive algorithm of Echeandia &
-/// Wensing (2021, docs/algorithms.md §3.4), O(n d) for depth d, no allocation.
+/// dM/dt - 2C is skew-symmetric and C(q, u) w = C(q, w) u (with spherical or floating joints,
+/// whose velocities are body-frame quasi-velocities, dM/dt = C + C^T still holds and the symmetry
+/// does not: docs/conventions.md, "Dynamics"). Recursive algorithm of Echeandia & Wensing (2021,
+/// docs/algorithms.md §3.4), O(n d) for depth d, no allocation.
 ///
 /// Shapes: q: model.nq(); qd: model.nv(); theta: 10 * model.num_bodies(). The first two forms
 /// return ws.C() (nv x nv); the _into forms write C (nv x nv) instead.
