@@ -34,7 +34,12 @@ Model humanoid(Root root) {
     j.axis = axis;
     b.add_joint(j);
   };
-  b.add_link(LinkSpec{"world"});
+  auto massless = [&](const std::string& name) {
+    LinkSpec l;
+    l.name = name;
+    b.add_link(l);
+  };
+  massless("world");
   link("torso", 20.0, {0.0, 0.0, 0.2});
   if (root == kFixed) {
     joint("root", JointType::Fixed, "world", "torso", {0, 0, 1}, {0, 0, 1});
@@ -46,7 +51,7 @@ Model humanoid(Root root) {
                                     Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
     std::string parent = "world";
     for (int k = 0; k < 5; ++k) {
-      b.add_link(LinkSpec{names[k]});
+      massless(names[k]);
       joint(std::string("root_") + names[k], k < 3 ? JointType::Prismatic : JointType::Continuous,
             parent, names[k], k == 0 ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d::Zero(), axes[k]);
       parent = names[k];

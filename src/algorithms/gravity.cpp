@@ -2,6 +2,7 @@
 #include "ardl/algorithms/dynamics.hpp"
 #include "common.hpp"
 #include "multi_dof_dynamics.hpp"
+#include "rnea_passes.hpp"
 #include "../workspace/workspace_results.hpp"
 
 namespace ardl {
@@ -16,11 +17,12 @@ void checked_gravity_torques(const char* fn, const Model& model, Workspace& ws, 
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "g", g.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
-  if (model.has_multi_dof_joints()) {
-    detail::multi_dof_inverse_dynamics(model, s, q.data(), nullptr, nullptr, theta.data(), true,
-                                       g.data());
-    return;
-  }
+  if (model.floating_base_subtree())
+    return detail::floating_base_rnea(model, s, q.data(), nullptr, nullptr, theta.data(), true,
+                                      g.data());
+  if (model.has_multi_dof_joints())
+    return detail::multi_dof_inverse_dynamics(model, s, q.data(), nullptr, nullptr, theta.data(),
+                                              true, g.data());
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   const Eigen::Vector3d a0 = -model.gravity();

@@ -48,18 +48,26 @@ __attribute__((always_inline)) inline void forward_body(const JointModel& J, con
 /// multi-coordinate joints go to multi_dof_inverse_dynamics().
 void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
           const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
+  if (model.floating_base_subtree())
+    return floating_base_rnea(model, s, q.data(), qd.data(), qdd, theta, with_gravity, tau.data());
   if (model.has_multi_dof_joints())
     return multi_dof_inverse_dynamics(model, s, q.data(), qd.data(), qdd, theta, with_gravity,
                                       tau.data());
-  const int nb = model.num_bodies();
-  const auto& parents = model.parents();
-  const bool chain = model.is_chain();
-  compute_joint_sines(model, s.sines, q.data());
   // The base's motion: at rest, accelerating by -a_g in place of gravity.
   const double base_v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   double base_a[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (with_gravity)
     for (int e = 0; e < 3; ++e) base_a[3 + e] = -model.gravity()[e];
+  moving_base_rnea(model, s, q.data(), qd.data(), qdd, theta, base_v, base_a, tau.data(), nullptr);
+}
+
+void moving_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,
+                      const double* qdd, const double* theta, const double* base_v,
+                      const double* base_a, double* tau, double* base_force) {
+  const int nb = model.num_bodies();
+  const auto& parents = model.parents();
+  const bool chain = model.is_chain();
+  compute_joint_sines(model, s.sines, q);
   double v[6], a[6];  // the last body's motion
   for (int e = 0; e < 6; ++e) v[e] = base_v[e], a[e] = base_a[e];
   for (int i = 0; i < nb; ++i) {
@@ -74,9 +82,9 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
     } else {
       to_array6(s.v[p], vp), to_array6(s.a[p], ap);
     }
-    set_joint_transform(J, kind, s.sines, i, q.data(), s.X[i]);
+    set_joint_transform(J, kind, s.sines, i, q, s.X[i]);
     const JointFrame F = joint_frame(J, kind, s.X[i]);
-    const double qdi = qd[J.idx_v()], qddi = qdd ? qdd[J.idx_v()] : 0.0;
+    const double qdi = qd ? qd[J.idx_v()] : 0.0, qddi = qdd ? qdd[J.idx_v()] : 0.0;
     const double* pi = theta + 10 * i;
     double f[6];
 #define ARDL_RNEA_FORWARD(K) forward_body<K>(J, F, qdi, qddi, pi, vp, ap, v, a, f)
@@ -85,7 +93,28 @@ void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& q
     from_array6(f, s.f[i]);
     if (!chain) from_array6(v, s.v[i]), from_array6(a, s.a[i]);
   }
-  rnea_backward_pass(model, s, tau.data());
+  rnea_backward_pass(model, s, tau, base_force);
+}
+
+void floating_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,
+                        const double* qdd, const double* theta, bool with_gravity, double* tau) {
+  // The root: X_0 from the world, v_0 = qd[0..5] (its twist), a_0 = X_0 a_world + qdd[0..5]
+  // (S = 1 and c_J = v_0 x v_0 = 0); its children run as a fixed-base model on a base moving with
+  // (v_0, a_0), and the root's six rows are its own force plus what they pass to it.
+  const Transform X0 = model.joint_model(0).transform(q);
+  const Motion world_a = with_gravity ? Motion{Eigen::Vector3d::Zero(), -model.gravity()} : Motion{};
+  Motion v0, a0 = X0.apply(world_a);
+  if (qd) v0 = Motion::from_vector(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(qd));
+  if (qdd) a0 += Motion::from_vector(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(qdd));
+  const Force f0 = inertia_times(theta, a0) + cross(v0, inertia_times(theta, v0));
+  double base_v[6], base_a[6];
+  to_array6(v0, base_v), to_array6(a0, base_a);
+  double root[6];
+  to_array6(f0, root);
+  const Model& sub = *model.floating_base_subtree();
+  moving_base_rnea(sub, s, q + 7, qd ? qd + 6 : nullptr, qdd ? qdd + 6 : nullptr, theta + 10,
+                   base_v, base_a, tau + 6, root);
+  for (int e = 0; e < 6; ++e) tau[e] = root[e];
 }
 
 /// M qdd_r + C(q, qd) qd_r + g with the Christoffel-consistent C (rnea_passes.hpp).

@@ -60,7 +60,9 @@ void checked_mass_matrix(const char* fn, const Model& model, Workspace& ws, cons
   detail::check_q(fn, q, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "M", M.rows(), M.cols(), model.nv(), model.nv(), model);
-  if (model.has_multi_dof_joints())
+  if (model.floating_base_subtree())
+    detail::floating_base_mass_matrix(model, ws.scratch(), q.data(), theta.data(), M);
+  else if (model.has_multi_dof_joints())
     detail::multi_dof_mass_matrix(model, ws.scratch(), q.data(), theta.data(), M);
   else
     detail::mass_matrix_base_frame(model, ws.scratch(), q.data(), theta.data(), M);

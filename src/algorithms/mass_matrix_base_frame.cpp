@@ -308,4 +308,21 @@ void mass_matrix_base_frame(const Model& model, Scratch& s, const double* q, con
     tree_entries(model, d, M);
 }
 
+void floating_base_mass_matrix(const Model& model, Scratch& s, const double* q, const double* theta,
+                               Eigen::Ref<Eigen::MatrixXd> M) {
+  const Model& sub = *model.floating_base_subtree();
+  const int n = sub.nv();
+  mass_matrix_base_frame(sub, s, q + 7, theta + 10, M.bottomRightCorner(n, n));
+  const MassMatrixScratch& d = s.crba;
+  const Eigen::Index stride = d.stride;
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < 6; ++k) M(k, 6 + j) = M(6 + j, k) = d.F[k * stride + j];
+  // The composite of the subtree of each child of the root, about the root's origin.
+  Vector10d composite = Eigen::Map<const Vector10d>(theta);
+  for (int c = 0; c < n; ++c)
+    if (sub.parents()[c] < 0)
+      for (int e = 0; e < 10; ++e) composite[e] += d.composite[e * stride + c];
+  M.topLeftCorner<6, 6>() = spatial_inertia_matrix(composite);
+}
+
 }  // namespace ardl::detail

@@ -29,6 +29,12 @@ constexpr int kInertiaMass = 0, kInertiaFirstMoment = 1, kInertiaRotational = 4;
 void mass_matrix_base_frame(const Model& model, Scratch& s, const double* q, const double* theta,
                             Eigen::Ref<Eigen::MatrixXd> M);
 
+/// M(q; theta) of a model with Model::floating_base_subtree(): the subtree's M from
+/// mass_matrix_base_frame() on it (its base is the root body), the root's rows from that pass's
+/// stage: M(root, j) = F_j (in root coordinates, S_root = 1) and M(root, root) = the composite
+/// inertia of the whole robot. Writes every entry of M.
+void floating_base_mass_matrix(const Model& model, Scratch& s, const double* q, const double* theta,
+                               Eigen::Ref<Eigen::MatrixXd> M);
 /// M(q; theta) by the composite rigid-body algorithm with composites in body coordinates
 /// (src/algorithms/mass_matrix.cpp); no argument checks. Writes every entry of M.
 void mass_matrix_reference(const Model& model, Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -101,7 +101,7 @@ void slotine_li_pass(const Model& model, Scratch& s, const double* q, const doub
   if (theta != nullptr) rnea_backward_pass(model, s, tau);
 }
 
-void rnea_backward_pass(const Model& model, Scratch& s, double* tau) {
+void rnea_backward_pass(const Model& model, Scratch& s, double* tau, double* base_force) {
   const auto& parents = model.parents();
   // The force of a body numbered right after its parent is carried to it in registers.
   double carry[6] = {};
@@ -118,10 +118,12 @@ void rnea_backward_pass(const Model& model, Scratch& s, double* tau) {
     double t = 0.0, y[6];
 #define ARDL_RNEA_BACKWARD(K) \
   t = joint_torque<K>(J, f);  \
-  if (p >= 0) transform_force_transpose<K>(F, f, y)
+  if (p >= 0 || base_force) transform_force_transpose<K>(F, f, y)
     ARDL_JOINT_KIND_DISPATCH(kind, ARDL_RNEA_BACKWARD)
 #undef ARDL_RNEA_BACKWARD
     tau[J.idx_v()] = t;
+    if (p < 0 && base_force)
+      for (int e = 0; e < 6; ++e) base_force[e] += y[e];
     carried = p >= 0 && p == i - 1;
     if (carried) {
       for (int e = 0; e < 6; ++e) carry[e] = y[e];

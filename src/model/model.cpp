@@ -108,6 +108,7 @@ Model Model::with_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta) con
   detail::check_finite("Model::with_parameters", "theta", theta, *this);
   Model copy = *this;
   copy.parameters_ = theta;
+  copy.index_floating_base();
   return copy;
 }
 
@@ -178,6 +179,28 @@ void Model::index_joints() {
     chain = chain && b.parent == static_cast<int>(i) - 1;
     if (chain) chain_prefix_ = static_cast<int>(i) + 1;
   }
+}
+
+void Model::index_floating_base() {
+  floating_base_subtree_.reset();
+  const int nb = num_bodies();
+  if (nb < 2 || bodies_[0].joint_type != JointType::Floating || subtree_ends_[0] != nb) return;
+  for (int i = 1; i < nb; ++i)
+    if (!is_single_dof(bodies_[static_cast<std::size_t>(i)].joint_type)) return;
+  auto sub = std::make_shared<Model>();
+  sub->name_ = name_;
+  sub->base_name_ = bodies_[0].name;
+  sub->gravity_ = gravity_;
+  for (int i = 1; i < nb; ++i) {
+    Body b = bodies_[static_cast<std::size_t>(i)];
+    b.parent -= 1;  // the root (0) becomes the base (-1)
+    for (int& c : b.children) c -= 1;
+    b.subtree_end -= 1;
+    sub->bodies_.push_back(std::move(b));
+  }
+  sub->parameters_ = parameters_.tail(10 * (nb - 1));
+  sub->index_joints();
+  floating_base_subtree_ = std::move(sub);
 }
 
 double Model::total_mass() const {

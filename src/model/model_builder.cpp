@@ -356,6 +356,7 @@ Model ModelBuilder::build(const ModelCheckOptions& options) const {
   model.parameters_.resize(10 * static_cast<Eigen::Index>(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i)
     model.parameters_.segment<10>(10 * static_cast<Eigen::Index>(i)) = params[i];
+  model.index_floating_base();
   return model;
 }
 

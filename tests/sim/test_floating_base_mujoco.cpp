@@ -50,6 +50,29 @@ constexpr const char* kHumanoid = R"(<mujoco model="floating_humanoid">
   </worldbody>
 </mujoco>)";
 
+// A free torso with hinge and slide joints only: the single-coordinate passes on the subtree
+// (Model::floating_base_subtree()).
+constexpr const char* kQuadruped = R"(<mujoco model="floating_quadruped">
+  <worldbody>
+    <body name="trunk" pos="0 0 0.5" quat="0.95 0.05 0.1 -0.2">
+      <freejoint name="root"/>
+      <inertial pos="0.03 0.01 -0.02" mass="12" fullinertia="0.2 0.5 0.6 0.01 0.02 -0.01"/>
+      <body name="fl_hip" pos="0.3 0.15 0"><joint name="fl_abd" axis="1 0 0"/>
+        <inertial pos="0 0.05 0" mass="1" diaginertia="0.002 0.003 0.002"/>
+        <body name="fl_thigh" pos="0 0.08 0"><joint name="fl_flex" axis="0 1 0"/>
+          <geom type="capsule" size="0.025" fromto="0 0 0 0 0 -0.2"/>
+          <body name="fl_shin" pos="0 0 -0.2"><joint name="fl_knee" axis="0 1 0" range="-2.5 0" limited="true"/>
+            <geom type="capsule" size="0.02" fromto="0 0 0 0.02 0 -0.2"/></body></body></body>
+      <body name="fr_hip" pos="0.3 -0.15 0"><joint name="fr_abd" axis="1 0 0"/>
+        <inertial pos="0 -0.05 0" mass="1" diaginertia="0.002 0.003 0.002"/>
+        <body name="fr_thigh" pos="0 -0.08 0"><joint name="fr_flex" axis="0 1 0"/>
+          <geom type="capsule" size="0.025" fromto="0 0 0 0 0 -0.2"/></body></body>
+      <body name="tail" pos="-0.35 0 0.05"><joint name="tail_slide" type="slide" axis="1 0 0.2"/>
+        <geom type="sphere" size="0.04"/></body>
+    </body>
+  </worldbody>
+</mujoco>)";
+
 // A fixed-base chain of ball joints (spherical joints without a floating base).
 constexpr const char* kBallChain = R"(<mujoco model="ball_chain">
   <worldbody>
@@ -120,10 +143,13 @@ MujocoState to_mujoco(const Model& model, const mjModel* m, const Eigen::VectorX
   return s;
 }
 
-void expect_mujoco_dynamics(const std::string& name, const std::string& xml, int expected_nv) {
+/// `subtree`: whether the model runs the single-coordinate passes on its floating-base subtree.
+void expect_mujoco_dynamics(const std::string& name, const std::string& xml, int expected_nv,
+                            bool subtree) {
   const std::string path = write_mjcf(name, xml);
   const Model model = sim::load_mjcf(path);
   ASSERT_TRUE(model.has_multi_dof_joints());
+  ASSERT_EQ(model.floating_base_subtree() != nullptr, subtree);
   ASSERT_EQ(model.nv(), expected_nv);
   char error[1000] = "";
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(path.c_str(), nullptr, error, sizeof error),
@@ -161,11 +187,15 @@ void expect_mujoco_dynamics(const std::string& name, const std::string& xml, int
 }
 
 TEST(FloatingBaseMujoco, HumanoidWithFreeAndBallJoints) {
-  expect_mujoco_dynamics("floating_humanoid.xml", kHumanoid, 6 + 3 + 1 + 3 + 1 + 1 + 1);
+  expect_mujoco_dynamics("floating_humanoid.xml", kHumanoid, 6 + 3 + 1 + 3 + 1 + 1 + 1, false);
+}
+
+TEST(FloatingBaseMujoco, QuadrupedWithFreeRootAndHinges) {
+  expect_mujoco_dynamics("floating_quadruped.xml", kQuadruped, 6 + 3 + 2 + 1, true);
 }
 
 TEST(FloatingBaseMujoco, FixedChainOfBallJoints) {
-  expect_mujoco_dynamics("ball_chain.xml", kBallChain, 3 + 3 + 1);
+  expect_mujoco_dynamics("ball_chain.xml", kBallChain, 3 + 3 + 1, false);
 }
 
 }  // namespace

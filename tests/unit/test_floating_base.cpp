@@ -12,8 +12,11 @@ namespace {
 using ::testing::HasSubstr;
 
 /// A floating torso with two arms on spherical shoulders (each with an elbow hinge) and a leg
-/// of a hinge and a slider: every joint kind, with anchors away from the body origins.
-Model floating_tree() {
+/// of a hinge and a slider: every joint kind, with anchors away from the body origins. With
+/// `shoulder` = Revolute the floating root is the only multi-coordinate joint (the model has a
+/// floating_base_subtree(), the single-coordinate passes' path); `ball_leaf` adds a massless body
+/// on a spherical joint at the shin (no dynamic effect; the textbook passes' path).
+Model floating_tree(JointType shoulder = JointType::Spherical, bool ball_leaf = false) {
   ModelBuilder b("floating_tree");
   auto link = [&](const std::string& name, double m, Eigen::Vector3d c, Eigen::Vector3d d) {
     Eigen::Matrix3d I = d.asDiagonal();
@@ -41,12 +44,16 @@ Model floating_tree() {
     b.add_joint(j);
   };
   joint("root", JointType::Floating, "world", "torso", {0.1, 0.0, 1.0}, {0, 0, 1});
-  joint("shoulder_l", JointType::Spherical, "torso", "upper_l", {0.0, 0.2, 0.3}, {0, 0, 1});
+  joint("shoulder_l", shoulder, "torso", "upper_l", {0.0, 0.2, 0.3}, {0, 0, 1});
   joint("elbow_l", JointType::Revolute, "upper_l", "lower_l", {0.0, 0.25, 0.0}, {1, 0, 0});
-  joint("shoulder_r", JointType::Spherical, "torso", "upper_r", {0.0, -0.2, 0.3}, {0, 0, 1});
+  joint("shoulder_r", shoulder, "torso", "upper_r", {0.0, -0.2, 0.3}, {0, 0, 1});
   joint("elbow_r", JointType::Continuous, "upper_r", "lower_r", {0.0, -0.25, 0.0}, {0.6, 0, 0.8});
   joint("hip", JointType::Revolute, "torso", "thigh", {0.0, 0.0, -0.1}, {0, 1, 0});
   joint("knee", JointType::Prismatic, "thigh", "shin", {0.0, 0.0, -0.4}, {0, 0, 1});
+  if (ball_leaf) {
+    b.add_link(LinkSpec{"sensor"});
+    joint("sensor_ball", JointType::Spherical, "shin", "sensor", {0.0, 0.1, -0.3}, {0, 0, 1});
+  }
   return b.build();
 }
 
@@ -76,6 +83,35 @@ TEST(FloatingBase, ModelCountsCoordinatesPerJoint) {
   EXPECT_TRUE(m.joint_model(2).single_dof());
   EXPECT_FALSE(m.joint_model(1).single_dof());
 }
+
+TEST(FloatingBase, SingleCoordinatePassesOnTheSubtreeEqualTheTextbookPasses) {
+  // The same robot through both paths: a massless ball-jointed leaf moves nothing but sends the
+  // model down the textbook passes; its rows and columns are zero there.
+  const Model fast = floating_tree(JointType::Revolute), slow = floating_tree(JointType::Revolute, true);
+  ASSERT_NE(fast.floating_base_subtree(), nullptr);
+  ASSERT_EQ(slow.floating_base_subtree(), nullptr);
+  ASSERT_EQ(slow.nv(), fast.nv() + 3);
+  Workspace wf(fast), ws(slow);
+  std::mt19937_64 rng(14);
+  const int n = fast.nv();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_configuration(slow, rng), v = random_velocity(slow, rng);
+    const Eigen::VectorXd a = random_velocity(slow, rng, 2.0);
+    const Eigen::VectorXd qf = q.head(fast.nq()), vf = v.head(n), af = a.head(n);
+    const Eigen::MatrixXd M = mass_matrix(slow, ws, q);
+    const double m_scale = M.cwiseAbs().maxCoeff();
+    EXPECT_LT((mass_matrix(fast, wf, qf) - M.topLeftCorner(n, n)).cwiseAbs().maxCoeff(), 1e-14 * m_scale);
+    EXPECT_EQ(M.bottomRows(3).cwiseAbs().maxCoeff(), 0.0);
+    Eigen::VectorXd a0 = a;
+    a0.tail(3).setZero();  // the leaf's own motion moves nothing, but it rides on the shin
+    const Eigen::VectorXd tau = inverse_dynamics(slow, ws, q, v, a0);
+    const double t_scale = tau.cwiseAbs().maxCoeff();
+    EXPECT_LT((inverse_dynamics(fast, wf, qf, vf, af) - tau.head(n)).cwiseAbs().maxCoeff(), 1e-13 * t_scale);
+    EXPECT_LT((gravity_torques(fast, wf, qf) - gravity_torques(slow, ws, q).head(n)).cwiseAbs().maxCoeff(), 1e-13 * t_scale);
+    EXPECT_LT((coriolis_times_velocity(fast, wf, qf, vf) - coriolis_times_velocity(slow, ws, q, v).head(n)).cwiseAbs().maxCoeff(), 1e-13 * t_scale);
+  }
+}
+
 
 TEST(FloatingBase, IntegrateAndDifferenceAreInverse) {
   const Model m = floating_tree();
@@ -164,7 +200,7 @@ TEST(FloatingBase, NormalizeAndNonUnitQuaternions) {
 }
 
 TEST(FloatingBase, DynamicsIdentities) {
-  const Model m = floating_tree();
+  for (const Model& m : {floating_tree(), floating_tree(JointType::Revolute)}) {
   Workspace ws(m);
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 20; ++trial) {
@@ -182,6 +218,7 @@ TEST(FloatingBase, DynamicsIdentities) {
     EXPECT_LT((inverse_dynamics(m, ws, q, zero, zero) - g).cwiseAbs().maxCoeff(), 1e-15 * g.cwiseAbs().maxCoeff());
     EXPECT_LT((forward_dynamics(m, ws, q, v, tau) - qdd).cwiseAbs().maxCoeff(), 1e-10);
     EXPECT_NEAR(kinetic_energy(m, ws, q, v), 0.5 * v.dot(M * v), 1e-13 * v.dot(M * v));
+  }
   }
 }
 

@@ -1,6 +1,7 @@
 // The immutable kinematic tree: bodies, joints, placements, nominal inertial parameters, limits.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -200,8 +201,18 @@ class Model {
   /// What the builder accepted with a remark (see ModelDiagnostic), in the order found.
   const std::vector<ModelDiagnostic>& diagnostics() const { return diagnostics_; }
 
+  /// For a floating-base robot (body 0 on a Floating joint, carrying every other body, whose
+  /// joints all have one coordinate): the fixed-base model of bodies 1.. with body 0 as the base,
+  /// same order, same parameters (its q, qd are q.tail(nq - 7), qd.tail(nv - 6)); nullptr for any
+  /// other model. The algorithms run their single-coordinate passes on it and add the root's six
+  /// rows.
+  const Model* floating_base_subtree() const { return floating_base_subtree_.get(); }
+
  private:
   friend class ModelBuilder;
+  /// Sets floating_base_subtree_ from bodies_ and parameters_ (after index_joints()).
+  void index_floating_base();
+  std::shared_ptr<const Model> floating_base_subtree_;
   std::string name_;
   std::string base_name_;
   /// Fills joints_, the address arrays and the topology from bodies_ (ModelBuilder::build()).
