@@ -41,29 +41,15 @@ __attribute__((always_inline)) inline void forward_body(const JointModel& J, con
   body_force(pi, v, a, f);
 }
 
-}  // namespace
-
-/// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero. Fills s.X;
-/// s.f, and s.v and s.a where the model is not a chain, serve as scratch. Models with
-/// multi-coordinate joints go to multi_dof_inverse_dynamics().
-void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-          const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
-  if (model.floating_base_subtree())
-    return floating_base_rnea(model, s, q.data(), qd.data(), qdd, theta, with_gravity, tau.data());
-  if (model.has_multi_dof_joints())
-    return multi_dof_inverse_dynamics(model, s, q.data(), qd.data(), qdd, theta, with_gravity,
-                                      tau.data());
-  // The base's motion: at rest, accelerating by -a_g in place of gravity.
-  const double base_v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double base_a[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  if (with_gravity)
-    for (int e = 0; e < 3; ++e) base_a[3 + e] = -model.gravity()[e];
-  moving_base_rnea(model, s, q.data(), qd.data(), qdd, theta, base_v, base_a, tau.data(), nullptr);
-}
-
-void moving_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,
-                      const double* qdd, const double* theta, const double* base_v,
-                      const double* base_a, double* tau, double* base_force) {
+/// RNEA of a model of single-coordinate joints on a base moving with base_v and base_a (6 each,
+/// [angular; linear], base coordinates; gravity is whatever base_a holds): tau (nv), and with
+/// base_force the forces the bodies pass to the base added there. qd or qdd == nullptr means zero.
+/// Fills s.X; s.f, and s.v and s.a off a chain, serve as scratch. Inlined into both callers, so
+/// that the fixed base's zero velocity stays a constant.
+__attribute__((always_inline)) inline void moving_base_rnea(
+    const Model& model, Scratch& s, const double* q, const double* qd, const double* qdd,
+    const double* theta, const double* base_v, const double* base_a, double* tau,
+    double* base_force) {
   const int nb = model.num_bodies();
   const auto& parents = model.parents();
   const bool chain = model.is_chain();
@@ -94,6 +80,26 @@ void moving_base_rnea(const Model& model, Scratch& s, const double* q, const dou
     if (!chain) from_array6(v, s.v[i]), from_array6(a, s.a[i]);
   }
   rnea_backward_pass(model, s, tau, base_force);
+}
+
+}  // namespace
+
+/// tau = RNEA(q, qd, qdd; theta), with or without gravity; qdd == nullptr means zero. Fills s.X;
+/// s.f, and s.v and s.a where the model is not a chain, serve as scratch. Models with
+/// multi-coordinate joints go to multi_dof_inverse_dynamics().
+void rnea(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+          const double* qdd, const double* theta, bool with_gravity, Eigen::Ref<Eigen::VectorXd> tau) {
+  if (model.floating_base_subtree())
+    return floating_base_rnea(model, s, q.data(), qd.data(), qdd, theta, with_gravity, tau.data());
+  if (model.has_multi_dof_joints())
+    return multi_dof_inverse_dynamics(model, s, q.data(), qd.data(), qdd, theta, with_gravity,
+                                      tau.data());
+  // The base's motion: at rest, accelerating by -a_g in place of gravity.
+  const double base_v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double base_a[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (with_gravity)
+    for (int e = 0; e < 3; ++e) base_a[3 + e] = -model.gravity()[e];
+  moving_base_rnea(model, s, q.data(), qd.data(), qdd, theta, base_v, base_a, tau.data(), nullptr);
 }
 
 void floating_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,

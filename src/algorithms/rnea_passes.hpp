@@ -24,14 +24,6 @@ void slotine_li_pass(const Model& model, Scratch& s, const double* q, const doub
                      const double* qd_r, const double* qdd_r, const double* theta,
                      double* tau, const double* sv, double* ys);
 
-/// RNEA of a model of single-coordinate joints on a base moving with base_v and base_a (6 each,
-/// [angular; linear], base coordinates; gravity is whatever base_a holds): tau (nv), and with
-/// base_force the forces the bodies pass to the base added there. qd or qdd == nullptr means zero.
-/// Fills s.X; s.f, and s.v and s.a off a chain, serve as scratch.
-void moving_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,
-                      const double* qdd, const double* theta, const double* base_v,
-                      const double* base_a, double* tau, double* base_force);
-
 /// RNEA of a model with Model::floating_base_subtree(): the root's six rows from its own force and
 /// what the subtree (moving_base_rnea on it) passes to it. qd or qdd == nullptr means zero.
 void floating_base_rnea(const Model& model, Scratch& s, const double* q, const double* qd,

@@ -19,6 +19,17 @@ const char* to_string(JointType type) {
   return "unknown";
 }
 
+Transform JointModel::multi_dof_transform(const double* q) const {
+  Transform X;
+  X.rotation.noalias() = quaternion_rotation(q).transpose() * placement_.rotation;
+  X.translation = placement_.translation;
+  if (type_ == JointType::Floating) {
+    const Eigen::Vector3d p(q[idx_q_], q[idx_q_ + 1], q[idx_q_ + 2]);
+    X.translation.noalias() += placement_.rotation.transpose() * p;
+  }
+  return X;
+}
+
 namespace {
 
 template <class Items, class NameOf>

@@ -114,7 +114,7 @@ class JointModel {
   /// X_i(q) = X_J(q) X_T: parent body coordinates -> body coordinates, with the joint's
   /// coordinates from q[idx_q()].
   __attribute__((always_inline)) Transform transform(const double* q) const {
-    if (!single_dof()) return multi_dof_transform(q);
+    if (__builtin_expect(!single_dof(), 0)) return multi_dof_transform(q);
     const double qi = q[idx_q_];
     if (type_ == JointType::Prismatic)
       return {placement_.rotation,
@@ -147,17 +147,9 @@ class JointModel {
 
  private:
   /// transform() of a Spherical or Floating joint: the joint frame rotated by R (body -> joint
-  /// frame) and, for Floating, moved by p (in joint-frame coordinates).
-  Transform multi_dof_transform(const double* q) const {
-    Transform X;
-    X.rotation.noalias() = quaternion_rotation(q).transpose() * placement_.rotation;
-    X.translation = placement_.translation;
-    if (type_ == JointType::Floating) {
-      const Eigen::Vector3d p(q[idx_q_], q[idx_q_ + 1], q[idx_q_ + 2]);
-      X.translation.noalias() += placement_.rotation.transpose() * p;
-    }
-    return X;
-  }
+  /// frame) and, for Floating, moved by p (in joint-frame coordinates). Out of line (model.cpp),
+  /// so that the single-coordinate transform inlined into the fast passes stays small.
+  [[gnu::cold]] Transform multi_dof_transform(const double* q) const;
 
   /// E = R_J^T E_T for a rotation by q about sign e_k (sk = sign sin q): rows k1 and k2 of E_T
   /// turn, row k stays. k is a compile-time constant, so every index is.
