@@ -113,6 +113,35 @@ TEST(FloatingBase, SingleCoordinatePassesOnTheSubtreeEqualTheTextbookPasses) {
 }
 
 
+TEST(FloatingBase, SubtreePathOnTreesOfEveryPaddingAgainstTheTextbookPasses) {
+  // Random URDF trees on a floating root, 1 + 5 ... 1 + 17 bodies (the scratch is padded to
+  // multiples of 8 for the whole model, the subtree has one body less): the subtree path's M,
+  // tau, g and C qd against the textbook passes' ABA, C and kinetic energy.
+  ModelCheckOptions floating;
+  floating.root_joint = JointType::Floating;
+  for (const int joints : {5, 7, 8, 9, 15, 16, 17}) {
+    RandomRobotOptions o;
+    o.moving_joints = joints;
+    const Model m = io::load_urdf_string(make_random_robot(300u + static_cast<unsigned>(joints), o).urdf,
+                                         "random.urdf", floating);
+    ASSERT_NE(m.floating_base_subtree(), nullptr) << joints;
+    Workspace ws(m);
+    std::mt19937_64 rng(15);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+      const Eigen::VectorXd a = random_velocity(m, rng, 2.0);
+      const Eigen::MatrixXd M = mass_matrix(m, ws, q);
+      const double T = kinetic_energy(m, ws, q, v);
+      EXPECT_NEAR(0.5 * v.dot(M * v), T, 1e-13 * T) << joints;
+      const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a);
+      EXPECT_LT((forward_dynamics(m, ws, q, v, tau) - a).cwiseAbs().maxCoeff(), 1e-8) << joints;
+      const Eigen::VectorXd cv = coriolis_times_velocity(m, ws, q, v);
+      EXPECT_LT((coriolis_matrix(m, ws, q, v) * v - cv).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + cv.cwiseAbs().maxCoeff()));
+      EXPECT_LT((M * a + cv + gravity_torques(m, ws, q) - tau).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + tau.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
 TEST(FloatingBase, IntegrateAndDifferenceAreInverse) {
   const Model m = floating_tree();
   std::mt19937_64 rng(5);

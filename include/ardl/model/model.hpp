@@ -16,7 +16,8 @@
 namespace ardl {
 
 /// A moving body and the joint that connects it to its parent. Bodies are numbered 0..nb-1 in
-/// depth-first order, so parent < child; parent -1 is the fixed base.
+/// depth-first order, so parent < child; parent -1 is the base (the world; a floating robot's
+/// root body sits on it through a Floating joint).
 struct Body {
   std::string name;          ///< the link name (of the URDF link that carries the joint)
   std::string joint_name;    ///< name of the joint from the parent body to this one
@@ -76,9 +77,9 @@ const char* to_string(ModelDiagnostic::Kind kind);
 
 class ModelBuilder;
 
-/// The immutable kinematic tree of a robot with fixed base: moving bodies in depth-first order
-/// (Body), named frames (Frame), nominal inertial parameters (10 per body), limits, gravity and
-/// the loading diagnostics. Made by ModelBuilder::build() or the URDF loader; a
+/// The immutable kinematic tree of a robot on a fixed base or (a Floating root joint) a floating
+/// one: moving bodies in depth-first order (Body), named frames (Frame), nominal inertial
+/// parameters (10 per body), limits, gravity and the loading diagnostics. Made by ModelBuilder::build() or the URDF loader; a
 /// default-constructed Model has no bodies. Safe to read from any number of threads at once
 /// (docs/conventions.md, "Threads"); copying copies everything (it allocates).
 class Model {
