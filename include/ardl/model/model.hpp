@@ -142,8 +142,9 @@ class Model {
   /// Index lookups by name, O(number of bodies or frames), no allocation on success. The
   /// *_index versions throw InvalidArgumentError naming the valid names; the find_* versions
   /// return std::nullopt instead. Only moving bodies and joints have a body index (a link merged
-  /// through a fixed joint is a frame); a joint's index is its body's index and its velocity
-  /// index.
+  /// through a fixed joint is a frame); a joint's index is its body's index, and its first
+  /// velocity coordinate is idx_vs()[index] (the same number while every joint has one
+  /// coordinate).
   int body_index(const std::string& link_name) const;
   int joint_index(const std::string& joint_name) const;
   int frame_index(const std::string& frame_name) const;
