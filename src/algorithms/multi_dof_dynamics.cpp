@@ -23,12 +23,6 @@ using Block = MultiDofBody::Block;
 /// The joint's nv_i entries of a velocity-sized array.
 Segment segment(const JointModel& J, const double* x) { return Segment(x + J.idx_v(), J.nv()); }
 
-/// X^T F for the force columns of F (6 x k): the forces in the parent's coordinates.
-void forces_to_parent(const Transform& X, JointSubspace& F) {
-  for (Eigen::Index k = 0; k < F.cols(); ++k)
-    F.col(k) = X.apply_transpose(Force::from_vector(F.col(k))).vector();
-}
-
 /// X_i and S_i of every body into s.X and s.multi_dof[i].S.
 void joint_transforms(const Model& model, Scratch& s, const double* q) {
   for (int i = 0; i < model.num_bodies(); ++i) {
@@ -101,7 +95,11 @@ void multi_dof_inverse_dynamics(const Model& model, Scratch& s, const double* q,
     const double* pi = theta + 10 * i;
     s.f[i] = inertia_times(pi, s.a[i]) + cross(s.v[i], inertia_times(pi, s.v[i]));
   }
-  for (int i = nb - 1; i >= 0; --i) {
+  multi_dof_backward_pass(model, s, tau);
+}
+
+void multi_dof_backward_pass(const Model& model, Scratch& s, double* tau) {
+  for (int i = model.num_bodies() - 1; i >= 0; --i) {
     const JointModel& J = model.joint_model(i);
     Eigen::Map<Eigen::VectorXd>(tau + J.idx_v(), J.nv()).noalias() =
         s.multi_dof[i].S.transpose() * s.f[i].vector();

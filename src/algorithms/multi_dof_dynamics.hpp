@@ -14,6 +14,17 @@ namespace ardl::detail {
 
 struct Scratch;
 
+/// X^T F for each force column of F (6 x k): the forces in the parent's coordinates.
+template <class Columns>
+void forces_to_parent(const Transform& X, Columns& F) {
+  for (Eigen::Index k = 0; k < F.cols(); ++k)
+    F.col(k) = X.apply_transpose(Force::from_vector(F.col(k))).vector();
+}
+
+/// The backward pass over any joints: tau_i = S_i^T f_i (s.multi_dof[i].S), f_parent += X_i^T f_i,
+/// from the body forces in s.f (consumed) and the transforms in s.X.
+void multi_dof_backward_pass(const Model& model, Scratch& s, double* tau);
+
 /// tau = RNEA(q, qd, qdd; theta), with or without gravity; qd or qdd == nullptr means zero. Fills s.X,
 /// s.v, s.a and s.f.
 void multi_dof_inverse_dynamics(const Model& model, Scratch& s, const double* q, const double* qd,

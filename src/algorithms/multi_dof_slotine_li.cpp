@@ -98,12 +98,6 @@ JointSubspace motion_cross_columns(const Motion& v, const JointSubspace& S) {
   return out;
 }
 
-/// X^T F for the force columns of F.
-void forces_to_parent(const Transform& X, JointSubspace& F) {
-  for (Eigen::Index k = 0; k < F.cols(); ++k)
-    F.col(k) = X.apply_transpose(Force::from_vector(F.col(k))).vector();
-}
-
 }  // namespace
 
 void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const double* qd,
@@ -124,14 +118,7 @@ void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const
                (cross(s.v[i], Iw) - inertia_times(pi, cross(s.v[i], s.w[i])) + cross(s.w[i], Iv)) * 0.5;
     }
   }
-  if (!tau) return;
-  for (int i = nb - 1; i >= 0; --i) {
-    const JointModel& J = model.joint_model(i);
-    Eigen::Map<Eigen::VectorXd>(tau + J.idx_v(), J.nv()).noalias() =
-        s.multi_dof[i].S.transpose() * s.f[i].vector();
-    const int p = model.parents()[i];
-    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
-  }
+  if (tau) multi_dof_backward_pass(model, s, tau);
 }
 
 void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double* q,
@@ -145,7 +132,7 @@ void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double
     for (int j = i; j >= 0; j = model.parents()[j]) {
       const JointModel& J = model.joint_model(j);
       Y.block(J.idx_v(), 10 * i, J.nv(), 10).noalias() = s.multi_dof[j].S.transpose() * F;
-      for (int c = 0; c < 10; ++c) F.col(c) = s.X[j].apply_transpose(Force::from_vector(F.col(c))).vector();
+      forces_to_parent(s.X[j], F);
     }
   }
 }
