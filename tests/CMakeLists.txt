@@ -141,6 +141,7 @@ if(ARDL_BUILD_SIM)
     sim/test_adaptive_control_mujoco.cpp
     sim/test_semi_parametric_mujoco.cpp
     sim/test_floating_base_mujoco.cpp
+    sim/test_floating_base_control.cpp
     oracle/test_identification_mujoco.cpp)
   target_link_libraries(ardl_sim_tests PRIVATE ardl::sim ardl_test_support GTest::gtest_main)
   target_compile_definitions(ardl_sim_tests PRIVATE ARDL_SIM_TEST_PYTHON="${Python3_EXECUTABLE}")

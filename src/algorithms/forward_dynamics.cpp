@@ -10,6 +10,13 @@
 // When an articulated inertia D_i is small against the bound of what its children removed (see
 // the reference), the reference implementation (forward_dynamics_reference.cpp) runs instead and
 // decides whether M is singular, as it computes the same quantities.
+//
+// A floating root carrying single-coordinate subtrees (Model::floating_base_subtree()) runs the
+// same passes on the subtree, hanging from the moving root, with the root's 6 x 6 articulated
+// inertia solved by Cholesky; other models with multi-coordinate joints, or a root whose pivots
+// are too small to trust, take the textbook pass (multi_dof_dynamics.cpp).
+#include <Eigen/Cholesky>
+
 #include "../workspace/workspace_results.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "../kernels/joint_motion.hpp"
@@ -141,30 +148,38 @@ __attribute__((always_inline)) inline void add_congruence_to_parent(const Articu
 /// inverse_dynamics() computes them with (kernels/joint_motion.hpp), to the last bit, so that the
 /// solution satisfies it to rounding (with other roundings of X, v or a, a 203-joint chain's
 /// torque residual |ID(FD(tau)) - tau| grows by two orders of magnitude).
-template <int kKind>
-__attribute__((always_inline)) inline void forward_body(const JointModel& J, int parent,
-                                                        ArticulatedBody& B, Scratch& s, int i,
-                                                        const double* q, double qd,
-                                                        const double* pi) {
-  set_joint_transform(J, kKind, s.sines, i, q, s.X[i]);
-  s.S[i] = J.motion_subspace();
-  const JointFrame F = joint_frame(J, kKind, s.X[i]);
-  double vp[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, v[6];
-  if (parent >= 0) to_array6(s.v[parent], vp);
-  velocity_step<kKind>(J, F, vp, qd, v);
-  from_array6(v, s.v[i]);
-  velocity_product<kKind>(J, v, qd, B.c);
-  const Force p = cross(s.v[i], inertia_times(pi, s.v[i]));
-  for (int e = 0; e < 3; ++e) B.pA[e] = p.angular[e], B.pA[3 + e] = p.linear[e];
-  // Rigid-body inertia [Ibar, [h]x; [h]x^T, m 1].
+/// The rigid-body inertia [Ibar, [h]x; [h]x^T, m 1] of the parameters pi, lower triangle.
+inline void rigid_inertia(const double* pi, double* A) {
   const double m = pi[0], h[3] = {pi[1], pi[2], pi[3]};
-  double* A = B.IA;
   A[L(0, 0)] = pi[4], A[L(1, 0)] = pi[5], A[L(1, 1)] = pi[6];
   A[L(2, 0)] = pi[7], A[L(2, 1)] = pi[8], A[L(2, 2)] = pi[9];
   A[L(3, 0)] = 0.0, A[L(3, 1)] = h[2], A[L(3, 2)] = -h[1];
   A[L(4, 0)] = -h[2], A[L(4, 1)] = 0.0, A[L(4, 2)] = h[0];
   A[L(5, 0)] = h[1], A[L(5, 1)] = -h[0], A[L(5, 2)] = 0.0;
   A[L(3, 3)] = m, A[L(4, 3)] = 0.0, A[L(4, 4)] = m, A[L(5, 3)] = 0.0, A[L(5, 4)] = 0.0, A[L(5, 5)] = m;
+}
+
+/// `base_v`: the velocity of the base the model's roots hang from (zero for a fixed base).
+template <int kKind>
+__attribute__((always_inline)) inline void forward_body(const JointModel& J, int parent,
+                                                        ArticulatedBody& B, Scratch& s, int i,
+                                                        const double* q, double qd,
+                                                        const double* pi, const double* base_v) {
+  set_joint_transform(J, kKind, s.sines, i, q, s.X[i]);
+  s.S[i] = J.motion_subspace();
+  const JointFrame F = joint_frame(J, kKind, s.X[i]);
+  double vp[6], v[6];
+  if (parent >= 0) {
+    to_array6(s.v[parent], vp);
+  } else {
+    for (int e = 0; e < 6; ++e) vp[e] = base_v[e];
+  }
+  velocity_step<kKind>(J, F, vp, qd, v);
+  from_array6(v, s.v[i]);
+  velocity_product<kKind>(J, v, qd, B.c);
+  const Force p = cross(s.v[i], inertia_times(pi, s.v[i]));
+  for (int e = 0; e < 3; ++e) B.pA[e] = p.angular[e], B.pA[3 + e] = p.linear[e];
+  rigid_inertia(pi, B.IA);
   B.D_removed = 0.0;
 }
 
@@ -274,15 +289,17 @@ __attribute__((always_inline)) inline double acceleration_body(const JointModel&
   return qdd;
 }
 
-/// The fast pass; false (qdd unfinished) where an articulated inertia is too small to trust.
-bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
-                           const VectorRef& tau, const VectorRef& theta,
-                           Eigen::Ref<Eigen::VectorXd> qdd) {
+/// Passes 1 and 2 on a model whose roots hang from a base moving with `base_v`; what the roots
+/// pass on is added to `base` (nullptr: a fixed base). False where an articulated inertia is
+/// too small to trust.
+bool articulated_inertias(const Model& model, Scratch& s, const double* q, const double* qd,
+                          const double* tau, const double* theta, const double* base_v,
+                          ArticulatedBody* base) {
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   ArticulatedBody* body = s.articulated.body.data();
   // Pass 1: transforms, velocities, c, bias forces, rigid-body inertias.
-  compute_joint_sines(model, s.sines, q.data());
+  compute_joint_sines(model, s.sines, q);
   for (int i = 0; i < nb; ++i) {
     const JointModel& J = model.joint_model(i);
     ArticulatedBody& B = body[i];
@@ -293,7 +310,7 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
     B.kind = joint_kind(J);
     B.sign = J.axis_sign();
 #define ARDL_ABA_FORWARD(K) \
-  forward_body<K>(J, B.parent, B, s, i, q.data(), qd[J.idx_v()], theta.data() + 10 * i)
+  forward_body<K>(J, B.parent, B, s, i, q, qd[J.idx_v()], theta + 10 * i, base_v)
     ARDL_JOINT_KIND_DISPATCH(B.kind, ARDL_ABA_FORWARD)
 #undef ARDL_ABA_FORWARD
     const Transform& X = s.X[i];
@@ -314,7 +331,7 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
   // Pass 2: articulated inertias and bias forces, leaves to root.
   for (int i = nb - 1; i >= 0; --i) {
     ArticulatedBody& B = body[i];
-    ArticulatedBody* parent = B.parent >= 0 ? &body[B.parent] : nullptr;
+    ArticulatedBody* parent = B.parent >= 0 ? &body[B.parent] : base;
     const double t = tau[B.v_index];
     bool ok = true;
 #define ARDL_ABA_BACKWARD(K) ok = backward_body<K>(B, parent, t)
@@ -322,9 +339,14 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
 #undef ARDL_ABA_BACKWARD
     if (!ok) return false;
   }
-  // Pass 3: accelerations, root to leaves.
-  double a0[6];
-  to_array6(base_acceleration(model), a0);
+  return true;
+}
+
+/// Pass 3: accelerations, root to leaves, the roots' parent accelerating with `a0`.
+void articulated_accelerations(const Model& model, Scratch& s, const double* qd, const double* a0,
+                               double* qdd) {
+  const int nb = model.num_bodies();
+  const ArticulatedBody* body = s.articulated.body.data();
   for (int i = 0; i < nb; ++i) {
     const ArticulatedBody& B = body[i];
     const JointModel& J = model.joint_model(i);
@@ -340,6 +362,60 @@ bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, c
 #undef ARDL_ABA_ACCELERATION
     qdd[B.v_index] = qddi;
   }
+}
+
+/// The fast pass; false (qdd unfinished) where an articulated inertia is too small to trust.
+bool articulated_body_fast(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
+                           const VectorRef& tau, const VectorRef& theta,
+                           Eigen::Ref<Eigen::VectorXd> qdd) {
+  const double at_rest[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (!articulated_inertias(model, s, q.data(), qd.data(), tau.data(), theta.data(), at_rest, nullptr))
+    return false;
+  double a0[6];
+  to_array6(base_acceleration(model), a0);
+  articulated_accelerations(model, s, qd.data(), a0, qdd.data());
+  return true;
+}
+
+/// A floating root carrying single-coordinate subtrees (Model::floating_base_subtree()): the
+/// passes above on the subtree, its roots hanging from the root body moving with v_0 = qd[0..5];
+/// the root's articulated inertia IA_0 (its own plus what the subtree passes on) and bias p_0
+/// give a_0 = IA_0^-1 (tau_0 - p_0) (S = 1, c = 0, and the world's acceleration -g enters
+/// through qdd_0 = a_0 - X_0 a_world); then the subtree's accelerations from a_0. False where an
+/// articulated inertia is too small to trust (the textbook pass decides).
+bool floating_base_articulated_body(const Model& model, Scratch& s, const VectorRef& q,
+                                    const VectorRef& qd, const VectorRef& tau,
+                                    const VectorRef& theta, Eigen::Ref<Eigen::VectorXd> qdd) {
+  const Model& sub = *model.floating_base_subtree();
+  ArticulatedBody root;
+  root.kind = 0;  // S's norms for the subtree's bound on what it removes from IA_0
+  root.D_removed = 0.0;
+  rigid_inertia(theta.data(), root.IA);
+  const Motion v0 = Motion::from_vector(qd.head<6>());
+  const Force p0 = cross(v0, inertia_times(theta.data(), v0));
+  for (int e = 0; e < 3; ++e) root.pA[e] = p0.angular[e], root.pA[3 + e] = p0.linear[e];
+  double base_v[6];
+  to_array6(v0, base_v);
+  if (!articulated_inertias(sub, s, q.data() + 7, qd.data() + 6, tau.data() + 6, theta.data() + 10,
+                            base_v, &root))
+    return false;
+  Eigen::Matrix<double, 6, 6> IA;
+  Eigen::Matrix<double, 6, 1> u;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j <= i; ++j) IA(i, j) = IA(j, i) = root.IA[L(i, j)];
+    u[i] = tau[i] - root.pA[i];
+  }
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(IA);
+  if (llt.info() != Eigen::Success) return false;
+  for (int k = 0; k < 6; ++k) {  // pivots against the diagonal they come from
+    const double pivot = llt.matrixLLT()(k, k);
+    if (!(pivot * pivot > kSingularRatio * IA(k, k))) return false;
+  }
+  const Eigen::Matrix<double, 6, 1> a0 = llt.solve(u);
+  const Motion world_a = model.joint_model(0).transform(q.data()).apply(base_acceleration(model));
+  const Eigen::Matrix<double, 6, 1> qdd0 = a0 - world_a.vector();
+  for (int e = 0; e < 6; ++e) qdd[e] = qdd0[e];
+  articulated_accelerations(sub, s, qd.data() + 6, a0.data(), qdd.data() + 6);
   return true;
 }
 
@@ -362,6 +438,8 @@ void checked_forward_dynamics(const char* fn, const Model& model, Workspace& ws,
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "qdd", qdd.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
+  if (model.floating_base_subtree() && detail::floating_base_articulated_body(model, s, q, qd, tau, theta, qdd))
+    return;
   if (model.has_multi_dof_joints())
     return detail::multi_dof_forward_dynamics(fn, model, s, q.data(), qd.data(), tau.data(),
                                               theta.data(), qdd.data());

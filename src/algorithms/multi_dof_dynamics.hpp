@@ -50,6 +50,12 @@ void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const
                           const double* qd_r, const double* qdd_r, const double* theta, double* tau,
                           const double* u, double* ys);
 
+/// K with f = K pi the Christoffel-consistent force of one body with velocity v, reference
+/// velocity w and reference acceleration alpha (its own coordinates; pi its 10 parameters):
+/// K = A(alpha) + [(v x*) A(w) + (w x*) A(v) - A(v x w)] / 2, A(x) pi = I x.
+Eigen::Matrix<double, 6, 10> slotine_li_force_block(const Motion& v, const Motion& w,
+                                                    const Motion& alpha);
+
 /// The inertial columns (the first 10 nb) of Y_SL(q, qd, qd_r, qdd_r), every entry written.
 void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double* q,
                                     const double* qd, const double* qd_r, const double* qdd_r,

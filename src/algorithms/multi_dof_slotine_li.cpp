@@ -43,13 +43,6 @@ void add_force_cross(const Motion& v, const Columns& F, double scale, ForceBlock
     out.col(c) += scale * cross(v, Force::from_vector(F.col(c))).vector();
 }
 
-/// K_i = A(alpha) + [(v x*) A(w) + (w x*) A(v) - A(v x w)] / 2, with f_i = K_i pi_i.
-ForceBlock slotine_li_block(const Motion& v, const Motion& w, const Motion& alpha) {
-  ForceBlock K = inertia_times_matrix(alpha) - 0.5 * inertia_times_matrix(cross(v, w));
-  add_force_cross(v, inertia_times_matrix(w), 0.5, K);
-  add_force_cross(w, inertia_times_matrix(v), 0.5, K);
-  return K;
-}
 
 /// The forward pass: s.v (actual velocity), s.w (reference velocity), s.a (alpha, from the base
 /// acceleration -a_g), and with u_coordinates the virtual velocity u_i = X_i u_parent + S_i s_i in
@@ -100,6 +93,14 @@ JointSubspace motion_cross_columns(const Motion& v, const JointSubspace& S) {
 
 }  // namespace
 
+Eigen::Matrix<double, 6, 10> slotine_li_force_block(const Motion& v, const Motion& w,
+                                                    const Motion& alpha) {
+  ForceBlock K = inertia_times_matrix(alpha) - 0.5 * inertia_times_matrix(cross(v, w));
+  add_force_cross(v, inertia_times_matrix(w), 0.5, K);
+  add_force_cross(w, inertia_times_matrix(v), 0.5, K);
+  return K;
+}
+
 void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const double* qd,
                           const double* qd_r, const double* qdd_r, const double* theta, double* tau,
                           const double* u, double* ys) {
@@ -107,7 +108,7 @@ void multi_dof_slotine_li(const Model& model, Scratch& s, const double* q, const
   slotine_li_forward(model, s, q, qd, qd_r, qdd_r, u);
   for (int i = 0; i < nb; ++i) {
     if (ys) {
-      const ForceBlock K = slotine_li_block(s.v[i], s.w[i], s.a[i]);
+      const ForceBlock K = slotine_li_force_block(s.v[i], s.w[i], s.a[i]);
       Eigen::Map<Eigen::Matrix<double, 10, 1>>(ys + 10 * i).noalias() = K.transpose() * s.Sd[i].vector();
     }
     if (tau) {
@@ -128,7 +129,7 @@ void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double
   Y.leftCols(model.num_parameters()).setZero();
   for (int i = 0; i < model.num_bodies(); ++i) {
     // Body i's block in the rows of joint j (i or an ancestor): S_j^T jX_i^* K_i.
-    ForceBlock F = slotine_li_block(s.v[i], s.w[i], s.a[i]);
+    ForceBlock F = slotine_li_force_block(s.v[i], s.w[i], s.a[i]);
     for (int j = i; j >= 0; j = model.parents()[j]) {
       const JointModel& J = model.joint_model(j);
       Y.block(J.idx_v(), 10 * i, J.nv(), 10).noalias() = s.multi_dof[j].S.transpose() * F;

@@ -113,13 +113,20 @@ __attribute__((always_inline)) inline void load_state(BodyState& x, const double
 /// Eigen structs copied and reread at other widths and offsets stall on every body).
 template <BlockKind kKind, bool kChain>
 void recursion(const Model& model, Scratch& s, const double* q, const double* qd,
-               const double* qd_r, const double* qdd_r) {
+               const double* qd_r, const double* qdd_r, const MovingBase* moving) {
   const auto& bodies = model.bodies();
   BodyForceBlocks& blocks = s.blocks;
   const Eigen::Index n = blocks.stride;
   double* kin = blocks.kinematics.data();
   BodyState base{};
   for (int k = 0; k < 3; ++k) base.R[k][k] = 1.0, base.A_linear[k] = -model.gravity()[k];
+  if (moving)
+    for (int k = 0; k < 3; ++k) {
+      base.w[k] = moving->velocity.angular[k], base.v[k] = moving->velocity.linear[k];
+      base.wr[k] = moving->reference_angular[k];
+      base.A_angular[k] = moving->acceleration.angular[k];
+      base.A_linear[k] = moving->acceleration.linear[k];
+    }
   BodyState previous = base, parent;
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = bodies[i];
@@ -147,7 +154,7 @@ void recursion(const Model& model, Scratch& s, const double* q, const double* qd
 
 template <BlockKind kKind>
 void forward_pass(const Model& model, Scratch& s, const double* q, const double* qd,
-                  const double* qd_r, const double* qdd_r) {
+                  const double* qd_r, const double* qdd_r, const MovingBase* base) {
   // The velocities are first read only after the sines: ask for them now, so that inputs not in
   // cache arrive together (a controller's are hot; a benchmark cycling over many states' not).
   const int nv = model.nv();
@@ -155,9 +162,9 @@ void forward_pass(const Model& model, Scratch& s, const double* q, const double*
     if (x != nullptr && nv > 0) __builtin_prefetch(x), __builtin_prefetch(x + nv - 1);
   compute_joint_sines(model, s.sines, q);
   if (model.is_chain())
-    recursion<kKind, true>(model, s, q, qd, qd_r, qdd_r);
+    recursion<kKind, true>(model, s, q, qd, qd_r, qdd_r, base);
   else
-    recursion<kKind, false>(model, s, q, qd, qd_r, qdd_r);
+    recursion<kKind, false>(model, s, q, qd, qd_r, qdd_r, base);
 }
 
 // Lanes (lane_sincos.hpp): eight bodies at a time, one SIMD lane each (AVX-512: one register;
@@ -299,16 +306,17 @@ void gravity_force_blocks(const Model& model, const Scratch& s, BodyForceBlocks&
 }
 
 void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
-                             const double* qd, const double* qd_r, const double* qdd_r) {
+                             const double* qd, const double* qd_r, const double* qdd_r,
+                             const MovingBase* base) {
   switch (kind) {
     case BlockKind::kStandard:
-      forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r);
+      forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r, base);
       return blocks_from_kinematics<BlockKind::kStandard>(s.blocks);
     case BlockKind::kSlotineLi:
-      forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r);
+      forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r, base);
       return blocks_from_kinematics<BlockKind::kSlotineLi>(s.blocks);
     case BlockKind::kMomentum:
-      forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr);
+      forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr, base);
       return blocks_from_kinematics<BlockKind::kMomentum>(s.blocks);
   }
 }

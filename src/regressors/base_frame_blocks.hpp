@@ -18,9 +18,21 @@ enum class BlockKind {
   kMomentum,   ///< f_i = I_i v_i at (q, qd); also s.Sdw = v_j x S_j (for Y3 = (v x S)^T K)
 };
 
-/// qd_r is read only for kSlotineLi, qdd_r (qdd for kStandard) not for kMomentum.
+/// The motion of the frame the model's roots hang from, in that frame's coordinates at this
+/// instant (a floating root body; Model::floating_base_subtree()): its velocity, its reference
+/// angular velocity (kSlotineLi) and its reference acceleration (kStandard: its acceleration),
+/// -a_g included. The blocks and axes are then in that frame, about its origin.
+struct MovingBase {
+  Motion velocity;
+  Eigen::Vector3d reference_angular = Eigen::Vector3d::Zero();
+  Motion acceleration;
+};
+
+/// qd_r is read only for kSlotineLi, qdd_r (qdd for kStandard) not for kMomentum. `base`:
+/// nullptr for a fixed base (at rest, accelerating by -a_g).
 void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, const double* q,
-                             const double* qd, const double* qd_r, const double* qdd_r);
+                             const double* qd, const double* qd_r, const double* qdd_r,
+                             const MovingBase* base = nullptr);
 
 /// The blocks of gravity alone, f_i = I_i (-a_g) (kStandard at qd = qdd = 0), into gravity.K
 /// from the poses that a pass of any kind left in s.blocks.kinematics. Writes the moment and

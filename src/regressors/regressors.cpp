@@ -59,10 +59,42 @@ void assemble_blocks(const Model& model, const AxisMatrix& axes, const BodyForce
   }
 }
 
+/// A floating root carrying single-coordinate subtrees (Model::floating_base_subtree()): the
+/// subtree's blocks in the root's frame from the base-frame pass with the root moving (v_0 =
+/// qd[0..5], v_r0 = qd_r[0..5], alpha_0 = X_0 a_world + qdd_r[0..5] + v_0 x v_r0, the textbook
+/// recursion's root with S = 1). The root's six rows are the sum of the forces on it, so body
+/// i's block there is K_i itself; the root body's own columns are its block in its frame.
+void floating_base_assemble(const Model& model, Scratch& s, const double* q, const double* qd,
+                            const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y,
+                            bool write_zeros) {
+  const Model& sub = *model.floating_base_subtree();
+  using Twist = Eigen::Matrix<double, 6, 1>;
+  const Motion v0 = Motion::from_vector(Eigen::Map<const Twist>(qd));
+  const Motion vr0 = qd_r ? Motion::from_vector(Eigen::Map<const Twist>(qd_r)) : v0;
+  MovingBase base;
+  base.velocity = v0;
+  base.reference_angular = vr0.angular;
+  base.acceleration = model.joint_model(0).transform(q).apply(base_acceleration(model)) +
+                      Motion::from_vector(Eigen::Map<const Twist>(qdd_r)) + cross(v0, vr0);
+  const int nv = model.nv(), nb = model.num_bodies();
+  if (write_zeros) Y.block(6, 0, nv - 6, 10).setZero();
+  Y.block<6, 10>(0, 0) = slotine_li_force_block(v0, vr0, base.acceleration);
+  base_frame_force_blocks(qd_r ? BlockKind::kSlotineLi : BlockKind::kStandard, sub, s, q + 7,
+                          qd + 6, qd_r ? qd_r + 6 : nullptr, qdd_r + 6, &base);
+  assemble_blocks(sub, s.Sw, s.blocks, Y.block(6, 10, nv - 6, 10 * (nb - 1)), write_zeros);
+  for (int i = 0; i < nb - 1; ++i) {
+    const BodyBlock K(s.blocks, i);
+    for (int c = 0; c < 10; ++c)
+      for (int r = 0; r < 6; ++r) Y(r, 10 * (i + 1) + c) = c < 4 || r < 3 ? K(r, c) : 0.0;
+  }
+}
+
 /// Inertial columns of the standard (qd_r == nullptr) or Slotine-Li regressor.
 void assemble(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
               const double* qd_r, const double* qdd_r, Eigen::Ref<Eigen::MatrixXd> Y,
               bool write_zeros) {
+  if (model.floating_base_subtree())
+    return floating_base_assemble(model, s, q.data(), qd.data(), qd_r, qdd_r, Y, write_zeros);
   if (model.has_multi_dof_joints())
     return multi_dof_slotine_li_regressor(model, s, q.data(), qd.data(), qd_r ? qd_r : qd.data(),
                                           qdd_r, Y);

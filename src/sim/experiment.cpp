@@ -8,6 +8,7 @@
 #include <limits>
 #include <system_error>
 
+#include "../model/check_inputs.hpp"
 #include "csv_writer.hpp"
 #include "phase_statistics.hpp"
 
@@ -87,6 +88,9 @@ void check_output_size(const char* what, const Eigen::VectorXd& v, int n) {
 RunSummary run_experiment(Simulation& sim, control::Controller& controller, const Trajectory& reference,
                           const ExperimentOptions& o, const Eigen::VectorXd* theta_true,
                           const std::function<void(double)>& progress) {
+  // The errors, logs and summaries are per joint coordinate: q - q_d needs nq = nv.
+  if (sim.model().has_multi_dof_joints())
+    ardl::detail::throw_multi_dof_unsupported("run_experiment", sim.model());
   const int n = sim.nv();
   const double rate = sim.options().control_rate_hz;
   if (reference.size() != n)

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "../model/check_inputs.hpp"
 #include "ardl/algorithms/dynamics.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/sim/simulation.hpp"
@@ -15,6 +16,9 @@ namespace ardl::sim {
 
 MujocoParity compare_with_mujoco(const Model& model, const std::string& mujoco_file, int samples,
                                  unsigned seed) {
+  // The comparison is entry by entry, which needs the same velocity coordinates on both sides.
+  if (model.has_multi_dof_joints())
+    ardl::detail::throw_multi_dof_unsupported("compare_with_mujoco", model);
   if (samples < 1)
     throw InvalidArgumentError("compare_with_mujoco(): samples is " + std::to_string(samples) +
                                ", expected at least 1");

@@ -27,5 +27,34 @@ TEST(SimNoAllocation, StepAndReferenceDoNotAllocate) {
   EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);  // it counts
 }
 
+// The floating-base loop: the simulation's coordinate maps (free and ball joints, position noise
+// through integrate()) and the controllers' group errors.
+TEST(SimNoAllocation, FloatingRobotStepAndControllersDoNotAllocate) {
+  const std::string path = space_robot_mjcf();
+  const Model model = sim::load_mjcf(path);
+  ASSERT_TRUE(model.has_multi_dof_joints());
+  sim::SimulationOptions o;
+  o.q_noise_std = o.qd_noise_std = o.tau_noise_std = 0.01;
+  sim::Simulation simulation(model, path, o);
+  const ParameterLayout layout = ParameterLayout::inertial(model);
+  const BaseParameters base = compute_base_parameters(model, layout);
+  const control::TrackingGains gains = control::TrackingGains::uniform(model.nv(), 5.0, 4.0);
+  control::DirectAdaptiveController adaptive(model, layout, base, gains);
+  control::ComputedTorqueController computed(model, layout, base,
+                                             base.project(layout.parameters(model)), gains);
+  const Eigen::VectorXd q_d = simulation.true_q(), zero = Eigen::VectorXd::Zero(model.nv());
+  Eigen::VectorXd qd_d = Eigen::VectorXd::Constant(model.nv(), 0.1);
+  simulation.step(zero);
+  const long n = allocations_during([&] {
+    for (int k = 0; k < 100; ++k) {
+      computed.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
+      adaptive.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
+      adaptive.learn(simulation.tau());
+      simulation.step(adaptive.torque());
+    }
+  });
+  EXPECT_EQ(n, 0);
+}
+
 }  // namespace
 }  // namespace ardl::test

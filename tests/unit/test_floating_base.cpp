@@ -4,6 +4,8 @@
 // on floating MJCF models: tests/sim/test_floating_base_mujoco.cpp.
 #include <Eigen/Eigenvalues>
 
+#include "../../src/algorithms/multi_dof_dynamics.hpp"
+#include "../../src/workspace/scratch.hpp"
 #include "support/test_helpers.hpp"
 
 namespace ardl::test {
@@ -116,7 +118,7 @@ TEST(FloatingBase, SingleCoordinatePassesOnTheSubtreeEqualTheTextbookPasses) {
 TEST(FloatingBase, SubtreePathOnTreesOfEveryPaddingAgainstTheTextbookPasses) {
   // Random URDF trees on a floating root, 1 + 5 ... 1 + 17 bodies (the scratch is padded to
   // multiples of 8 for the whole model, the subtree has one body less): the subtree path's M,
-  // tau, g and C qd against the textbook passes' ABA, C and kinetic energy.
+  // tau, g, C qd, ABA and regressors against the textbook passes and the kinetic energy.
   ModelCheckOptions floating;
   floating.root_joint = JointType::Floating;
   for (const int joints : {5, 7, 8, 9, 15, 16, 17}) {
@@ -125,7 +127,8 @@ TEST(FloatingBase, SubtreePathOnTreesOfEveryPaddingAgainstTheTextbookPasses) {
     const Model m = io::load_urdf_string(make_random_robot(300u + static_cast<unsigned>(joints), o).urdf,
                                          "random.urdf", floating);
     ASSERT_NE(m.floating_base_subtree(), nullptr) << joints;
-    Workspace ws(m);
+    const ParameterLayout layout = ParameterLayout::inertial(m);
+    Workspace ws(m, layout), textbook_ws(m);
     std::mt19937_64 rng(15);
     for (int trial = 0; trial < 5; ++trial) {
       const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
@@ -134,7 +137,25 @@ TEST(FloatingBase, SubtreePathOnTreesOfEveryPaddingAgainstTheTextbookPasses) {
       const double T = kinetic_energy(m, ws, q, v);
       EXPECT_NEAR(0.5 * v.dot(M * v), T, 1e-13 * T) << joints;
       const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a);
-      EXPECT_LT((forward_dynamics(m, ws, q, v, tau) - a).cwiseAbs().maxCoeff(), 1e-8) << joints;
+      const Eigen::VectorXd qdd = forward_dynamics(m, ws, q, v, tau);
+      EXPECT_LT((qdd - a).cwiseAbs().maxCoeff(), 1e-8) << joints;
+      Eigen::VectorXd qdd_textbook(m.nv());
+      detail::multi_dof_forward_dynamics("test", m, textbook_ws.scratch(), q.data(), v.data(),
+                                         tau.data(), m.parameters().data(), qdd_textbook.data());
+      EXPECT_LT((qdd - qdd_textbook).cwiseAbs().maxCoeff(), 1e-11 * (1.0 + qdd.cwiseAbs().maxCoeff())) << joints;
+      // The regressors, entry by entry against the textbook pass.
+      const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0);
+      const ParameterLayout& inertial = layout;
+      const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, inertial, q, v, a);
+      const Eigen::MatrixXd Y_SL = slotine_li_regressor(m, ws, inertial, q, v, v_r, a_r);
+      Eigen::MatrixXd Y_textbook(m.nv(), inertial.size()), Y_SL_textbook(m.nv(), inertial.size());
+      detail::multi_dof_slotine_li_regressor(m, textbook_ws.scratch(), q.data(), v.data(), v.data(),
+                                             a.data(), Y_textbook);
+      detail::multi_dof_slotine_li_regressor(m, textbook_ws.scratch(), q.data(), v.data(), v_r.data(),
+                                             a_r.data(), Y_SL_textbook);
+      EXPECT_LT((Y - Y_textbook).cwiseAbs().maxCoeff(), 1e-12 * Y_textbook.cwiseAbs().maxCoeff()) << joints;
+      EXPECT_LT((Y_SL - Y_SL_textbook).cwiseAbs().maxCoeff(), 1e-12 * Y_SL_textbook.cwiseAbs().maxCoeff()) << joints;
+      EXPECT_LT((Y * m.parameters() - tau).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + tau.cwiseAbs().maxCoeff())) << joints;
       const Eigen::VectorXd cv = coriolis_times_velocity(m, ws, q, v);
       EXPECT_LT((coriolis_matrix(m, ws, q, v) * v - cv).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + cv.cwiseAbs().maxCoeff()));
       EXPECT_LT((M * a + cv + gravity_torques(m, ws, q) - tau).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + tau.cwiseAbs().maxCoeff()));
@@ -401,28 +422,32 @@ TEST(FloatingBase, ChristoffelCoriolisMatrixAndSlotineLiTorques) {
 }
 
 TEST(FloatingBase, RegressorsGiveTheTorquesAndTheirProducts) {
-  const Model m = floating_tree();
-  const ParameterLayout layout = ParameterLayout::inertial(m);
-  Workspace ws(m, layout);
-  std::mt19937_64 rng(13);
-  std::normal_distribution<double> normal;
-  for (int trial = 0; trial < 10; ++trial) {
-    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
-    const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0);
-    const Eigen::VectorXd u = random_velocity(m, rng);
-    Eigen::VectorXd theta = m.parameters();
-    for (Eigen::Index k = 0; k < theta.size(); ++k) theta[k] += 0.1 * normal(rng);  // any theta
-    const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, layout, q, v, a_r);
-    const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a_r, theta);
-    const double scale = 1.0 + tau.cwiseAbs().maxCoeff();
-    EXPECT_LT((Y * theta - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
-    EXPECT_LT((inverse_dynamics_regressor_times(m, ws, layout, q, v, a_r, theta) - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
-    EXPECT_LT((inverse_dynamics_regressor_transpose_times(m, ws, layout, q, v, a_r, u) - Y.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Y.cwiseAbs().maxCoeff()));
-    const Eigen::MatrixXd Ysl = slotine_li_regressor(m, ws, layout, q, v, v_r, a_r);
-    const Eigen::VectorXd sl = slotine_li_torques(m, ws, q, v, v_r, a_r, theta);
-    EXPECT_LT((Ysl * theta - sl).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + sl.cwiseAbs().maxCoeff()));
-    EXPECT_LT((slotine_li_regressor_transpose_times(m, ws, layout, q, v, v_r, a_r, u) - Ysl.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ysl.cwiseAbs().maxCoeff()));
-    EXPECT_LT((slotine_li_regressor(m, ws, layout, q, v, v, a_r) - Y).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + Y.cwiseAbs().maxCoeff()));
+  // Both paths: spherical shoulders (textbook passes) and hinged ones (the subtree's).
+  for (const JointType shoulder : {JointType::Spherical, JointType::Revolute}) {
+    SCOPED_TRACE(to_string(shoulder));
+    const Model m = floating_tree(shoulder);
+    const ParameterLayout layout = ParameterLayout::inertial(m);
+    Workspace ws(m, layout);
+    std::mt19937_64 rng(13);
+    std::normal_distribution<double> normal;
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+      const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0);
+      const Eigen::VectorXd u = random_velocity(m, rng);
+      Eigen::VectorXd theta = m.parameters();
+      for (Eigen::Index k = 0; k < theta.size(); ++k) theta[k] += 0.1 * normal(rng);  // any theta
+      const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, layout, q, v, a_r);
+      const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a_r, theta);
+      const double scale = 1.0 + tau.cwiseAbs().maxCoeff();
+      EXPECT_LT((Y * theta - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+      EXPECT_LT((inverse_dynamics_regressor_times(m, ws, layout, q, v, a_r, theta) - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+      EXPECT_LT((inverse_dynamics_regressor_transpose_times(m, ws, layout, q, v, a_r, u) - Y.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Y.cwiseAbs().maxCoeff()));
+      const Eigen::MatrixXd Ysl = slotine_li_regressor(m, ws, layout, q, v, v_r, a_r);
+      const Eigen::VectorXd sl = slotine_li_torques(m, ws, q, v, v_r, a_r, theta);
+      EXPECT_LT((Ysl * theta - sl).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + sl.cwiseAbs().maxCoeff()));
+      EXPECT_LT((slotine_li_regressor_transpose_times(m, ws, layout, q, v, v_r, a_r, u) - Ysl.transpose() * u).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ysl.cwiseAbs().maxCoeff()));
+      EXPECT_LT((slotine_li_regressor(m, ws, layout, q, v, v, a_r) - Y).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + Y.cwiseAbs().maxCoeff()));
+    }
   }
 }
 
@@ -466,8 +491,14 @@ TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
   EXPECT_THROW(inverse_dynamics_derivatives(m, ws, q, v, v, d, d), ModelError);
   const ParameterLayout inertial = ParameterLayout::inertial(m);
   EXPECT_THROW(FilteredRegressor(m, inertial, 5.0, 1e-3), ModelError);
-  EXPECT_THROW(control::FeedbackController(m, control::TrackingGains::uniform(m.nv(), 1.0, 1.0)),
-               ModelError);
+  const BaseParameters base = compute_base_parameters(m, inertial);
+  try {
+    control::CompositeAdaptiveController(m, inertial, base,
+                                         control::TrackingGains::uniform(m.nv(), 1.0, 1.0));
+    ADD_FAILURE() << "composite adaptation was set up for a floating model";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("CompositeAdaptiveController(): needs the filtered regressor"));
+  }
 }
 
 }  // namespace

@@ -17,7 +17,10 @@ namespace ardl::control {
 ///   e = q - q_d,  qd_r = qd_d - Lambda e,  qdd_r = qdd_d - Lambda (qd - qd_d),  s = qd - qd_r,
 ///   feedback torque = -K_D s.
 /// @endcode
-/// Lambda and K_D are diagonal (one positive entry per joint).
+/// Lambda and K_D are diagonal (one positive entry per velocity coordinate). On spherical and
+/// floating joints e is the group error difference(q_d, q) and qd_r, qdd_r carry the desired
+/// motion into the body's frame (docs/adaptive_control.md, "Floating and spherical joints");
+/// equal gains on such a joint's coordinates make its error decay exponentially on s = 0.
 struct TrackingGains {
   Eigen::VectorXd lambda;  ///< 1/s, size nv, > 0
   Eigen::VectorXd kd;      ///< N m s / rad, size nv, > 0
@@ -61,7 +64,8 @@ class Controller {
   /// Shapes: q, q_d: model.nq(); qd, qd_d, qdd_d: model.nv(); returns torque() (size nv).
   /// O(n) for the controllers of this library, no allocation.
   /// @throws DimensionError for a wrong size, NonFiniteError for NaN or infinity in t or any
-  ///         vector (nothing is written then).
+  ///         vector, InvalidArgumentError for a quaternion in q or q_d whose norm is off 1 by
+  ///         more than kQuaternionNormTolerance (nothing is written then).
   virtual const Eigen::VectorXd& compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                                          const Eigen::Ref<const Eigen::VectorXd>& q_d,
@@ -87,7 +91,8 @@ class Controller {
   const Eigen::VectorXd& feedback() const { return feedback_; }
   ///@}
   ///@{
-  /// Sliding variable s and position error e = q - q_d of the last compute() (size nv).
+  /// Sliding variable s and position error e = q - q_d (difference(q_d, q) on spherical and
+  /// floating joints) of the last compute() (size nv).
   const Eigen::VectorXd& sliding_variable() const { return s_; }
   const Eigen::VectorXd& position_error() const { return e_; }
   ///@}
@@ -127,11 +132,19 @@ class Controller {
   /// before anything is written.
   void check_learn_argument(const char* function,
                             const Eigen::Ref<const Eigen::VectorXd>& tau_measured) const;
-  /// Stores q, qd and computes e, qd_r, qdd_r, s and feedback = -K_D s (no checks).
+  /// Stores q, qd and computes e, qd_r, qdd_r, s and feedback = -K_D s (no checks beyond
+  /// check_compute_arguments(), which also checks the quaternions of q and q_d).
   void track(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
              const Eigen::Ref<const Eigen::VectorXd>& q_d,
              const Eigen::Ref<const Eigen::VectorXd>& qd_d,
              const Eigen::Ref<const Eigen::VectorXd>& qdd_d);
+  /// track()'s e, qd_r and qdd_r joint by joint, with the group errors of spherical and floating
+  /// joints (docs/adaptive_control.md, "Floating and spherical joints").
+  void track_on_joints(const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd,
+                       const Eigen::Ref<const Eigen::VectorXd>& q_d,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd_d,
+                       const Eigen::Ref<const Eigen::VectorXd>& qdd_d);
   /// torque = feedforward + feedback, and marks the state as ready for one learn().
   void finish_compute();
   /// Marks the cached state as used by a learn().

@@ -71,7 +71,9 @@ struct ExperimentOptions {
 /// @param theta_true the true parameters in the controller's parameterisation (nullptr:
 ///        unknown) for PhaseSummary::parameter_error.
 /// @param progress called with the fraction of the run done, about 200 times per run.
-/// @throws InvalidArgumentError (phase times, log rate, divergence_threshold not positive),
+/// @throws ModelError for a model with spherical or floating joints (the logs are per joint
+///         coordinate: drive such a model with Simulation and a Controller directly),
+///         InvalidArgumentError (phase times, log rate, divergence_threshold not positive),
 ///         DimensionError (sizes of the trajectory, the controller's outputs or theta_true; a
 ///         DimensionError from the controller is passed on), Error (a file cannot be written);
 ///         std::filesystem::filesystem_error if output_dir cannot be created.

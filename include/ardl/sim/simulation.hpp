@@ -63,9 +63,18 @@ struct SimulationOptions {
 /// rate, seen through ARDL's joint order.
 ///
 /// Joints are matched by name: ARDL joint i is the MuJoCo joint of the same name, which must be a
-/// hinge (revolute, continuous) or slide (prismatic), and MuJoCo must have no other DOF. The
-/// torque acts as a generalised force (qfrc_applied); the file's actuators are switched off
-/// (mjDSBL_ACTUATION), so position servos in the file cannot pull on the robot.
+/// hinge (revolute, continuous), slide (prismatic), ball (spherical) or free (floating) joint,
+/// and MuJoCo must have no other DOF. The torque acts as a generalised force (qfrc_applied); the
+/// file's actuators are switched off (mjDSBL_ACTUATION), so position servos in the file cannot
+/// pull on the robot.
+///
+/// Every signal is in ARDL's coordinates (docs/conventions.md, "Floating base"): q of size nq
+/// with quaternions (x, y, z, w), velocities, accelerations and torques of size nv, a floating
+/// joint's velocity the body twist (angular; linear) and its generalised force the wrench on the
+/// body in body coordinates (moment; force), which the simulation turns into MuJoCo's world
+/// force and body moment at every substep (the wrench is held in body coordinates over the
+/// control period, like thrusters fixed to the body): leave it zero for a base that floats
+/// freely.
 ///
 /// MuJoCo's error and warning callbacks are captured once per process (when none is installed):
 /// errors become SimulationError instead of exiting the process, warnings are collected in
@@ -87,8 +96,10 @@ class Simulation {
   const Model& model() const { return model_; }
   /// The options as given at construction.
   const SimulationOptions& options() const { return options_; }
-  /// Number of joints (the ARDL model's nv, = MuJoCo's nv).
+  /// Number of velocity coordinates (the ARDL model's nv, = MuJoCo's nv).
   int nv() const { return model_.nv(); }
+  /// Number of position coordinates (the ARDL model's nq, = MuJoCo's nq).
+  int nq() const { return model_.nq(); }
   ///@{
   /// Control period (1 / control_rate_hz), MuJoCo's timestep, and substeps per control period,
   /// all in s except the count.
@@ -102,9 +113,10 @@ class Simulation {
   /// can collide runs without it, with the same results.
   bool detects_contacts() const { return detects_contacts_; }
 
-  /// Back to time 0 at (q0, qd0) (each of size nv, ARDL joint order), no torque applied;
+  /// Back to time 0 at (q0, qd0) (sizes nq and nv, ARDL's coordinates), no torque applied;
   /// restarts the noise streams and runs mj_forward.
-  /// @throws DimensionError, NonFiniteError
+  /// @throws DimensionError, NonFiniteError, InvalidArgumentError (a quaternion of q0 whose norm
+  ///         is off 1 by more than kQuaternionNormTolerance)
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& qd0);
   /// Applies tau (size nv, ARDL joint order; clipped if options().clip_torque) for one control
   /// period: substeps() MuJoCo steps, then new measurements. No allocation.
@@ -116,9 +128,10 @@ class Simulation {
   double time() const;
 
   ///@{
-  /// Measured signals (with noise, drawn once per reset() and step()): q, qd at time(), and
-  /// the torque that acted over the last control period (zero plus noise after reset()). Each
-  /// of size nv, ARDL joint order.
+  /// Measured signals (with noise, drawn once per reset() and step()): q (size nq), qd at
+  /// time(), and the torque that acted over the last control period (zero plus noise after
+  /// reset()), of size nv. The position noise n is drawn per velocity coordinate and applied as
+  /// q (+) n (integrate()), so measured quaternions stay unit.
   const Eigen::VectorXd& q() const { return q_measured_; }
   const Eigen::VectorXd& qd() const { return qd_measured_; }
   const Eigen::VectorXd& tau() const { return tau_measured_; }
@@ -129,11 +142,11 @@ class Simulation {
   const Eigen::VectorXd& true_qd() const { return qd_; }
   const Eigen::VectorXd& applied_torque() const { return applied_; }
   ///@}
-  /// MuJoCo's qacc of the last substep: the acceleration at the state before that substep's
-  /// integration (explicit damping, constraint forces included).
+  /// MuJoCo's qacc of the last substep in ARDL's coordinates (size nv): the acceleration at the
+  /// state before that substep's integration (explicit damping, constraint forces included).
   const Eigen::VectorXd& acceleration() const { return qacc_; }
 
-  /// MuJoCo DOF (qvel index) of each ARDL joint.
+  /// MuJoCo DOF (qvel index) of each ARDL joint (its first one for ball and free joints).
   const std::vector<int>& mujoco_dofs() const { return dof_; }
   /// MuJoCo's warnings since construction, one per line (at most 64 KiB are kept).
   const std::string& warnings() const { return warnings_; }
@@ -146,7 +159,14 @@ class Simulation {
 
  private:
   void measure();
+  void measure_acceleration();
+  void apply_torque();
   void check_state(double t_before, int substep);
+  /// ARDL's q (size nq) and v (size nv) of MuJoCo's qpos and qvel.
+  void to_ardl(const double* qpos, const double* qvel, Eigen::Ref<Eigen::VectorXd> q,
+               Eigen::Ref<Eigen::VectorXd> v) const;
+  /// d_->qpos and d_->qvel of ARDL's q and v.
+  void to_mujoco(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
 
   Model model_;
   SimulationOptions options_;
@@ -155,9 +175,10 @@ class Simulation {
   double period_ = 0.0;
   int substeps_ = 1;
   bool detects_contacts_ = true;
-  std::vector<int> dof_, qpos_;
+  std::vector<int> dof_, qpos_;  // per ARDL joint: its first MuJoCo DOF and qpos entry
   Eigen::VectorXd effort_;
-  Eigen::VectorXd q_, qd_, applied_, qacc_, q_measured_, qd_measured_, tau_measured_;
+  Eigen::VectorXd q_, qd_, applied_, qacc_, q_measured_, qd_measured_, tau_measured_, noise_;
+  Eigen::VectorXd qpos_before_, qvel_before_;  // MuJoCo's state before the last substep
   std::mt19937_64 rng_[3];  // q, qd, tau
   std::normal_distribution<double> normal_[3];
   std::string warnings_;

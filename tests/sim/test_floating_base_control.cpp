@@ -1,0 +1,264 @@
+// Floating robots in the simulation and under the tracking controllers: a free-flying base with
+// an arm and a spherical wrist in zero gravity, the base's wrench acting as thrusters.
+// - Simulation: MuJoCo's acceleration, mapped into ARDL's coordinates, is ARDL's forward
+//   dynamics for the applied generalised forces (the state, force and acceleration maps of
+//   free and ball joints), and position noise keeps the quaternions unit.
+// - Controller: the group errors of spherical and floating joints give a reference acceleration
+//   that is the time derivative of the reference velocity (central differences along a motion).
+// - Closed loop: computed torque with the true parameters tracks to the error of holding the
+//   torque over a control period (4x smaller at 4x the rate), and direct adaptation from a model
+//   30 % too light tracks several times better than that model fixed.
+#include <random>
+
+#include "ardl/control/computed_torque_controller.hpp"
+#include "ardl/control/direct_adaptive_controller.hpp"
+#include "ardl/control/feedback_controller.hpp"
+#include "ardl/sim/mjcf.hpp"
+#include "sim_test_support.hpp"
+
+namespace ardl::test {
+namespace {
+
+struct SpaceRobot {
+  std::string path = space_robot_mjcf();
+  Model model = sim::load_mjcf(path);
+};
+
+const SpaceRobot& space_robot() {
+  static const SpaceRobot r;
+  return r;
+}
+
+Eigen::VectorXd random_vector(Eigen::Index n, std::mt19937_64& rng, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd x(n);
+  for (Eigen::Index k = 0; k < n; ++k) x[k] = u(rng);
+  return x;
+}
+
+sim::SimulationOptions rigid_options() {
+  sim::SimulationOptions o;
+  o.joint_damping = o.joint_friction = false;
+  o.contacts = false;
+  return o;
+}
+
+TEST(FloatingBaseSimulation, MujocoAccelerationIsArdlForwardDynamics) {
+  const Model& model = space_robot().model;
+  ASSERT_EQ(model.nq(), 7 + 1 + 1 + 4);
+  ASSERT_EQ(model.nv(), 6 + 1 + 1 + 3);
+  sim::SimulationOptions o = rigid_options();
+  o.timestep = 1e-3;  // one substep per control period: qacc is at the state of reset()
+  sim::Simulation simulation(model, space_robot().path, o);
+  ASSERT_EQ(simulation.nq(), model.nq());
+  Workspace ws(model);
+  std::mt19937_64 rng(5);
+  double gap = 0.0, scale = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_configuration(model, rng);
+    const Eigen::VectorXd v = random_vector(model.nv(), rng, 1.5);
+    const Eigen::VectorXd tau = random_vector(model.nv(), rng, 5.0);
+    simulation.reset(q, v);
+    // The state comes back as it went in (a quaternion up to its sign).
+    EXPECT_LT(difference(model, q, simulation.true_q()).norm(), 1e-14);
+    EXPECT_LT((simulation.true_qd() - v).norm(), 1e-13 * (1.0 + v.norm()));
+    const Eigen::VectorXd unforced = forward_dynamics(model, ws, q, v, Eigen::VectorXd::Zero(model.nv()));
+    gap = std::max(gap, (simulation.acceleration() - unforced).norm());
+    simulation.step(tau);
+    const Eigen::VectorXd a = forward_dynamics(model, ws, q, v, tau);
+    gap = std::max(gap, (simulation.acceleration() - a).norm());
+    scale = std::max(scale, a.norm());
+    EXPECT_EQ(simulation.applied_torque(), tau);
+  }
+  EXPECT_LT(gap, 1e-10 * scale);
+  std::printf("[ space robot ] MuJoCo's acceleration vs ARDL's forward dynamics: %.1e of %.1e\n", gap, scale);
+}
+
+TEST(FloatingBaseSimulation, PositionNoiseKeepsQuaternionsUnit) {
+  const Model& model = space_robot().model;
+  sim::SimulationOptions o = rigid_options();
+  o.q_noise_std = 1e-3;
+  sim::Simulation simulation(model, space_robot().path, o);
+  EXPECT_EQ(simulation.q().size(), model.nq());
+  const Eigen::VectorXd noise = difference(model, simulation.true_q(), simulation.q());
+  EXPECT_GT(noise.norm(), 1e-5);
+  EXPECT_LT(noise.cwiseAbs().maxCoeff(), 6e-3);
+  EXPECT_NEAR(simulation.q().segment<4>(3).norm(), 1.0, 1e-15);
+  EXPECT_NEAR(simulation.q().segment<4>(9).norm(), 1.0, 1e-15);
+  // The file's pose is where the simulation starts: the free body's pos and quat (w, x, y, z).
+  EXPECT_LT((simulation.true_q().head<3>() - Eigen::Vector3d(0.2, -0.1, 0.5)).norm(), 1e-15);
+  const Eigen::Quaterniond file = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.3).normalized();
+  EXPECT_LT((simulation.true_q().segment<4>(3) - file.coeffs()).norm(), 1e-15);
+}
+
+/// A motion whose every joint moves along a fixed direction n_j of its velocity coordinates:
+/// q(t) = q_c (+) f_j(t) n_j, so that v = f_j'(t) n_j and dv/dt = f_j''(t) n_j exactly
+/// (exp(f n) has body velocity f' n). f_j(t) = amplitude sin(w_j t + phase_j).
+struct AxisMotion {
+  Eigen::VectorXd center, direction, frequency, phase;  // direction: nv; the others per joint
+  double amplitude = 1.0;
+
+  AxisMotion(const Model& model, std::mt19937_64& rng, double amplitude_)
+      : center(random_configuration(model, rng)), direction(random_vector(model.nv(), rng, 1.0)),
+        frequency(random_vector(model.num_bodies(), rng, 1.0).array() + 2.0),
+        phase(random_vector(model.num_bodies(), rng, 3.0)), amplitude(amplitude_) {
+    for (int i = 0; i < model.num_bodies(); ++i) {  // a unit direction per joint
+      const JointModel& J = model.joint_model(i);
+      direction.segment(J.idx_v(), J.nv()).normalize();
+    }
+  }
+
+  void evaluate(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& v,
+                Eigen::VectorXd& a) const {
+    Eigen::VectorXd w(model.nv());
+    v.resize(model.nv());
+    a.resize(model.nv());
+    for (int i = 0; i < model.num_bodies(); ++i) {
+      const JointModel& J = model.joint_model(i);
+      const double s = std::sin(frequency[i] * t + phase[i]), c = std::cos(frequency[i] * t + phase[i]);
+      for (int k = J.idx_v(); k < J.idx_v() + J.nv(); ++k) {
+        w[k] = amplitude * s * direction[k];
+        v[k] = amplitude * frequency[i] * c * direction[k];
+        a[k] = -amplitude * frequency[i] * frequency[i] * s * direction[k];
+      }
+    }
+    q = integrate(model, center, w, 1.0);
+  }
+};
+
+TEST(FloatingBaseControl, ReferenceAccelerationIsTheRateOfTheReferenceVelocity) {
+  const Model& model = space_robot().model;
+  std::mt19937_64 rng(8);
+  control::TrackingGains gains{random_vector(model.nv(), rng, 1.0).array() + 2.0,
+                               Eigen::VectorXd::Ones(model.nv())};
+  control::FeedbackController controller(model, gains);
+  for (int trial = 0; trial < 5; ++trial) {
+    const AxisMotion actual(model, rng, 1.0), desired(model, rng, 1.0);
+    auto reference_velocity = [&](double t) {
+      Eigen::VectorXd q, v, a, q_d, v_d, a_d;
+      actual.evaluate(model, t, q, v, a);
+      desired.evaluate(model, t, q_d, v_d, a_d);
+      controller.compute(t, q, v, q_d, v_d, a_d);
+      return Eigen::VectorXd(controller.reference_velocity());
+    };
+    const double t = 0.3 + trial, h = 1e-5;
+    const Eigen::VectorXd numeric = (reference_velocity(t + h) - reference_velocity(t - h)) / (2 * h);
+    reference_velocity(t);
+    EXPECT_LT((controller.reference_acceleration() - numeric).norm(), 1e-7 * (1.0 + numeric.norm()))
+        << "trial " << trial;
+    // At q = q_d the error is zero and the reference is the desired motion.
+    Eigen::VectorXd q, v, a;
+    desired.evaluate(model, t, q, v, a);
+    controller.compute(t, q, v, q, v, a);
+    EXPECT_LT(controller.position_error().norm(), 1e-14);
+    EXPECT_LT((controller.reference_velocity() - v).norm(), 1e-14 * (1.0 + v.norm()));
+    EXPECT_LT((controller.reference_acceleration() - a).norm(), 1e-13 * (1.0 + a.norm()));
+  }
+  // The error is the configuration difference difference(q_d, q) (q - q_d on the hinges, which
+  // difference() would wrap: they are continuous joints here).
+  const Eigen::VectorXd q_d = random_configuration(model, rng);
+  const Eigen::VectorXd q = integrate(model, q_d, random_vector(model.nv(), rng, 1.0), 1.0);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
+  controller.compute(0.0, q, zero, q_d, zero, zero);
+  EXPECT_LT((controller.position_error() - difference(model, q_d, q)).norm(), 1e-12);
+}
+
+/// Tracks `desired` (starting on it) for `seconds` at `rate` (two MuJoCo steps per tick); the
+/// RMS of |e| over the last second.
+double track(control::Controller& controller, const AxisMotion& desired, double seconds,
+             double rate = 1000.0) {
+  const Model& model = space_robot().model;
+  sim::SimulationOptions o = rigid_options();
+  o.control_rate_hz = rate;
+  o.timestep = 0.5 / rate;
+  sim::Simulation simulation(model, space_robot().path, o);
+  Eigen::VectorXd q_d, v_d, a_d;
+  desired.evaluate(model, 0.0, q_d, v_d, a_d);
+  simulation.reset(q_d, v_d);
+  controller.reset();
+  const int ticks = static_cast<int>(std::lround(seconds * rate)), last_second = static_cast<int>(rate);
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k / rate;
+    desired.evaluate(model, t, q_d, v_d, a_d);
+    controller.compute(t, simulation.q(), simulation.qd(), q_d, v_d, a_d);
+    if (k > 0) controller.learn(simulation.tau());
+    if (k >= ticks - last_second) {
+      sum += controller.position_error().squaredNorm();
+      ++count;
+    }
+    simulation.step(controller.torque());
+  }
+  return std::sqrt(sum / count);
+}
+
+TEST(FloatingBaseControl, ControllersTrackAFreeFlyingArmInMujoco) {
+  const Model& model = space_robot().model;
+  const ParameterLayout layout = ParameterLayout::inertial(model);
+  const BaseParameters base = compute_base_parameters(model, layout);
+  const Eigen::VectorXd theta_true = base.project(layout.parameters(model));
+  std::mt19937_64 rng(13);
+  const AxisMotion desired(model, rng, 0.4);
+  const control::TrackingGains gains = control::TrackingGains::uniform(model.nv(), 5.0, 4.0);
+
+  // With the true parameters what is left is the zero-order hold of the torque over a period:
+  // it shrinks with the period (about 4x from 1 to 4 kHz).
+  control::ComputedTorqueController exact(model, layout, base, theta_true, gains);
+  const double exact_error = track(exact, desired, 4.0);
+  const double exact_error_4khz = track(exact, desired, 4.0, 4000.0);
+  // A model 30 % too light everywhere, fixed or adapted.
+  const Eigen::VectorXd theta_wrong = 0.7 * theta_true;
+  control::ComputedTorqueController wrong(model, layout, base, theta_wrong, gains);
+  const double wrong_error = track(wrong, desired, 10.0);
+  control::DirectAdaptiveOptions options;
+  options.initial_estimate = theta_wrong;
+  options.gamma = 30.0;
+  control::DirectAdaptiveController adaptive(model, layout, base, gains, options);
+  const double adaptive_error = track(adaptive, desired, 10.0);
+  control::FeedbackController feedback(model, gains);
+  const double feedback_error = track(feedback, desired, 10.0);
+  std::printf("[ space robot ] RMS |e| over the last second: exact model %.2e (4 kHz: %.2e), "
+              "30 %% light %.2e, adapting from it %.2e, feedback only %.2e\n",
+              exact_error, exact_error_4khz, wrong_error, adaptive_error, feedback_error);
+  EXPECT_LT(exact_error, 1e-3);
+  EXPECT_LT(exact_error_4khz, 0.35 * exact_error);
+  EXPECT_LT(exact_error, 0.05 * wrong_error);
+  EXPECT_LT(wrong_error, 0.5 * feedback_error);
+  EXPECT_LT(adaptive_error, 0.3 * wrong_error);
+}
+
+TEST(FloatingBaseControl, JointSpaceToolsRefuseFloatingModels) {
+  const Model& model = space_robot().model;
+  sim::Simulation simulation(model, space_robot().path, rigid_options());
+  control::FeedbackController feedback(model, control::TrackingGains::uniform(model.nv(), 1.0, 1.0));
+  struct Hold : sim::Trajectory {
+    Eigen::VectorXd q;
+    int size() const override { return static_cast<int>(q.size()); }
+    void evaluate(double, Eigen::Ref<Eigen::VectorXd> q_d, Eigen::Ref<Eigen::VectorXd> qd_d,
+                  Eigen::Ref<Eigen::VectorXd> qdd_d) const override {
+      q_d = q, qd_d.setZero(), qdd_d.setZero();
+    }
+  } hold;
+  hold.q = simulation.true_q();
+  try {
+    sim::run_experiment(simulation, feedback, hold, sim::ExperimentOptions{});
+    ADD_FAILURE() << "run_experiment ran a floating model";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("run_experiment(): supports revolute"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("floating joint 'base'"));
+  }
+  EXPECT_THROW(sim::compare_with_mujoco(model, space_robot().path), ModelError);
+  EXPECT_THROW(sim::FourierTrajectory{model}, ModelError);
+  // A quaternion off the unit sphere in q or q_d is named, not tracked.
+  Eigen::VectorXd q = simulation.true_q();
+  q[6] *= 1.01;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
+  EXPECT_THROW(feedback.compute(0.0, q, zero, simulation.true_q(), zero, zero), InvalidArgumentError);
+  EXPECT_THROW(feedback.compute(0.0, simulation.true_q(), zero, q, zero, zero), InvalidArgumentError);
+  EXPECT_THROW(simulation.reset(q, zero), InvalidArgumentError);
+  EXPECT_THROW(simulation.reset(zero, zero), DimensionError);  // nv entries where nq are due
+}
+
+}  // namespace
+}  // namespace ardl::test
