@@ -4,6 +4,7 @@ Run by CTest (python_bindings) with PYTHONPATH at the build tree's python/ folde
 """
 import os
 import pathlib
+import tempfile
 import unittest
 
 import numpy as np
@@ -374,6 +375,30 @@ class Control(unittest.TestCase):
         controller.learn(zero)
         with self.assertRaises(ardl.InvalidArgumentError):
             controller.learn(zero)  # a learn() needs a compute() before it
+
+    def test_a_free_flying_body_is_held_by_its_wrench(self):
+        # A free body with a ball-jointed arm in zero gravity: q has nq entries (quaternions
+        # x, y, z, w), velocities and torques nv; feedback holds the base where it started.
+        xml = """<mujoco><option gravity="0 0 0" timestep="0.001"/><worldbody>
+          <body name="base" pos="0 0 1"><freejoint name="root"/>
+            <inertial pos="0 0 0" mass="5" diaginertia="0.2 0.3 0.4"/>
+            <body name="arm" pos="0.3 0 0"><joint name="shoulder" type="ball"/>
+              <inertial pos="0.2 0 0" mass="1" diaginertia="0.05 0.05 0.05"/></body>
+          </body></worldbody></mujoco>"""
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "free_body.xml")
+            with open(path, "w") as f:
+                f.write(xml)
+            model = ardl.load_mjcf(path)
+            sim = ardl.Simulation(model, path)
+        self.assertEqual((model.nq, model.nv), (11, 9))
+        controller = ardl.FeedbackController(model, ardl.TrackingGains.uniform(model.nv, 5.0, 20.0))
+        q_d, zero = sim.q, np.zeros(model.nv)
+        sim.reset(q_d, np.full(model.nv, 0.2))  # pushed off
+        for k in range(3000):
+            sim.step(controller.compute(k * sim.period, sim.q, sim.qd, q_d, zero, zero))
+        self.assertLess(np.abs(ardl.difference(model, q_d, sim.q)).max(), 1e-3)
+        self.assertAlmostEqual(np.linalg.norm(sim.q[3:7]), 1.0, places=12)
 
     def test_mujoco_parity_of_the_bundled_model(self):
         p = ardl.compare_with_mujoco(self.model, str(MODELS / "kuka_lwr4.xml"), 5)
