@@ -139,12 +139,15 @@ void checked_coriolis_transpose_times_velocity(const char* fn, const Model& mode
                                                const VectorRef& q, const VectorRef& qd,
                                                const VectorRef& theta,
                                                Eigen::Ref<Eigen::VectorXd> out) {
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   detail::check_q(fn, q, model, ws);
   detail::check_v(fn, "qd", qd, model, ws);
   detail::check_theta(fn, theta, model, ws);
   detail::check_output(fn, "out", out.size(), 1, model.nv(), 1, model);
   auto& s = ws.scratch();
+  if (model.has_multi_dof_joints())
+    return detail::multi_dof_coriolis_transpose_times_velocity(model, s, q.data(), qd.data(),
+                                                               theta.data(), out.data());
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   detail::update_joint_transforms(model, s, q);

@@ -61,6 +61,20 @@ void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double
                                     const double* qd, const double* qd_r, const double* qdd_r,
                                     Eigen::Ref<Eigen::MatrixXd> C);
 
+/// C(q, qd)^T qd (size nv): (C^T qd)_j = (v_j x S_j)^T times the momenta of j's subtree (the
+/// joint's S is constant in its body, so v_j x S_j is its rate). Fills s.X, s.v and s.f.
+void multi_dof_coriolis_transpose_times_velocity(const Model& model, Scratch& s, const double* q,
+                                                 const double* qd, const double* theta, double* out);
+
+/// The inertial columns of Y1 (Y1 theta = M qd), Yg (Yg theta = g) and Y3 (Y3 theta = C^T qd)
+/// at (q, qd), the filtered regressor's momentum form (docs/algorithms.md §4.1): only the rows of
+/// each body's joint and its ancestors are written. With `columns`, layout column c goes to
+/// column columns[c] of the outputs, or nowhere where it is -1.
+void multi_dof_momentum_and_gravity_regressors(const Model& model, Scratch& s, const double* q,
+                                               const double* qd, Eigen::Ref<Eigen::MatrixXd> Y1,
+                                               Eigen::Ref<Eigen::MatrixXd> Yg,
+                                               Eigen::Ref<Eigen::MatrixXd> Y3, const int* columns);
+
 /// The Christoffel Coriolis matrix C(q, qd) (docs/algorithms.md §3.4 with nv_i-column joint
 /// blocks), every entry written.
 void multi_dof_coriolis_matrix(const Model& model, Scratch& s, const double* q, const double* qd,

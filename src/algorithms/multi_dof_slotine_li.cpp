@@ -138,6 +138,64 @@ void multi_dof_slotine_li_regressor(const Model& model, Scratch& s, const double
   }
 }
 
+void multi_dof_coriolis_transpose_times_velocity(const Model& model, Scratch& s, const double* q,
+                                                 const double* qd, const double* theta,
+                                                 double* out) {
+  const int nb = model.num_bodies();
+  for (int i = 0; i < nb; ++i) {
+    const JointModel& J = model.joint_model(i);
+    const int p = model.parents()[i];
+    s.X[i] = J.transform(q);
+    s.multi_dof[i].S = J.subspace();
+    const Motion vJ = J.velocity(qd);
+    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
+    s.f[i] = inertia_times(theta + 10 * i, s.v[i]);
+  }
+  for (int i = nb - 1; i >= 0; --i) {
+    const JointModel& J = model.joint_model(i);
+    const JointSubspace Sd = motion_cross_columns(s.v[i], s.multi_dof[i].S);
+    Eigen::Map<Eigen::VectorXd>(out + J.idx_v(), J.nv()).noalias() = Sd.transpose() * s.f[i].vector();
+    const int p = model.parents()[i];
+    if (p >= 0) s.f[p] += s.X[i].apply_transpose(s.f[i]);
+  }
+}
+
+void multi_dof_momentum_and_gravity_regressors(const Model& model, Scratch& s, const double* q,
+                                               const double* qd, Eigen::Ref<Eigen::MatrixXd> Y1,
+                                               Eigen::Ref<Eigen::MatrixXd> Yg,
+                                               Eigen::Ref<Eigen::MatrixXd> Y3, const int* columns) {
+  const int nb = model.num_bodies();
+  const Motion a0 = base_acceleration(model);
+  for (int i = 0; i < nb; ++i) {  // s.a: the base's acceleration -a_g seen in body i
+    const JointModel& J = model.joint_model(i);
+    const int p = model.parents()[i];
+    s.X[i] = J.transform(q);
+    s.multi_dof[i].S = J.subspace();
+    const Motion vJ = J.velocity(qd);
+    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
+    s.a[i] = s.X[i].apply(p >= 0 ? s.a[p] : a0);
+  }
+  for (int i = 0; i < nb; ++i) {
+    // Body i's momentum I v_i = F pi_i and gravity force I (-a_g) = G pi_i, carried to joint j
+    // (i or an ancestor): rows S_j^T F, S_j^T G and (v_j x S_j)^T F.
+    ForceBlock F = inertia_times_matrix(s.v[i]), G = inertia_times_matrix(s.a[i]);
+    for (int j = i; j >= 0; j = model.parents()[j]) {
+      const JointModel& J = model.joint_model(j);
+      const JointSubspace& S = s.multi_dof[j].S;
+      const JointSubspace Sd = motion_cross_columns(s.v[j], S);
+      for (int c = 0; c < 10; ++c) {
+        const int column = columns ? columns[10 * i + c] : 10 * i + c;
+        if (column < 0) continue;
+        Y1.col(column).segment(J.idx_v(), J.nv()).noalias() = S.transpose() * F.col(c);
+        Yg.col(column).segment(J.idx_v(), J.nv()).noalias() = S.transpose() * G.col(c);
+        Y3.col(column).segment(J.idx_v(), J.nv()).noalias() = Sd.transpose() * F.col(c);
+      }
+      forces_to_parent(s.X[j], F);
+      forces_to_parent(s.X[j], G);
+    }
+  }
+}
+
 void multi_dof_coriolis_matrix(const Model& model, Scratch& s, const double* q, const double* qd,
                                const double* theta, Eigen::Ref<Eigen::MatrixXd> C) {
   const int nb = model.num_bodies();

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "../model/check_inputs.hpp"
 #include "adaptation_options.hpp"
 #include "gain_kernels.hpp"
 #include "ardl/core/errors.hpp"
@@ -23,11 +22,6 @@ double largest_diagonal(const Eigen::MatrixXd& P) {
 /// dt and the cut-off, checked before the filter is built from them.
 const CompositeAdaptiveOptions& with_checked_periods(const CompositeAdaptiveOptions& o,
                                                      const Model& model) {
-  // The prediction error needs the filtered regressor (FilteredRegressor), whose momentum form
-  // is written for single-coordinate joints.
-  if (model.has_multi_dof_joints())
-    ardl::detail::throw_multi_dof_unsupported(
-        kWho, model, "needs the filtered regressor, which supports revolute, continuous and prismatic joints only");
   ardl::detail::check_positive(kWho, "options.dt", o.dt, model);
   ardl::detail::check_positive(kWho, "options.cutoff_hz", o.cutoff_hz, model);
   return o;

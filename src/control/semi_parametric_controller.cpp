@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../model/check_inputs.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/regressors/regressors.hpp"
 
@@ -18,6 +19,11 @@ constexpr const char* kWho = "SemiParametricController";
 /// The residual model, checked against the robot before anything is built around it.
 std::unique_ptr<learning::ResidualModel> checked(std::unique_ptr<learning::ResidualModel> residual,
                                                  const Model& model, const BaseParameters& base) {
+  // The learning samples low-pass filter q coordinate by coordinate, which does not keep a
+  // quaternion unit (nor q and -q apart).
+  if (model.has_multi_dof_joints())
+    detail::throw_multi_dof_unsupported(
+        kWho, model, "filters its samples' q coordinate by coordinate, which needs single-coordinate joints");
   if (!residual) throw_invalid("the residual model is null", model);
   const auto expect = [&](const char* what, int actual, int expected, const char* formula) {
     if (actual != expected)

@@ -12,7 +12,6 @@ FilteredRegressor::FilteredRegressor(const Model& model, const ParameterLayout& 
                                      double cutoff_hz, double dt, FilterStart start)
     : model_(model), layout_(layout), ws_(model, layout), cutoff_hz_(cutoff_hz), dt_(dt),
       start_(start) {
-  if (model.has_multi_dof_joints()) detail::throw_multi_dof_unsupported("FilteredRegressor", model);
   if (!layout.fits(model))
     throw DimensionError("FilteredRegressor: the parameter layout was made for another model than \"" +
                          model.name() + "\"");
@@ -74,8 +73,9 @@ void FilteredRegressor::set_columns(const std::vector<int>& source) {
   row_end_.assign(source.size(), n);
   for (std::size_t j = 0; j < source.size() && chain; ++j) {
     const int c = source[j];
-    if (c < ni) {
-      row_end_[j] = c / 10 + 1;
+    if (c < ni) {  // body c / 10: its joint's rows and those above it
+      const JointModel& J = model_.joint_model(c / 10);
+      row_end_[j] = J.idx_v() + J.nv();
     } else {
       row_begin_[j] = joint_of[c];
       row_end_[j] = joint_of[c] + 1;

@@ -194,6 +194,8 @@ void momentum_and_gravity_regressors(const Model& model, Scratch& s, const Vecto
                                      const VectorRef& qd, Eigen::Ref<Eigen::MatrixXd> Y1,
                                      Eigen::Ref<Eigen::MatrixXd> Yg, Eigen::Ref<Eigen::MatrixXd> Y3,
                                      bool write_zeros, const int* columns) {
+  if (model.has_multi_dof_joints())  // the callers keep zeros outside the structure
+    return multi_dof_momentum_and_gravity_regressors(model, s, q.data(), qd.data(), Y1, Yg, Y3, columns);
   momentum_regressors(model, s, q, qd, Y1, Y3, write_zeros, columns);
   gravity_force_blocks(model, s, s.gravity_blocks);
   assemble_blocks(model, s.Sw, s.gravity_blocks, Yg, write_zeros, columns);

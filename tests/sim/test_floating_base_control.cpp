@@ -6,10 +6,12 @@
 // - Controller: the group errors of spherical and floating joints give a reference acceleration
 //   that is the time derivative of the reference velocity (central differences along a motion).
 // - Closed loop: computed torque with the true parameters tracks to the error of holding the
-//   torque over a control period (4x smaller at 4x the rate), and direct adaptation from a model
-//   30 % too light tracks several times better than that model fixed.
+//   torque over a control period (4x smaller at 4x the rate); direct adaptation from a model 30 %
+//   too light tracks several times better than that model fixed, and composite adaptation
+//   nearly as well as the true model, identifying the base parameters to about 2 %.
 #include <random>
 
+#include "ardl/control/composite_adaptive_controller.hpp"
 #include "ardl/control/computed_torque_controller.hpp"
 #include "ardl/control/direct_adaptive_controller.hpp"
 #include "ardl/control/feedback_controller.hpp"
@@ -216,8 +218,17 @@ TEST(FloatingBaseControl, ControllersTrackAFreeFlyingArmInMujoco) {
   options.gamma = 30.0;
   control::DirectAdaptiveController adaptive(model, layout, base, gains, options);
   const double adaptive_error = track(adaptive, desired, 10.0);
+  control::CompositeAdaptiveOptions composite_options;
+  composite_options.initial_estimate = theta_wrong;
+  composite_options.p0 = 100.0;
+  control::CompositeAdaptiveController composite(model, layout, base, gains, composite_options);
+  const double composite_error = track(composite, desired, 10.0);
+  const double wrong_parameters = (theta_wrong - theta_true).norm() / theta_true.norm();
+  const double composite_parameters = (composite.parameters() - theta_true).norm() / theta_true.norm();
   control::FeedbackController feedback(model, gains);
   const double feedback_error = track(feedback, desired, 10.0);
+  std::printf("[ space robot ] composite: RMS |e| %.2e, parameter error %.3f from %.3f\n",
+              composite_error, composite_parameters, wrong_parameters);
   std::printf("[ space robot ] RMS |e| over the last second: exact model %.2e (4 kHz: %.2e), "
               "30 %% light %.2e, adapting from it %.2e, feedback only %.2e\n",
               exact_error, exact_error_4khz, wrong_error, adaptive_error, feedback_error);
@@ -226,6 +237,10 @@ TEST(FloatingBaseControl, ControllersTrackAFreeFlyingArmInMujoco) {
   EXPECT_LT(exact_error, 0.05 * wrong_error);
   EXPECT_LT(wrong_error, 0.5 * feedback_error);
   EXPECT_LT(adaptive_error, 0.3 * wrong_error);
+  // Composite adaptation, no friction in the simulation: it tracks almost as the true model and
+  // identifies the base parameters.
+  EXPECT_LT(composite_error, 0.05 * wrong_error);
+  EXPECT_LT(composite_parameters, 0.1 * wrong_parameters);
 }
 
 TEST(FloatingBaseControl, JointSpaceToolsRefuseFloatingModels) {

@@ -40,6 +40,7 @@ TEST(SimNoAllocation, FloatingRobotStepAndControllersDoNotAllocate) {
   const BaseParameters base = compute_base_parameters(model, layout);
   const control::TrackingGains gains = control::TrackingGains::uniform(model.nv(), 5.0, 4.0);
   control::DirectAdaptiveController adaptive(model, layout, base, gains);
+  control::CompositeAdaptiveController composite(model, layout, base, gains);
   control::ComputedTorqueController computed(model, layout, base,
                                              base.project(layout.parameters(model)), gains);
   const Eigen::VectorXd q_d = simulation.true_q(), zero = Eigen::VectorXd::Zero(model.nv());
@@ -50,6 +51,8 @@ TEST(SimNoAllocation, FloatingRobotStepAndControllersDoNotAllocate) {
       computed.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
       adaptive.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
       adaptive.learn(simulation.tau());
+      composite.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
+      composite.learn(simulation.tau());
       simulation.step(adaptive.torque());
     }
   });

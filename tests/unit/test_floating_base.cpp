@@ -418,6 +418,59 @@ TEST(FloatingBase, ChristoffelCoriolisMatrixAndSlotineLiTorques) {
     EXPECT_LT((sl - (M * a_r + C * v_r + g)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + sl.cwiseAbs().maxCoeff()));
     const Eigen::VectorXd id = inverse_dynamics(m, ws, q, v, a_r);
     EXPECT_LT((slotine_li_torques(m, ws, q, v, v, a_r) - id).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + id.cwiseAbs().maxCoeff()));
+    // C^T qd by its own pass (the rates v_j x S_j against the subtrees' momenta).
+    const Eigen::VectorXd Ctv = coriolis_transpose_times_velocity(m, ws, q, v);
+    EXPECT_LT((Ctv - C.transpose() * v).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ctv.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(FloatingBase, MomentumFormOfTheFilteredRegressor) {
+  // The filtered regressor's three parts, Y1 theta = M qd, Yg theta = g and Y3 theta = C^T qd,
+  // through both paths (the subtree's and the textbook passes; a floating model's momentum
+  // regressors are the textbook ones either way), and the filter on them.
+  for (const JointType shoulder : {JointType::Spherical, JointType::Revolute}) {
+    SCOPED_TRACE(to_string(shoulder));
+    const Model m = floating_tree(shoulder);
+    Workspace ws(m);
+    std::mt19937_64 rng(16);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+      const int p = m.num_parameters();
+      Eigen::MatrixXd Y1 = Eigen::MatrixXd::Zero(m.nv(), p), Yg = Y1, Y3 = Y1;
+      detail::multi_dof_momentum_and_gravity_regressors(m, ws.scratch(), q.data(), v.data(), Y1, Yg, Y3, nullptr);
+      const Eigen::VectorXd& theta = m.parameters();
+      const Eigen::VectorXd Mv = mass_matrix(m, ws, q) * v, g = gravity_torques(m, ws, q);
+      const Eigen::VectorXd Ctv = coriolis_matrix(m, ws, q, v).transpose() * v;
+      EXPECT_LT((Y1 * theta - Mv).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Mv.cwiseAbs().maxCoeff()));
+      EXPECT_LT((Yg * theta - g).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + g.cwiseAbs().maxCoeff()));
+      EXPECT_LT((Y3 * theta - Ctv).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ctv.cwiseAbs().maxCoeff()));
+    }
+    // The filter, along any motion: W theta is the filtered backward-difference torque
+    // (M_k qd_k - M_k-1 qd_k-1) / dt + g_k - C_k^T qd_k, exactly (the momentum form needs
+    // Mdot = C + C^T, which holds with these velocity coordinates).
+    const ParameterLayout layout = ParameterLayout::inertial(m);
+    const double dt = 1e-3;
+    FilteredRegressor filter(m, layout, 5.0, dt);
+    Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng, 0.5);
+    Eigen::VectorXd tau_f = Eigen::VectorXd::Zero(m.nv()), Mv_previous;
+    double gap = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::MatrixXd& W = filter.update(q, v);
+      const Eigen::VectorXd Mv = mass_matrix(m, ws, q) * v;
+      if (k > 0) {
+        const Eigen::VectorXd tau = (Mv - Mv_previous) / dt + gravity_torques(m, ws, q) -
+                                    coriolis_transpose_times_velocity(m, ws, q, v);
+        tau_f = filter.pole() * tau_f + (1.0 - filter.pole()) * tau;
+      }
+      Mv_previous = Mv;
+      gap = std::max(gap, relative_error(W * m.parameters(), tau_f));
+      const Eigen::VectorXd a = random_velocity(m, rng, 3.0);
+      q = integrate(m, q, v, dt);
+      v += dt * a;
+    }
+    EXPECT_LT(gap, 1e-10);
+    std::printf("[ %s shoulders ] filtered regressor: W theta against the filtered torque %.1e\n",
+                to_string(shoulder), gap);
   }
 }
 
@@ -486,18 +539,16 @@ TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
                                     "per coordinate of a revolute, continuous or prismatic joint"));
     EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
   }
-  EXPECT_THROW(coriolis_transpose_times_velocity(m, ws, q, v), ModelError);
   Eigen::MatrixXd d(m.nv(), m.nv());
   EXPECT_THROW(inverse_dynamics_derivatives(m, ws, q, v, v, d, d), ModelError);
   const ParameterLayout inertial = ParameterLayout::inertial(m);
-  EXPECT_THROW(FilteredRegressor(m, inertial, 5.0, 1e-3), ModelError);
   const BaseParameters base = compute_base_parameters(m, inertial);
   try {
-    control::CompositeAdaptiveController(m, inertial, base,
-                                         control::TrackingGains::uniform(m.nv(), 1.0, 1.0));
-    ADD_FAILURE() << "composite adaptation was set up for a floating model";
+    control::SemiParametricController(m, inertial, base,
+                                      control::TrackingGains::uniform(m.nv(), 1.0, 1.0), nullptr);
+    ADD_FAILURE() << "semi-parametric control was set up for a floating model";
   } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("CompositeAdaptiveController(): needs the filtered regressor"));
+    EXPECT_THAT(e.what(), HasSubstr("SemiParametricController(): filters its samples' q"));
   }
 }
 
