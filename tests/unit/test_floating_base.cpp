@@ -426,11 +426,20 @@ TEST(FloatingBase, ChristoffelCoriolisMatrixAndSlotineLiTorques) {
 
 TEST(FloatingBase, MomentumFormOfTheFilteredRegressor) {
   // The filtered regressor's three parts, Y1 theta = M qd, Yg theta = g and Y3 theta = C^T qd,
-  // through both paths (the subtree's and the textbook passes; a floating model's momentum
-  // regressors are the textbook ones either way), and the filter on them.
-  for (const JointType shoulder : {JointType::Spherical, JointType::Revolute}) {
-    SCOPED_TRACE(to_string(shoulder));
-    const Model m = floating_tree(shoulder);
+  // on trees with and without spherical joints and on a long chain, and the filter on them, over
+  // every column and over the base parameters' (the filter's three ways of running).
+  // A serial chain of 18 coordinates on a floating root runs the filter row range by row range.
+  ModelCheckOptions floating;
+  floating.root_joint = JointType::Floating;
+  RandomRobotOptions chain;
+  chain.moving_joints = 12;
+  chain.trees = false;
+  std::vector<Model> models{floating_tree(JointType::Spherical), floating_tree(JointType::Revolute),
+                            io::load_urdf_string(make_random_robot(77, chain).urdf, "chain.urdf", floating)};
+  ASSERT_TRUE(models.back().is_chain());
+  ASSERT_GT(models.back().nv(), 16);
+  for (const Model& m : models) {
+    SCOPED_TRACE(m.name() + ", nv " + std::to_string(m.nv()));
     Workspace ws(m);
     std::mt19937_64 rng(16);
     for (int trial = 0; trial < 5; ++trial) {
@@ -449,8 +458,10 @@ TEST(FloatingBase, MomentumFormOfTheFilteredRegressor) {
     // (M_k qd_k - M_k-1 qd_k-1) / dt + g_k - C_k^T qd_k, exactly (the momentum form needs
     // Mdot = C + C^T, which holds with these velocity coordinates).
     const ParameterLayout layout = ParameterLayout::inertial(m);
+    const BaseParameters base = compute_base_parameters(m, layout);
+    const Eigen::VectorXd theta_b = base.project(layout.parameters(m));
     const double dt = 1e-3;
-    FilteredRegressor filter(m, layout, 5.0, dt);
+    FilteredRegressor filter(m, layout, 5.0, dt), reduced(m, layout, base, 5.0, dt);
     Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng, 0.5);
     Eigen::VectorXd tau_f = Eigen::VectorXd::Zero(m.nv()), Mv_previous;
     double gap = 0.0;
@@ -464,13 +475,14 @@ TEST(FloatingBase, MomentumFormOfTheFilteredRegressor) {
       }
       Mv_previous = Mv;
       gap = std::max(gap, relative_error(W * m.parameters(), tau_f));
+      gap = std::max(gap, relative_error(reduced.update(q, v) * theta_b, tau_f));
       const Eigen::VectorXd a = random_velocity(m, rng, 3.0);
       q = integrate(m, q, v, dt);
       v += dt * a;
     }
     EXPECT_LT(gap, 1e-10);
-    std::printf("[ %s shoulders ] filtered regressor: W theta against the filtered torque %.1e\n",
-                to_string(shoulder), gap);
+    std::printf("[ %s, nv %d ] filtered regressor: W theta against the filtered torque %.1e\n",
+                m.name().c_str(), m.nv(), gap);
   }
 }
 
