@@ -45,6 +45,7 @@
 #include "ardl/core/workspace.hpp"
 #include "ardl/io/urdf.hpp"
 #include "ardl/regressors/parameter_layout.hpp"
+#include "ardl/regressors/regressor_derivatives.hpp"
 #include "../src/algorithms/dynamics_derivatives_reference.hpp"
 #include "../src/algorithms/inverse_dynamics_reference.hpp"
 #include "../src/algorithms/mass_matrix_base_frame.hpp"

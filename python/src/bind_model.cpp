@@ -139,6 +139,26 @@ void bind_model(py::module_& m) {
       py::arg("model"), py::arg("q0"), py::arg("q1"),
       "q1 (-) q0 (nv,): integrate(q0, v, 1) = q1; continuous joints the short way round, in [-pi, pi)");
   m.def(
+      "integrate_jacobians",
+      [](const Model& model, const VectorArg& q, const VectorArg& v, double dt) {
+        Eigen::MatrixXd J_q(model.nv(), model.nv()), J_v(model.nv(), model.nv());
+        integrate_jacobians(model, vector_view(q, "integrate_jacobians", "q"),
+                            vector_view(v, "integrate_jacobians", "v"), dt, J_q, J_v);
+        return py::make_tuple(J_q, J_v);
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("dt") = 1.0,
+      "(J_q, J_v), nv x nv: the tangent-space Jacobians of integrate(q, v, dt)");
+  m.def(
+      "difference_jacobians",
+      [](const Model& model, const VectorArg& q0, const VectorArg& q1) {
+        Eigen::MatrixXd J_q0(model.nv(), model.nv()), J_q1(model.nv(), model.nv());
+        difference_jacobians(model, vector_view(q0, "difference_jacobians", "q0"),
+                             vector_view(q1, "difference_jacobians", "q1"), J_q0, J_q1);
+        return py::make_tuple(J_q0, J_q1);
+      },
+      py::arg("model"), py::arg("q0"), py::arg("q1"),
+      "(J_q0, J_q1), nv x nv: the tangent-space Jacobians of difference(q0, q1)");
+  m.def(
       "random_configuration",
       [](const Model& model, std::uint64_t seed) {
         std::mt19937_64 rng(seed);

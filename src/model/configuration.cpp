@@ -142,6 +142,93 @@ Eigen::VectorXd difference(const Model& model, const VectorRef& q0, const Vector
 
 namespace {
 
+void check_jacobian(const char* fn, const char* name, const Eigen::Ref<Eigen::MatrixXd>& J,
+                    const Model& model) {
+  if (J.rows() != model.nv() || J.cols() != model.nv())
+    throw DimensionError(std::string(fn) + "(): " + name + " is " + std::to_string(J.rows()) + " x " +
+                         std::to_string(J.cols()) + ", expected nv x nv = " + std::to_string(model.nv()) +
+                         " x " + std::to_string(model.nv()) + " (model \"" + model.name() + "\")");
+}
+
+/// Ad(exp(xi)^-1), the motion transform into the frame moved by exp(xi) (6 x 6).
+Eigen::Matrix<double, 6, 6> adjoint_of_inverse_exp(const Motion& xi) {
+  const Pose E = pose_exp(xi);
+  return Transform::from_pose(E.rotation, E.translation).matrix();
+}
+
+}  // namespace
+
+void integrate_jacobians(const Model& model, const VectorRef& q, const VectorRef& v, double dt,
+                         Eigen::Ref<Eigen::MatrixXd> J_q, Eigen::Ref<Eigen::MatrixXd> J_v) {
+  const char* fn = "integrate_jacobians";
+  check_configuration(fn, "q", q, model);
+  check_velocity(fn, "v", v, model);
+  if (!std::isfinite(dt)) detail::throw_invalid_value(fn, "dt", dt, "finite");
+  check_jacobian(fn, "J_q", J_q, model);
+  check_jacobian(fn, "J_v", J_v, model);
+  J_q.setZero();
+  J_v.setZero();
+  for (const JointModel& joint : model.joint_models()) {
+    const int iv = joint.idx_v();
+    switch (joint.type()) {
+      case JointType::Spherical: {
+        // R exp(d) exp(w dt) = R exp(w dt) exp(exp(w dt)^T d); exp((w + dw) dt) = exp(w dt)
+        // exp(J_r(w dt) dw dt).
+        const Eigen::Vector3d w = v.segment<3>(iv) * dt;
+        J_q.block<3, 3>(iv, iv) = rotation_exp(w).transpose();
+        J_v.block<3, 3>(iv, iv) = rotation_right_jacobian(w) * dt;
+        break;
+      }
+      case JointType::Floating: {
+        const Motion xi = twist_at(joint, v, dt);
+        J_q.block<6, 6>(iv, iv) = adjoint_of_inverse_exp(xi);
+        J_v.block<6, 6>(iv, iv) = pose_right_jacobian(xi) * dt;
+        break;
+      }
+      default:
+        J_q(iv, iv) = 1.0;
+        J_v(iv, iv) = dt;
+    }
+  }
+}
+
+void difference_jacobians(const Model& model, const VectorRef& q0, const VectorRef& q1,
+                          Eigen::Ref<Eigen::MatrixXd> J_q0, Eigen::Ref<Eigen::MatrixXd> J_q1) {
+  const char* fn = "difference_jacobians";
+  check_configuration(fn, "q0", q0, model);
+  check_configuration(fn, "q1", q1, model);
+  check_jacobian(fn, "J_q0", J_q0, model);
+  check_jacobian(fn, "J_q1", J_q1, model);
+  J_q0.setZero();
+  J_q1.setZero();
+  for (const JointModel& joint : model.joint_models()) {
+    const int iq = joint.idx_q(), iv = joint.idx_v();
+    switch (joint.type()) {
+      case JointType::Spherical: {
+        // log(exp(u) exp(d)) = u + J_r(u)^-1 d; log(exp(-d) exp(u)) = u - J_r(u)^-1 exp(u)^T d.
+        const Eigen::Vector3d u =
+            quaternion_log(quaternion_at(q0, iq).conjugate() * quaternion_at(q1, iq));
+        const Eigen::Matrix3d Jr_inv = rotation_right_jacobian_inverse(u);
+        J_q1.block<3, 3>(iv, iv) = Jr_inv;
+        J_q0.block<3, 3>(iv, iv) = -Jr_inv * rotation_exp(u).transpose();
+        break;
+      }
+      case JointType::Floating: {
+        const Motion u = pose_log(pose_at(q0, iq).inverse() * pose_at(q1, iq));
+        const Eigen::Matrix<double, 6, 6> Jr_inv = pose_right_jacobian_inverse(u);
+        J_q1.block<6, 6>(iv, iv) = Jr_inv;
+        J_q0.block<6, 6>(iv, iv) = -Jr_inv * adjoint_of_inverse_exp(u);
+        break;
+      }
+      default:
+        J_q0(iv, iv) = -1.0;
+        J_q1(iv, iv) = 1.0;
+    }
+  }
+}
+
+namespace {
+
 /// A rotation drawn uniformly (Haar measure on SO(3)): a normalised 4-vector of independent
 /// standard normal entries.
 Eigen::Quaterniond uniform_rotation(std::mt19937_64& rng) {

@@ -399,6 +399,21 @@ class Control(unittest.TestCase):
             sim.step(controller.compute(k * sim.period, sim.q, sim.qd, q_d, zero, zero))
         self.assertLess(np.abs(ardl.difference(model, q_d, sim.q)).max(), 1e-3)
         self.assertAlmostEqual(np.linalg.norm(sim.q[3:7]), 1.0, places=12)
+        # The Jacobians of integrate and difference on the group, against central differences.
+        q, v, h = sim.q, np.linspace(-1.0, 1.0, model.nv), 1e-6
+        J_q, J_v = ardl.integrate_jacobians(model, q, v, 0.5)
+        J_q0, J_q1 = ardl.difference_jacobians(model, q_d, q)
+        end = ardl.integrate(model, q, v, 0.5)
+        for k in range(model.nv):
+            e = h * np.eye(model.nv)[k]
+            fd_v = (ardl.difference(model, end, ardl.integrate(model, q, v + e, 0.5)) -
+                    ardl.difference(model, end, ardl.integrate(model, q, v - e, 0.5))) / (2 * h)
+            fd_q1 = (ardl.difference(model, q_d, ardl.integrate(model, q, e)) -
+                     ardl.difference(model, q_d, ardl.integrate(model, q, -e))) / (2 * h)
+            np.testing.assert_allclose(fd_v, J_v[:, k], rtol=0, atol=1e-8)
+            np.testing.assert_allclose(fd_q1, J_q1[:, k], rtol=0, atol=1e-8)
+        self.assertEqual(J_q.shape, (model.nv, model.nv))
+        self.assertEqual(J_q0.shape, (model.nv, model.nv))
 
     def test_mujoco_parity_of_the_bundled_model(self):
         p = ardl.compare_with_mujoco(self.model, str(MODELS / "kuka_lwr4.xml"), 5)

@@ -180,6 +180,54 @@ TEST(FloatingBase, IntegrateAndDifferenceAreInverse) {
   }
 }
 
+TEST(FloatingBase, JacobiansOfIntegrateAndDifferenceAreTheirDerivatives) {
+  // Central differences in the tangent spaces, every joint kind: integrate(q (+) dq, v + dv, dt)
+  // against integrate(q, v, dt) (+) (J_q dq + J_v dv), difference(q0 (+) d0, q1 (+) d1) against
+  // difference(q0, q1) + J_q0 d0 + J_q1 d1.
+  const Model m = floating_tree();
+  const int n = m.nv();
+  std::mt19937_64 rng(17);
+  Eigen::MatrixXd J_q(n, n), J_v(n, n), J_q0(n, n), J_q1(n, n);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng, 2.0);
+    const Eigen::VectorXd q1 = integrate(m, q, random_velocity(m, rng, 1.0), 1.0);
+    const double dt = 0.7;
+    integrate_jacobians(m, q, v, dt, J_q, J_v);
+    difference_jacobians(m, q, q1, J_q0, J_q1);
+    const Eigen::VectorXd end = integrate(m, q, v, dt), u = difference(m, q, q1);
+    double gap = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, k) * h;
+      auto central = [&](auto f) { return Eigen::VectorXd((f(e) - f(-e)) / (2.0 * h)); };
+      const Eigen::VectorXd dq = central([&](const Eigen::VectorXd& d) {
+        return difference(m, end, integrate(m, integrate(m, q, d, 1.0), v, dt));
+      });
+      const Eigen::VectorXd dv = central([&](const Eigen::VectorXd& d) {
+        return difference(m, end, integrate(m, q, v + d, dt));
+      });
+      const Eigen::VectorXd d0 = central([&](const Eigen::VectorXd& d) {
+        return Eigen::VectorXd(difference(m, integrate(m, q, d, 1.0), q1) - u);
+      });
+      const Eigen::VectorXd d1 = central([&](const Eigen::VectorXd& d) {
+        return Eigen::VectorXd(difference(m, q, integrate(m, q1, d, 1.0)) - u);
+      });
+      gap = std::max({gap, (dq - J_q.col(k)).cwiseAbs().maxCoeff(), (dv - J_v.col(k)).cwiseAbs().maxCoeff(),
+                      (d0 - J_q0.col(k)).cwiseAbs().maxCoeff(), (d1 - J_q1.col(k)).cwiseAbs().maxCoeff()});
+    }
+    EXPECT_LT(gap, 1e-7) << "trial " << trial;
+  }
+  // The single-coordinate blocks and the sizes.
+  const JointModel& elbow = m.joint_model(m.joint_index("elbow_l"));
+  EXPECT_EQ(J_q1(elbow.idx_v(), elbow.idx_v()), 1.0);
+  EXPECT_EQ(J_q0(elbow.idx_v(), elbow.idx_v()), -1.0);
+  Eigen::MatrixXd wrong(n, n + 1);
+  EXPECT_THROW(integrate_jacobians(m, neutral_configuration(m), Eigen::VectorXd::Zero(n), 1.0, wrong, J_v),
+               DimensionError);
+  EXPECT_THROW(difference_jacobians(m, neutral_configuration(m), neutral_configuration(m), J_q0, wrong),
+               DimensionError);
+}
+
 TEST(FloatingBase, IntegrateMovesAlongTheBodyTwist) {
   // A floating body turning at w and moving at u in its own axes: after dt its position moved
   // by R (exp of the twist's translation part), the rotation is R exp(w dt).

@@ -42,6 +42,28 @@ Eigen::VectorXd difference(const Model& model, const Eigen::Ref<const Eigen::Vec
 void difference_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
                      const Eigen::Ref<const Eigen::VectorXd>& q1, Eigen::Ref<Eigen::VectorXd> v_out);
 
+/// The Jacobians of q' = integrate(q, v, dt) in the tangent spaces (nv x nv each, block diagonal
+/// by joint): moving q to integrate(q, dq, 1) and v to v + dv moves q' to
+/// integrate(q', J_q dq + J_v dv, 1), to first order. Single-coordinate joints: 1 and dt; a
+/// spherical joint: exp(w dt)^T and J_r(w dt) dt; a floating joint: Ad(exp(xi dt)^-1) and
+/// J_r(xi dt) dt (rotation_right_jacobian(), pose_right_jacobian()). Every entry of J_q and J_v
+/// is written; no allocation. Throws as integrate(), and DimensionError for a J that is not
+/// nv x nv.
+void integrate_jacobians(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& v, double dt,
+                         Eigen::Ref<Eigen::MatrixXd> J_q, Eigen::Ref<Eigen::MatrixXd> J_v);
+
+/// The Jacobians of u = difference(q0, q1) in the tangent spaces (nv x nv each, block diagonal
+/// by joint): moving q0 to integrate(q0, d0, 1) and q1 to integrate(q1, d1, 1) moves u by
+/// J_q0 d0 + J_q1 d1, to first order. Single-coordinate joints: -1 and 1; spherical and floating
+/// joints: -J_r(u)^-1 Ad(exp(u)^-1) and J_r(u)^-1 (rotation_right_jacobian_inverse(),
+/// pose_right_jacobian_inverse(); the derivatives of the branch difference() returns, which
+/// jumps at a rotation of pi). Every entry is written; no allocation. Throws as difference(), and
+/// DimensionError for a J that is not nv x nv.
+void difference_jacobians(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
+                          const Eigen::Ref<const Eigen::VectorXd>& q1, Eigen::Ref<Eigen::MatrixXd> J_q0,
+                          Eigen::Ref<Eigen::MatrixXd> J_q1);
+
 /// A configuration drawn uniformly from each joint's position window, the window base
 /// parameters and excitation sample from (docs/loading_models.md, "Sampling ranges"): within
 /// the joint's limits, at most one turn wide for rotation (a continuous joint: [-pi, pi)) and
