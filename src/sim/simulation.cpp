@@ -257,9 +257,11 @@ void Simulation::check_state(double t_before, int substep) {
 }
 
 // Coordinates. ARDL's spherical joint: quaternion (x, y, z, w), body angular velocity; MuJoCo's
-// ball: (w, x, y, z), the same velocity. ARDL's floating joint: position, quaternion (x, y, z, w)
-// and the body twist (angular; linear), v = A qvel with A = [0 I; R^T 0]; MuJoCo's free joint:
-// position, (w, x, y, z), world linear velocity and body angular velocity. Generalised forces
+// ball: (w, x, y, z), the same velocity. ARDL's floating joint: position and quaternion
+// (x, y, z, w) of the body in the joint frame, and the body twist (angular; linear),
+// v = A qvel with A = [0 I; R^T 0], R the body's rotation in the world; MuJoCo's free joint (a
+// child of the world): the body's position and (w, x, y, z) in the world, world linear velocity
+// and body angular velocity. Generalised forces
 // map with A^T (the same power tau^T v), accelerations with d/dt (A qvel) = A qacc + dA/dt qvel,
 // whose linear part is R^T a_world - w x (R^T v_world).
 
@@ -272,12 +274,15 @@ void Simulation::to_ardl(const double* qpos, const double* qvel, Eigen::Ref<Eige
     const int iq = J.idx_q(), iv = J.idx_v();
     switch (J.type()) {
       case JointType::Floating: {
-        const Eigen::Matrix3d R = mujoco_rotation(p + 3);
-        q.segment<3>(iq) = Eigen::Map<const Eigen::Vector3d>(p);
-        q.segment<3>(iq + 3) = Eigen::Map<const Eigen::Vector3d>(p + 4);
-        q[iq + 6] = p[3];
+        // MuJoCo's pose is the body's in the world, ARDL's the body's in the joint frame (the
+        // joint's placement in the world): T = P^-1 T_world.
+        const Transform& P = J.placement();  // rotation R_P^T, translation t_P
+        const Eigen::Quaterniond Q_world(p[3], p[4], p[5], p[6]);
+        const Eigen::Quaterniond Q = (Eigen::Quaterniond(P.rotation) * Q_world).normalized();
+        q.segment<3>(iq) = P.rotation * (Eigen::Map<const Eigen::Vector3d>(p) - P.translation);
+        q.segment<4>(iq + 3) = Q.coeffs();
         v.segment<3>(iv) = Eigen::Map<const Eigen::Vector3d>(w + 3);
-        v.segment<3>(iv + 3) = R.transpose() * Eigen::Map<const Eigen::Vector3d>(w);
+        v.segment<3>(iv + 3) = mujoco_rotation(p + 3).transpose() * Eigen::Map<const Eigen::Vector3d>(w);
         break;
       }
       case JointType::Spherical:
@@ -301,12 +306,16 @@ void Simulation::to_mujoco(const Eigen::Ref<const Eigen::VectorXd>& q,
     const int iq = J.idx_q(), iv = J.idx_v();
     switch (J.type()) {
       case JointType::Floating: {
+        // T_world = P T, P the joint's placement in the world (see to_ardl()).
+        const Transform& P = J.placement();
         const Eigen::Quaterniond Q =
             Eigen::Quaterniond(q[iq + 6], q[iq + 3], q[iq + 4], q[iq + 5]).normalized();
-        vector3(p) = q.segment<3>(iq);
-        p[3] = Q.w();
-        vector3(p + 4) = Q.vec();
-        vector3(w) = Q.toRotationMatrix() * v.segment<3>(iv + 3);
+        const Eigen::Quaterniond Q_world =
+            (Eigen::Quaterniond(Eigen::Matrix3d(P.rotation.transpose())) * Q).normalized();
+        vector3(p) = P.rotation.transpose() * q.segment<3>(iq) + P.translation;
+        p[3] = Q_world.w();
+        vector3(p + 4) = Q_world.vec();
+        vector3(w) = Q_world.toRotationMatrix() * v.segment<3>(iv + 3);
         vector3(w + 3) = v.segment<3>(iv);
         break;
       }

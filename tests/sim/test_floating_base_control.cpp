@@ -9,6 +9,8 @@
 //   torque over a control period (4x smaller at 4x the rate); direct adaptation from a model 30 %
 //   too light tracks several times better than that model fixed, and composite adaptation
 //   nearly as well as the true model, identifying the base parameters to about 2 %.
+#include <mujoco/mujoco.h>
+
 #include <random>
 
 #include "ardl/control/composite_adaptive_controller.hpp"
@@ -74,6 +76,54 @@ TEST(FloatingBaseSimulation, MujocoAccelerationIsArdlForwardDynamics) {
   }
   EXPECT_LT(gap, 1e-10 * scale);
   std::printf("[ space robot ] MuJoCo's acceleration vs ARDL's forward dynamics: %.1e of %.1e\n", gap, scale);
+}
+
+TEST(FloatingBaseSimulation, FloatingJointPlacedAwayFromTheWorldFrame) {
+  // A URDF floating joint with a turned and shifted origin: ARDL's q is the body's pose in that
+  // frame, MuJoCo's the body's pose in the world (the same robot written as MJCF; diagonal
+  // inertias, which MuJoCo keeps as they are: it diagonalises a full one iteratively, to about
+  // 1e-11 here).
+  const std::string urdf = R"(<robot name="placed">
+    <link name="world"/>
+    <link name="base"><inertial><origin xyz="0.02 -0.01 0.03"/><mass value="3"/>
+      <inertia ixx="0.1" iyy="0.2" izz="0.15" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="arm"><inertial><origin xyz="0.15 0 0.01"/><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.04" izz="0.04" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="root" type="floating"><parent link="world"/><child link="base"/>
+      <origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.5"/></joint>
+    <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/>
+      <origin xyz="0.2 0 0"/><axis xyz="0 1 0"/></joint>
+  </robot>)";
+  const std::string mjcf = R"(<mujoco><option timestep="0.001"/><worldbody>
+    <body name="base"><freejoint name="root"/>
+      <inertial pos="0.02 -0.01 0.03" mass="3" fullinertia="0.1 0.2 0.15 0 0 0"/>
+      <body name="arm" pos="0.2 0 0"><joint name="hinge" axis="0 1 0"/>
+        <inertial pos="0.15 0 0.01" mass="1" diaginertia="0.01 0.04 0.04"/></body>
+    </body></worldbody></mujoco>)";
+  const Model model = io::load_urdf_string(urdf, "placed.urdf");
+  ASSERT_FALSE(model.joint_model(0).placement().rotation.isIdentity());
+  const std::string path = ::testing::TempDir() + "placed.xml";
+  std::ofstream(path) << mjcf;
+  sim::Simulation simulation(model, path, rigid_options());
+  Workspace ws(model);
+  std::mt19937_64 rng(6);
+  double gap = 0.0, scale = 0.0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_configuration(model, rng), v = random_vector(model.nv(), rng, 1.5);
+    const Eigen::VectorXd tau = random_vector(model.nv(), rng, 3.0);
+    simulation.reset(q, v);
+    EXPECT_LT(difference(model, q, simulation.true_q()).norm(), 1e-14);
+    EXPECT_LT((simulation.true_qd() - v).norm(), 1e-13 * (1.0 + v.norm()));
+    // The body's world pose: placement times the joint's pose, MuJoCo's xpos of the body.
+    const Pose world = frame_pose(model, ws, q, model.frame_index("base"));
+    const mjData* d = simulation.mujoco_data();
+    EXPECT_LT((world.translation - Eigen::Map<const Eigen::Vector3d>(d->xpos + 3)).norm(), 1e-14);
+    simulation.step(tau);
+    const Eigen::VectorXd a = forward_dynamics(model, ws, q, v, tau);
+    gap = std::max(gap, (simulation.acceleration() - a).norm());
+    scale = std::max(scale, a.norm());
+  }
+  EXPECT_LT(gap, 1e-12 * scale);
 }
 
 TEST(FloatingBaseSimulation, PositionNoiseKeepsQuaternionsUnit) {
