@@ -292,9 +292,10 @@ __attribute__((always_inline)) inline double acceleration_body(const JointModel&
 /// Passes 1 and 2 on a model whose roots hang from a base moving with `base_v`; what the roots
 /// pass on is added to `base` (nullptr: a fixed base). False where an articulated inertia is
 /// too small to trust.
-bool articulated_inertias(const Model& model, Scratch& s, const double* q, const double* qd,
-                          const double* tau, const double* theta, const double* base_v,
-                          ArticulatedBody* base) {
+/// Inlined into both callers: the fixed base's zero base_v then folds away as before.
+__attribute__((always_inline)) inline bool articulated_inertias(
+    const Model& model, Scratch& s, const double* q, const double* qd, const double* tau,
+    const double* theta, const double* base_v, ArticulatedBody* base) {
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
   ArticulatedBody* body = s.articulated.body.data();
@@ -343,8 +344,9 @@ bool articulated_inertias(const Model& model, Scratch& s, const double* q, const
 }
 
 /// Pass 3: accelerations, root to leaves, the roots' parent accelerating with `a0`.
-void articulated_accelerations(const Model& model, Scratch& s, const double* qd, const double* a0,
-                               double* qdd) {
+__attribute__((always_inline)) inline void articulated_accelerations(const Model& model, Scratch& s,
+                                                                     const double* qd,
+                                                                     const double* a0, double* qdd) {
   const int nb = model.num_bodies();
   const ArticulatedBody* body = s.articulated.body.data();
   for (int i = 0; i < nb; ++i) {
