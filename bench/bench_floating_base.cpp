@@ -3,8 +3,8 @@
 //   fixed     the torso welded to the world: 24 DOF, the fast passes;
 //   six_axis  the torso on three prismatic and three revolute joints (massless links between):
 //             30 DOF of single-coordinate joints, the fast passes;
-//   floating  the torso on a floating joint (position and unit quaternion): 30 DOF, the passes
-//             over multi-coordinate joints (src/algorithms/multi_dof_dynamics.cpp).
+//   floating  the torso on a floating joint (position and unit quaternion): 30 DOF, the
+//             single-coordinate passes on the tree below the root (Model::floating_base_subtree()).
 // Benchmarks are named ARDL/<algorithm>/<root>: rnea (inverse_dynamics), crba (mass_matrix),
 // aba (forward_dynamics), regressor (inverse_dynamics_regressor, inertial layout).
 #include <random>
