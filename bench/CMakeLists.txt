@@ -19,7 +19,8 @@
 #   bench_semi_parametric one control tick of SemiParametricController (RBF network, Gaussian
 #                    mixture) on the LWR IV, composite adaptation alongside.
 #   bench_floating_base a humanoid-like tree on a fixed, a six-joint and a floating root: RNEA,
-#                    CRBA, ABA and the regressor.
+#                    CRBA, ABA and the regressor; with ardl::sim also the MJCF models of the
+#                    floating-base tests (tests/data/mjcf), floating and welded.
 #   ardl_bench_chains  generates the chains into <build>/bench/models at build time.
 
 find_package(benchmark REQUIRED)
@@ -88,5 +89,10 @@ ardl_add_benchmark(bench_learning)
 ardl_add_benchmark(bench_gaussian_mixture)
 ardl_add_benchmark(bench_semi_parametric)
 ardl_add_benchmark(bench_floating_base)
+if(TARGET ardl_sim)  # the MJCF models of tests/data/mjcf, compiled by MuJoCo
+  target_link_libraries(bench_floating_base PRIVATE ardl::sim)
+  target_compile_definitions(bench_floating_base PRIVATE
+    ARDL_BENCH_MJCF_DIR="${CMAKE_SOURCE_DIR}/tests/data/mjcf")
+endif()
 
 # ARDL against KDL as a test: tests/CMakeLists.txt (kdl_oracle_test).

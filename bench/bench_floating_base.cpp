@@ -6,14 +6,23 @@
 //   floating  the torso on a floating joint (position and unit quaternion): 30 DOF, the
 //             single-coordinate passes on the tree below the root (Model::floating_base_subtree()).
 // Benchmarks are named ARDL/<algorithm>/<root>: rnea (inverse_dynamics), crba (mass_matrix),
-// aba (forward_dynamics), regressor (inverse_dynamics_regressor, inertial layout).
+// aba (forward_dynamics), regressor (inverse_dynamics_regressor, inertial layout). With ardl::sim
+// (ARDL_BENCH_MJCF_DIR), also ARDL/<algorithm>/<model>_mjcf_free and <model>_mjcf_welded for the
+// MJCF models of the floating-base tests (tests/data/mjcf): as written, and with the free joint
+// removed (the root body welded to the world, MuJoCo's reading of a body without joints).
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Core>
 #include <benchmark/benchmark.h>
 
 #include "ardl/ardl.hpp"
+#ifdef ARDL_BENCH_MJCF_DIR
+#include "ardl/sim/mjcf.hpp"
+#endif
 
 namespace {
 
@@ -75,8 +84,7 @@ Model humanoid(Root root) {
 }
 
 struct Fixture {
-  explicit Fixture(Root root)
-      : model(humanoid(root)), layout(ParameterLayout::inertial(model)), ws(model, layout) {
+  explicit Fixture(Model m) : model(std::move(m)), layout(ParameterLayout::inertial(model)), ws(model, layout) {
     std::mt19937_64 rng(1);
     q = random_configuration(model, rng);
     qd = Eigen::VectorXd::Random(model.nv());
@@ -89,23 +97,54 @@ struct Fixture {
   Eigen::VectorXd q, qd, qdd, tau;
 };
 
+#ifdef ARDL_BENCH_MJCF_DIR
+/// An MJCF model of tests/data/mjcf, as written or with its free joint removed (welded).
+Model mjcf_model(const std::string& name, bool welded) {
+  std::ifstream in(std::string(ARDL_BENCH_MJCF_DIR) + "/" + name + ".xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  if (welded) {
+    const std::string::size_type at = xml.find("<freejoint");
+    if (at != std::string::npos) xml.erase(at, xml.find("/>", at) + 2 - at);
+  }
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("ardl_bench_" + name + (welded ? "_welded" : "") + ".xml")).string();
+  std::ofstream(path) << xml;
+  return sim::load_mjcf(path);
+}
+#endif
+
+/// The model of a benchmark: the humanoid on one of its roots, or an MJCF model.
+struct Case {
+  Root root = kFixed;
+  std::string mjcf;  // empty: the humanoid
+  bool welded = false;
+  Model model() const {
+#ifdef ARDL_BENCH_MJCF_DIR
+    if (!mjcf.empty()) return mjcf_model(mjcf, welded);
+#endif
+    return humanoid(root);
+  }
+};
+
 template <class F>
-void run(benchmark::State& state, Root root, F f) {
-  Fixture x(root);
+void run(benchmark::State& state, const Case& c, F f) {
+  Fixture x(c.model());
   for (auto _ : state) benchmark::DoNotOptimize(f(x).data());
   state.counters["nv"] = x.model.nv();
 }
 
-void rnea(benchmark::State& s, Root r) {
+void rnea(benchmark::State& s, const Case& r) {
   run(s, r, [](Fixture& x) -> const Eigen::VectorXd& { return inverse_dynamics(x.model, x.ws, x.q, x.qd, x.qdd); });
 }
-void crba(benchmark::State& s, Root r) {
+void crba(benchmark::State& s, const Case& r) {
   run(s, r, [](Fixture& x) -> const Eigen::MatrixXd& { return mass_matrix(x.model, x.ws, x.q); });
 }
-void aba(benchmark::State& s, Root r) {
+void aba(benchmark::State& s, const Case& r) {
   run(s, r, [](Fixture& x) -> const Eigen::VectorXd& { return forward_dynamics(x.model, x.ws, x.q, x.qd, x.tau); });
 }
-void regressor(benchmark::State& s, Root r) {
+void regressor(benchmark::State& s, const Case& r) {
   run(s, r, [](Fixture& x) -> const Eigen::MatrixXd& {
     return inverse_dynamics_regressor(x.model, x.ws, x.layout, x.q, x.qd, x.qdd);
   });
@@ -113,14 +152,22 @@ void regressor(benchmark::State& s, Root r) {
 
 const char* kRoots[] = {"fixed", "six_axis", "floating"};
 
+void register_case(const std::string& name, const Case& c) {
+  benchmark::RegisterBenchmark(("ARDL/rnea/" + name).c_str(), rnea, c);
+  benchmark::RegisterBenchmark(("ARDL/crba/" + name).c_str(), crba, c);
+  benchmark::RegisterBenchmark(("ARDL/aba/" + name).c_str(), aba, c);
+  benchmark::RegisterBenchmark(("ARDL/regressor/" + name).c_str(), regressor, c);
+}
+
 const bool kRegistered = [] {
-  for (int r = 0; r < 3; ++r) {
-    const Root root = static_cast<Root>(r);
-    benchmark::RegisterBenchmark((std::string("ARDL/rnea/") + kRoots[r]).c_str(), rnea, root);
-    benchmark::RegisterBenchmark((std::string("ARDL/crba/") + kRoots[r]).c_str(), crba, root);
-    benchmark::RegisterBenchmark((std::string("ARDL/aba/") + kRoots[r]).c_str(), aba, root);
-    benchmark::RegisterBenchmark((std::string("ARDL/regressor/") + kRoots[r]).c_str(), regressor, root);
-  }
+  for (int r = 0; r < 3; ++r) register_case(kRoots[r], Case{static_cast<Root>(r), "", false});
+#ifdef ARDL_BENCH_MJCF_DIR
+  const char* files[][2] = {{"floating_humanoid", "humanoid_mjcf"}, {"floating_quadruped", "quadruped_mjcf"},
+                            {"space_robot", "space_robot_mjcf"}};
+  for (const auto& file : files)
+    for (const bool welded : {false, true})
+      register_case(std::string(file[1]) + (welded ? "_welded" : "_free"), Case{kFixed, file[0], welded});
+#endif
   return true;
 }();
 

@@ -71,7 +71,19 @@ TEST(AdaptiveControlInMujoco, DirectAdaptationStaysBoundedWithoutFriction) {
   const auto controller = setup().direct();
   const sim::RunSummary r = setup().run(*controller, false);
   ASSERT_TRUE(r.completed) << r.status;
-  EXPECT_LT(r.phases.back().parameter_error, 1.0);
+  // The Lyapunov function s'Ms/2 + err' Gamma^-1 err/2 starts at err(0)' Gamma^-1 err(0)/2 (the
+  // run starts on the reference, s = 0) and does not grow, so the Gamma^-1-weighted parameter
+  // error stays below its start. The plain relative error is not bounded by 1 in that way (it
+  // ends at about 1.0 here, just below or above depending on the last bits of libm and the
+  // compiler); it must only stay bounded.
+  const Eigen::VectorXd gamma = setup().adaptation_gains();
+  const Eigen::VectorXd error = controller->parameters() - setup().theta_true;
+  const double weighted = std::sqrt((error.array().square() / gamma.array()).sum() /
+                                    (setup().theta_true.array().square() / gamma.array()).sum());
+  std::printf("[ direct, no friction ] parameter error: Gamma^-1-weighted %.3f, plain %.3f (start 1)\n",
+              weighted, r.phases.back().parameter_error);
+  EXPECT_LT(weighted, 1.0);
+  EXPECT_LT(r.phases.back().parameter_error, 1.5);
   EXPECT_LT(r.phases.back().rms_feedback_all, 0.3 * r.phases.front().rms_feedback_all);
 }
 

@@ -3,10 +3,10 @@
 // MuJoCo's free joint moves with (world linear, body angular) velocity, ARDL's with the body
 // twist (angular, linear): v_ardl = A v_mujoco, so M_mujoco = A^T M A and
 // bias_mujoco = A^T (M dA/dt v_mujoco + bias), with dA/dt v_mujoco = (0, -w x v) on the free
-// joint's block (the body-frame linear velocity turns with the body).
+// joint's block (the body-frame linear velocity turns with the body). The models are in
+// tests/data/mjcf/.
 #include <mujoco/mujoco.h>
 
-#include <fstream>
 #include <memory>
 #include <random>
 
@@ -16,86 +16,8 @@
 namespace ardl::test {
 namespace {
 
-constexpr const char* kHumanoid = R"(<mujoco model="floating_humanoid">
-  <option gravity="0.3 -0.2 -9.81"/>
-  <worldbody>
-    <body name="torso" pos="0.1 0.2 1.0" quat="0.9 0.1 -0.2 0.3">
-      <freejoint name="root"/>
-      <inertial pos="0.02 -0.01 0.1" mass="8" fullinertia="0.3 0.25 0.12 0.01 -0.02 0.005"/>
-      <body name="upper_l" pos="0 0.2 0.3" quat="0.95 0.1 0.2 0.1">
-        <joint name="shoulder_l" type="ball" pos="0 -0.03 0.01"/>
-        <inertial pos="0 0.1 -0.02" quat="0.9 0 0.3 0.1" mass="1.5" diaginertia="0.02 0.005 0.018"/>
-        <body name="lower_l" pos="0 0.25 0">
-          <joint name="elbow_l" axis="1 0 0" range="-2 2" limited="true"/>
-          <geom type="capsule" size="0.03" fromto="0 0 0 0 0.2 0.02" density="1100"/>
-        </body>
-      </body>
-      <body name="upper_r" pos="0 -0.2 0.3">
-        <joint name="shoulder_r" type="ball"/>
-        <inertial pos="0 -0.1 0.01" mass="1.4" diaginertia="0.02 0.006 0.021"/>
-        <body name="lower_r" pos="0 -0.25 0" quat="0.8 0 0.6 0">
-          <joint name="elbow_r" axis="0.6 0 0.8"/>
-          <inertial pos="0 -0.11 0.02" mass="0.9" diaginertia="0.012 0.003 0.013"/>
-        </body>
-      </body>
-      <body name="thigh" pos="0 0 -0.1">
-        <joint name="hip" axis="0 1 0" pos="0 0 0.05"/>
-        <inertial pos="0 0 -0.2" mass="2" diaginertia="0.04 0.04 0.01"/>
-        <body name="shin" pos="0 0 -0.4">
-          <joint name="knee" type="slide" axis="0 0 1"/>
-          <inertial pos="0.01 0 -0.15" mass="1.2" diaginertia="0.03 0.03 0.008"/>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>)";
-
-// A free torso with hinge and slide joints only: the single-coordinate passes on the subtree
-// (Model::floating_base_subtree()).
-constexpr const char* kQuadruped = R"(<mujoco model="floating_quadruped">
-  <worldbody>
-    <body name="trunk" pos="0 0 0.5" quat="0.95 0.05 0.1 -0.2">
-      <freejoint name="root"/>
-      <inertial pos="0.03 0.01 -0.02" mass="12" fullinertia="0.2 0.5 0.6 0.01 0.02 -0.01"/>
-      <body name="fl_hip" pos="0.3 0.15 0"><joint name="fl_abd" axis="1 0 0"/>
-        <inertial pos="0 0.05 0" mass="1" diaginertia="0.002 0.003 0.002"/>
-        <body name="fl_thigh" pos="0 0.08 0"><joint name="fl_flex" axis="0 1 0"/>
-          <geom type="capsule" size="0.025" fromto="0 0 0 0 0 -0.2"/>
-          <body name="fl_shin" pos="0 0 -0.2"><joint name="fl_knee" axis="0 1 0" range="-2.5 0" limited="true"/>
-            <geom type="capsule" size="0.02" fromto="0 0 0 0.02 0 -0.2"/></body></body></body>
-      <body name="fr_hip" pos="0.3 -0.15 0"><joint name="fr_abd" axis="1 0 0"/>
-        <inertial pos="0 -0.05 0" mass="1" diaginertia="0.002 0.003 0.002"/>
-        <body name="fr_thigh" pos="0 -0.08 0"><joint name="fr_flex" axis="0 1 0"/>
-          <geom type="capsule" size="0.025" fromto="0 0 0 0 0 -0.2"/></body></body>
-      <body name="tail" pos="-0.35 0 0.05"><joint name="tail_slide" type="slide" axis="1 0 0.2"/>
-        <geom type="sphere" size="0.04"/></body>
-    </body>
-  </worldbody>
-</mujoco>)";
-
-// A fixed-base chain of ball joints (spherical joints without a floating base).
-constexpr const char* kBallChain = R"(<mujoco model="ball_chain">
-  <worldbody>
-    <body name="a" pos="0 0 0.5">
-      <joint name="ja" type="ball" pos="0 0 0.1"/>
-      <geom type="box" size="0.05 0.1 0.2" pos="0 0 -0.1"/>
-      <body name="b" pos="0.1 0 -0.3" quat="0.7 0.7 0 0">
-        <joint name="jb" type="ball"/>
-        <geom type="box" size="0.04 0.03 0.15" pos="0.02 0 -0.1"/>
-        <body name="c" pos="0 0 -0.3">
-          <joint name="jc" axis="0 1 0"/>
-          <geom type="sphere" size="0.05" pos="0.03 0.02 -0.05"/>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>)";
-
-std::string write_mjcf(const std::string& name, const std::string& xml) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << xml;
-  return path;
-}
+/// A model of tests/data/mjcf/ (shared with bench/bench_floating_base.cpp).
+std::string mjcf_path(const std::string& name) { return std::string(ARDL_TEST_DATA_DIR) + "/mjcf/" + name; }
 
 /// MuJoCo's state of an ARDL state, and the matrix A with v_ardl = A v_mujoco.
 struct MujocoState {
@@ -144,9 +66,8 @@ MujocoState to_mujoco(const Model& model, const mjModel* m, const Eigen::VectorX
 }
 
 /// `subtree`: whether the model runs the single-coordinate passes on its floating-base subtree.
-void expect_mujoco_dynamics(const std::string& name, const std::string& xml, int expected_nv,
-                            bool subtree) {
-  const std::string path = write_mjcf(name, xml);
+void expect_mujoco_dynamics(const std::string& name, int expected_nv, bool subtree) {
+  const std::string path = mjcf_path(name);
   const Model model = sim::load_mjcf(path);
   ASSERT_TRUE(model.has_multi_dof_joints());
   ASSERT_EQ(model.floating_base_subtree() != nullptr, subtree);
@@ -187,15 +108,15 @@ void expect_mujoco_dynamics(const std::string& name, const std::string& xml, int
 }
 
 TEST(FloatingBaseMujoco, HumanoidWithFreeAndBallJoints) {
-  expect_mujoco_dynamics("floating_humanoid.xml", kHumanoid, 6 + 3 + 1 + 3 + 1 + 1 + 1, false);
+  expect_mujoco_dynamics("floating_humanoid.xml", 6 + 3 + 1 + 3 + 1 + 1 + 1, false);
 }
 
 TEST(FloatingBaseMujoco, QuadrupedWithFreeRootAndHinges) {
-  expect_mujoco_dynamics("floating_quadruped.xml", kQuadruped, 6 + 3 + 2 + 1, true);
+  expect_mujoco_dynamics("floating_quadruped.xml", 6 + 3 + 2 + 1, true);
 }
 
 TEST(FloatingBaseMujoco, FixedChainOfBallJoints) {
-  expect_mujoco_dynamics("ball_chain.xml", kBallChain, 3 + 3 + 1, false);
+  expect_mujoco_dynamics("ball_chain.xml", 3 + 3 + 1, false);
 }
 
 }  // namespace
