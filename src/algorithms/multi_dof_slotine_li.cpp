@@ -91,6 +91,18 @@ JointSubspace motion_cross_columns(const Motion& v, const JointSubspace& S) {
   return out;
 }
 
+/// The velocity pass: s.X, s.multi_dof[i].S and the body velocities s.v at (q, qd).
+void velocity_pass(const Model& model, Scratch& s, const double* q, const double* qd) {
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& J = model.joint_model(i);
+    const int p = model.parents()[i];
+    s.X[i] = J.transform(q);
+    s.multi_dof[i].S = J.subspace();
+    const Motion vJ = J.velocity(qd);
+    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
+  }
+}
+
 }  // namespace
 
 Eigen::Matrix<double, 6, 10> slotine_li_force_block(const Motion& v, const Motion& w,
@@ -142,15 +154,8 @@ void multi_dof_coriolis_transpose_times_velocity(const Model& model, Scratch& s,
                                                  const double* qd, const double* theta,
                                                  double* out) {
   const int nb = model.num_bodies();
-  for (int i = 0; i < nb; ++i) {
-    const JointModel& J = model.joint_model(i);
-    const int p = model.parents()[i];
-    s.X[i] = J.transform(q);
-    s.multi_dof[i].S = J.subspace();
-    const Motion vJ = J.velocity(qd);
-    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
-    s.f[i] = inertia_times(theta + 10 * i, s.v[i]);
-  }
+  velocity_pass(model, s, q, qd);
+  for (int i = 0; i < nb; ++i) s.f[i] = inertia_times(theta + 10 * i, s.v[i]);
   for (int i = nb - 1; i >= 0; --i) {
     const JointModel& J = model.joint_model(i);
     const JointSubspace Sd = motion_cross_columns(s.v[i], s.multi_dof[i].S);
@@ -166,13 +171,9 @@ void multi_dof_momentum_and_gravity_regressors(const Model& model, Scratch& s, c
                                                Eigen::Ref<Eigen::MatrixXd> Y3, const int* columns) {
   const int nb = model.num_bodies();
   const Motion a0 = base_acceleration(model);
+  velocity_pass(model, s, q, qd);
   for (int i = 0; i < nb; ++i) {  // s.a: the base's acceleration -a_g seen in body i
-    const JointModel& J = model.joint_model(i);
     const int p = model.parents()[i];
-    s.X[i] = J.transform(q);
-    s.multi_dof[i].S = J.subspace();
-    const Motion vJ = J.velocity(qd);
-    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
     s.a[i] = s.X[i].apply(p >= 0 ? s.a[p] : a0);
   }
   for (int i = 0; i < nb; ++i) {
@@ -200,13 +201,8 @@ void multi_dof_coriolis_matrix(const Model& model, Scratch& s, const double* q, 
                                const double* theta, Eigen::Ref<Eigen::MatrixXd> C) {
   const int nb = model.num_bodies();
   C.setZero();
+  velocity_pass(model, s, q, qd);
   for (int i = 0; i < nb; ++i) {
-    const JointModel& J = model.joint_model(i);
-    const int p = model.parents()[i];
-    s.X[i] = J.transform(q);
-    s.multi_dof[i].S = J.subspace();
-    const Motion vJ = J.velocity(qd);
-    s.v[i] = p >= 0 ? s.X[i].apply(s.v[p]) + vJ : vJ;
     // IC_i starts at I_i (s.IA), BC_i at B(I_i, v_i) = [(v x*) I - I (v x) + (I v) bar x*] / 2.
     const Matrix6d I = spatial_inertia_matrix(Segment(theta + 10 * i, 10));
     const Force Iv = inertia_times(theta + 10 * i, s.v[i]);
