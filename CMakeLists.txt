@@ -43,6 +43,7 @@ add_library(ardl SHARED
   src/algorithms/mass_matrix_base_frame.cpp
   src/algorithms/multi_dof_dynamics.cpp
   src/algorithms/multi_dof_slotine_li.cpp
+  src/algorithms/multi_dof_derivatives.cpp
   src/core/workspace.cpp
   src/control/adaptation_options.cpp
   src/control/adaptive_controller.cpp

@@ -192,20 +192,21 @@ void bind_dynamics(py::module_& m) {
       [](const Model& model, Workspace& ws, const VectorArg& q, const VectorArg& qd, const VectorArg& qdd,
          const Theta& theta) {
         const char* fn = "inverse_dynamics_derivatives";
-        Eigen::MatrixXd dq(model.nv(), model.nq()), dqd(model.nv(), model.nv());
+        Eigen::MatrixXd dq(model.nv(), model.nv()), dqd(model.nv(), model.nv());
         inverse_dynamics_derivatives(model, ws, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                      vector_view(qdd, fn, "qdd"), parameters_or_model(model, theta, fn), dq, dqd);
         return py::make_tuple(dq, dqd);
       },
       py::arg("model"), py::arg("ws"), py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("theta") = py::none(),
-      "(dtau/dq, dtau/dqd) of inverse dynamics, analytical (Carpentier & Mansard 2018), O(n d); "
+      "(dtau/dq, dtau/dqd) of inverse dynamics, analytical (Carpentier & Mansard 2018), O(n d), both nv x nv "
+      "(column k of dtau/dq along integrate(q, e_k h), the tangent direction); "
       "dtau/dqdd is M(q).");
   m.def(
       "regressor_times_derivatives",
       [](const Model& model, Workspace& ws, const ParameterLayout& layout, const VectorArg& q, const VectorArg& qd,
          const VectorArg& qdd, const VectorArg& theta) {
         const char* fn = "regressor_times_derivatives";
-        Eigen::MatrixXd dq(model.nv(), model.nq()), dqd(model.nv(), model.nv()), dqdd(model.nv(), model.nv());
+        Eigen::MatrixXd dq(model.nv(), model.nv()), dqd(model.nv(), model.nv()), dqdd(model.nv(), model.nv());
         regressor_times_derivatives(model, ws, layout, vector_view(q, fn, "q"), vector_view(qd, fn, "qd"),
                                     vector_view(qdd, fn, "qdd"), vector_view(theta, fn, "theta"), dq, dqd, dqdd);
         return py::make_tuple(dq, dqd, dqdd);

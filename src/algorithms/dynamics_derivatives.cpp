@@ -39,6 +39,7 @@
 #include "../kernels/lane_sincos.hpp"
 #include "common.hpp"
 #include "dynamics_derivatives_reference.hpp"
+#include "multi_dof_dynamics.hpp"
 #include "rnea_derivatives.hpp"
 
 namespace ardl {
@@ -57,9 +58,23 @@ Matrix6d inertia_matrix(const double* pi) {
   return I;
 }
 
-/// P = v x* I - I v x + (I v) bar x* for v = [w; vl], h = I v = [n; fl]. Since v x = -(v x*)^T
-/// and I is symmetric, P = A + A^T + h bar x* with A = (v x*) I, and
-/// h bar x* = [-n x, -fl x; -fl x, 0].
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+inline Vector6d as_vector(const Motion& m) { return m.vector(); }
+inline Vector6d as_vector(const Force& f) { return f.vector(); }
+inline Motion motion_row(const Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i) {
+  return {A.row(i).head<3>().transpose(), A.row(i).tail<3>().transpose()};
+}
+template <class V>
+inline void set_row(Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i, const V& x) {
+  A.row(i) << x.angular.transpose(), x.linear.transpose();
+}
+
+}  // namespace
+
+// P = v x* I - I v x + (I v) bar x* for v = [w; vl], h = I v = [n; fl]. Since v x = -(v x*)^T
+// and I is symmetric, P = A + A^T + h bar x* with A = (v x*) I, and
+// h bar x* = [-n x, -fl x; -fl x, 0].
 Matrix6d coriolis_body_matrix(const double* pi, const Motion& v, const Force& h) {
   Matrix6d crf = Matrix6d::Zero();
   const Eigen::Matrix3d Sw = skew(v.angular);
@@ -75,20 +90,6 @@ Matrix6d coriolis_body_matrix(const double* pi, const Motion& v, const Force& h)
   P.bottomLeftCorner<3, 3>() -= Fl;
   return P;
 }
-
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-
-inline Vector6d as_vector(const Motion& m) { return m.vector(); }
-inline Vector6d as_vector(const Force& f) { return f.vector(); }
-inline Motion motion_row(const Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i) {
-  return {A.row(i).head<3>().transpose(), A.row(i).tail<3>().transpose()};
-}
-template <class V>
-inline void set_row(Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i, const V& x) {
-  A.row(i) << x.angular.transpose(), x.linear.transpose();
-}
-
-}  // namespace
 
 /// The reference: the passes and the entries with 6 x 6 composites. M (when not null) receives
 /// M(q; theta).
@@ -596,7 +597,7 @@ void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, 
                              const VectorRef& qd, const VectorRef& qdd,
                              const Eigen::Ref<Eigen::MatrixXd>& dq,
                              const Eigen::Ref<Eigen::MatrixXd>& dqd) {
-  check_workspace(fn, model, ws);
+  check_workspace_any_joints(fn, model, ws);
   check_q(fn, q, model, ws);
   check_v(fn, "qd", qd, model, ws);
   check_v(fn, "qdd", qdd, model, ws);
@@ -604,14 +605,23 @@ void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, 
   check_output(fn, "dtau_dqd", dqd.rows(), dqd.cols(), model.nv(), model.nv(), model);
 }
 
-/// The fast pass; M (when not null) receives M(q; theta).
+/// The fast pass, or the multi-coordinate one for a model with Spherical or Floating joints.
 void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd> dq,
-                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M) {
+                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M, double* tau) {
+  if (model.has_multi_dof_joints()) {
+    multi_dof_rnea_derivatives(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M, tau);
+    return;
+  }
   if (M)
     rnea_derivatives_fast<true>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M);
   else
     rnea_derivatives_fast<false>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M);
+  if (tau) {
+    // The fast pass leaves the torque per body; each body has one coordinate, at idx_v.
+    const Eigen::VectorXd& body_torque = s.derivatives.tau;
+    for (int j = 0; j < model.num_bodies(); ++j) tau[model.joint_model(j).idx_v()] = body_torque[j];
+  }
 }
 
 }  // namespace detail
@@ -623,7 +633,8 @@ void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const Vecto
   const char* fn = "inverse_dynamics_derivatives";
   detail::check_state_and_outputs(fn, model, ws, q, qd, qdd, dtau_dq, dtau_dqd);
   detail::check_theta(fn, theta, model, ws);
-  detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd, nullptr);
+  detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd, nullptr,
+                           nullptr);
 }
 
 void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const VectorRef& q,

@@ -75,6 +75,16 @@ void multi_dof_momentum_and_gravity_regressors(const Model& model, Scratch& s, c
                                                Eigen::Ref<Eigen::MatrixXd> Yg,
                                                Eigen::Ref<Eigen::MatrixXd> Y3, const int* columns);
 
+/// d tau / d q and d tau / d qd of tau = RNEA(q, qd, qdd; theta) (docs/algorithms.md §3.5, column
+/// k of d tau / d q the derivative along velocity coordinate k: q (+) e_k h, the tangent
+/// direction of integrate()), every entry written; M, when not null, receives M(q; theta) and
+/// tau, when not null, the torque (nv). Fills s.X, s.Xw, s.composite, s.f and s.derivatives'
+/// v, a and P.
+void multi_dof_rnea_derivatives(const Model& model, Scratch& s, const double* q, const double* qd,
+                                const double* qdd, const double* theta,
+                                Eigen::Ref<Eigen::MatrixXd> dq, Eigen::Ref<Eigen::MatrixXd> dqd,
+                                Eigen::Ref<Eigen::MatrixXd>* M, double* tau);
+
 /// The Christoffel Coriolis matrix C(q, qd) (docs/algorithms.md §3.4 with nv_i-column joint
 /// blocks), every entry written.
 void multi_dof_coriolis_matrix(const Model& model, Scratch& s, const double* q, const double* qd,

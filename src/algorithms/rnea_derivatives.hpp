@@ -18,10 +18,10 @@ void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, 
                              const Eigen::Ref<Eigen::MatrixXd>& dq,
                              const Eigen::Ref<Eigen::MatrixXd>& dqd);
 
-/// d tau / d q and d tau / d qd of RNEA(q, qd, qdd; theta) (theta: 10 per body); M, when not
-/// null, receives M(q; theta); s.derivatives.tau the torque. No checks.
+/// d tau / d q and d tau / d qd of RNEA(q, qd, qdd; theta) (theta: 10 per body), for any joints;
+/// M, when not null, receives M(q; theta), tau (nv), when not null, the torque. No checks.
 void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd> dq,
-                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M);
+                      Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M, double* tau);
 
 }  // namespace ardl::detail

@@ -15,7 +15,7 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dq, Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
   const char* fn = "regressor_times_derivatives";
-  detail::check_workspace(fn, model, ws);
+  detail::check_workspace_any_joints(fn, model, ws);
   if (!layout.fits(model))
     throw DimensionError(std::string(fn) + "(): the parameter layout was made for another model "
                          "than \"" + model.name() + "\"");
@@ -26,9 +26,8 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
     detail::check_output(fn, "tau", tau.size(), 1, model.nv(), 1, model);
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
-                           &dtau_dqdd);
-  const Eigen::VectorXd& body_torque = ws.scratch().derivatives.tau;
-  for (int j = 0; j < model.nv(); ++j) tau[model.joint_model(j).idx_v()] = body_torque[j];
+                           &dtau_dqdd, tau.data());
+  // Joint columns exist for single-coordinate joints only (ParameterLayout refuses the others).
   if (layout.per_joint() == 0) return;
   for (int j = 0; j < model.nv(); ++j) {
     const int v = model.joint_model(j).idx_v();
@@ -54,7 +53,7 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
                                  const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqd,
                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqdd) {
-  Eigen::VectorXd& tau = ws.scratch().derivatives.tau_out;
+  auto tau = ws.scratch().derivatives.tau_out.head(model.nv());
   regressor_times_derivatives(model, ws, layout, q, qd, qdd, theta, tau, dtau_dq, dtau_dqd, dtau_dqdd);
 }
 

@@ -17,6 +17,10 @@ struct MultiDofBody {
   Block D_inverse;    ///< ABA: (S_i^T IA_i S_i)^-1, nv_i x nv_i
   Coordinates u;      ///< ABA: tau_i - S_i^T p_i
   Matrix6d composite; ///< ABA: the subtree's rigid-body inertia, which bounds IA_i (singularity test)
+  /// Inverse-dynamics derivatives (multi_dof_derivatives.cpp), one column per joint coordinate k,
+  /// in base coordinates: S_k; u_k = S_k x v_p and its qd form S_k x (v_p + v_i) / 2;
+  /// w_k = u_k x v_p - S_k x a_p; IC_i S_k; PC_i^T S_k; the forces D_k and E_k.
+  JointSubspace Sw, U, U_mean, W, R1, R2, D, E;
 };
 
 }  // namespace ardl::detail

@@ -56,10 +56,12 @@ struct DerivativeJoint {
 /// Inverse-dynamics derivatives (src/algorithms/dynamics_derivatives.cpp): per-body quantities in
 /// base coordinates. The nv x 6 arrays hold one 6-vector [angular, linear] per row (joint).
 struct DerivativeScratch {
-  explicit DerivativeScratch(int nb)
+  /// For nb bodies and up to `coordinates` velocity coordinates (the torque of
+  /// regressor_times_derivatives).
+  DerivativeScratch(int nb, int coordinates)
       : v(nb), a(nb), S(nb, 6), U(nb, 6), W(nb, 6), R1(nb, 6), R2(nb, 6), D(nb, 6), E(nb, 6),
         P(nb), last(nb), stride((nb + 7) / 8 * 8), kinematics(nb), composite(nb), joint(nb),
-        columns(Eigen::VectorXd::Zero(15 * stride)), tau(Eigen::VectorXd::Zero(nb)), tau_out(Eigen::VectorXd::Zero(nb)) {}
+        columns(Eigen::VectorXd::Zero(15 * stride)), tau(Eigen::VectorXd::Zero(nb)), tau_out(Eigen::VectorXd::Zero(coordinates)) {}
   std::vector<Motion> v, a;  // body velocities and accelerations (a from the base acceleration -a_g)
   Eigen::Matrix<double, Eigen::Dynamic, 6> S;  // joint axes
   Eigen::Matrix<double, Eigen::Dynamic, 6> U;  // u_k = S_k x v_parent
@@ -79,7 +81,7 @@ struct DerivativeScratch {
   /// linear part is zero); the padding rows stay zero.
   Eigen::VectorXd columns;
   Eigen::VectorXd tau;      // per body: S_j^T f_j of the fast pass (the joint torque)
-  Eigen::VectorXd tau_out;  // the torque of regressor_times_derivatives when the caller wants none
+  Eigen::VectorXd tau_out;  // the torque of regressor_times_derivatives when the caller wants none (head nv)
 };
 
 /// Mass matrix (src/algorithms/mass_matrix_base_frame.cpp): per body in base coordinates, as a
@@ -116,7 +118,7 @@ struct Scratch {
       : X(nb), S(nb), v(nb), a(nb), w(nb), Sd(nb), f(nb), f2(nb), f3(nb), U(nb),
         composite(10 * static_cast<Eigen::Index>(nb)), D(nb), u(nb), D_removed(nb), IA(nb), BCtop(nb), BCbottom(nb),
         world(nb), Xw(nb), Sw(nb, 6), Sdw(nb, 6), blocks(nb), gravity_blocks(nb),
-        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb), sines(nb), crba(nb),
+        row_buffer(2 * static_cast<Eigen::Index>(nb)), derivatives(nb, multi_dof ? 6 * nb : nb), sines(nb), crba(nb),
         coriolis(nb), articulated(nb), multi_dof(multi_dof ? nb : 0) {}
 
   std::vector<Transform> X;      // parent -> body at the current q

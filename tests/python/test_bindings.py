@@ -63,6 +63,17 @@ class Dynamics(unittest.TestCase):
         np.testing.assert_allclose(ardl.difference(m, ardl.neutral_configuration(m), q), 0.3 * qd, atol=1e-12)
         tau = ardl.inverse_dynamics(m, ws, q, qd, qdd)
         np.testing.assert_allclose(ardl.forward_dynamics(m, ws, q, qd, tau), qdd, atol=1e-10)
+        # The derivatives along the tangent directions of integrate(): central differences.
+        dq, dqd = ardl.inverse_dynamics_derivatives(m, ws, q, qd, qdd)
+        self.assertEqual(dq.shape, (m.nv, m.nv))
+        h = 1e-6
+        for k in (0, 3, 5, 6, 12):  # the root's rotation and position, the joints
+            e = h * np.eye(m.nv)[k]
+            fd = (ardl.inverse_dynamics(m, ws, ardl.integrate(m, q, e, 1.0), qd, qdd)
+                  - ardl.inverse_dynamics(m, ws, ardl.integrate(m, q, -e, 1.0), qd, qdd)) / (2 * h)
+            np.testing.assert_allclose(dq[:, k], fd, atol=1e-6)
+            fd = (ardl.inverse_dynamics(m, ws, q, qd + e, qdd) - ardl.inverse_dynamics(m, ws, q, qd - e, qdd)) / (2 * h)
+            np.testing.assert_allclose(dqd[:, k], fd, atol=1e-6)
         q[3:7] *= 1.01
         with self.assertRaises(ardl.InvalidArgumentError):
             ardl.mass_matrix(m, ws, q)

@@ -1,10 +1,15 @@
 // Spherical and floating joints: the configuration operations, the dynamics identities on a
 // floating tree, the floating model's agreement with the fixed-base model of the same file where
-// the base is at rest, and the functions that refuse such models. MuJoCo's own M and bias forces
-// on floating MJCF models: tests/sim/test_floating_base_mujoco.cpp.
+// the base is at rest, the inverse-dynamics derivatives along the tangent directions, and the
+// functions that refuse such models. MuJoCo's own M and bias forces on floating MJCF models:
+// tests/sim/test_floating_base_mujoco.cpp.
+#include <algorithm>
+#include <cstdio>
+
 #include <Eigen/Eigenvalues>
 
 #include "../../src/algorithms/multi_dof_dynamics.hpp"
+#include "../../src/algorithms/rnea_derivatives.hpp"
 #include "../../src/workspace/scratch.hpp"
 #include "support/test_helpers.hpp"
 
@@ -585,6 +590,128 @@ TEST(FloatingBase, BaseParametersIncludeTheRootBody) {
     EXPECT_TRUE(b_free.identifiable_alone(layout.column(free.body(0).name + "." + name))) << name;
 }
 
+/// Central differences of the torques along each velocity coordinate: q (+) (+-h e_k) by
+/// integrate() for d / dq (the tangent direction the derivatives are defined along), qd +- h e_k.
+struct TangentDifferences {
+  Eigen::MatrixXd dq, dqd;
+};
+
+TangentDifferences tangent_differences(const Model& m, const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                       double h) {
+  Workspace ws(m);
+  const int n = m.nv();
+  TangentDifferences d{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n)};
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd e = h * Eigen::VectorXd::Unit(n, k);
+    const Eigen::VectorXd plus = inverse_dynamics(m, ws, integrate(m, q, e, 1.0), qd, qdd);
+    const Eigen::VectorXd minus = inverse_dynamics(m, ws, integrate(m, q, -e, 1.0), qd, qdd);
+    d.dq.col(k) = (plus - minus) / (2 * h);
+    const Eigen::VectorXd faster = inverse_dynamics(m, ws, q, qd + e, qdd);
+    const Eigen::VectorXd slower = inverse_dynamics(m, ws, q, qd - e, qdd);
+    d.dqd.col(k) = (faster - slower) / (2 * h);
+  }
+  return d;
+}
+
+TEST(FloatingBase, InverseDynamicsDerivativesAreTheTangentDerivatives) {
+  // Every joint kind with spherical shoulders and a ball leaf, and the floating root as the only
+  // multi-coordinate joint; gravity on, so that the root's own column sees it.
+  for (const Model& m : {floating_tree(JointType::Spherical, true), floating_tree(JointType::Revolute)}) {
+    Workspace ws(m);
+    std::mt19937_64 rng(61);
+    const int n = m.nv();
+    Eigen::MatrixXd dq(n, n), dqd(n, n), dqdd(n, n);
+    Eigen::VectorXd tau(n);
+    const ParameterLayout inertial = ParameterLayout::inertial(m);
+    double worst = 0;
+    for (int t = 0; t < 3; ++t) {
+      const Eigen::VectorXd q = ardl::random_configuration(m, rng);
+      const Eigen::VectorXd qd = random_velocity(m, rng, 2.0), qdd = random_velocity(m, rng, 3.0);
+      inverse_dynamics_derivatives(m, ws, q, qd, qdd, dq, dqd);
+      const TangentDifferences fd = tangent_differences(m, q, qd, qdd, 1e-6);
+      const double eq = relative_error(dq, fd.dq), eqd = relative_error(dqd, fd.dqd);
+      EXPECT_LT(eq, 1e-7) << m.nv() << " coordinates, state " << t;
+      EXPECT_LT(eqd, 1e-7) << m.nv() << " coordinates, state " << t;
+      worst = std::max({worst, eq, eqd});
+      // The regressor product's form: the same derivatives, d / dqdd = M and tau = RNEA.
+      Eigen::MatrixXd rq(n, n), rqd(n, n);
+      regressor_times_derivatives(m, ws, inertial, q, qd, qdd, inertial.parameters(m), tau, rq, rqd, dqdd);
+      EXPECT_LT(relative_error(rq, dq), 1e-14);
+      EXPECT_LT(relative_error(rqd, dqd), 1e-14);
+      EXPECT_LT(relative_error(dqdd, mass_matrix(m, ws, q)), 1e-13);
+      EXPECT_LT(relative_error(tau, inverse_dynamics(m, ws, q, qd, qdd)), 1e-13);
+    }
+    std::printf("[ %d coordinates ] max relative error vs central differences: %.2e\n", m.nv(), worst);
+  }
+}
+
+TEST(FloatingBase, DerivativesOfTheRootColumnsAtRestAreTheGravityWrenchTurning) {
+  // A free body at rest under gravity: tau = I a_g, with a_g = (0, R^T (-g)) the base
+  // acceleration in body coordinates. Turning the body to R exp(h e_k) turns a_g by exp(-h e_k),
+  // so d tau / d(rotation k) = -I (e_k x a_g); moving it changes nothing.
+  ModelBuilder b("free_body");
+  b.add_link(LinkSpec{"world"});
+  Eigen::Matrix3d I = Eigen::Vector3d(0.3, 0.2, 0.1).asDiagonal();
+  b.add_link("body", 2.0, Eigen::Vector3d(0.1, -0.05, 0.2), I);
+  JointSpec j;
+  j.name = "free";
+  j.type = JointType::Floating;
+  j.parent = "world";
+  j.child = "body";
+  b.add_joint(j);
+  const Model m = b.build();
+  Workspace ws(m);
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd q = ardl::random_configuration(m, rng), zero = Eigen::VectorXd::Zero(6);
+  Eigen::MatrixXd dq(6, 6), dqd(6, 6);
+  inverse_dynamics_derivatives(m, ws, q, zero, zero, dq, dqd);
+  const Eigen::Matrix<double, 6, 6> I6 = spatial_inertia_matrix(m.body_parameters(0));
+  const Eigen::Matrix3d R = frame_pose(m, ws, q, m.frame_index("body")).rotation;
+  const Motion a_g{Eigen::Vector3d::Zero(), R.transpose() * -m.gravity()};  // base acceleration, body coordinates
+  for (int k = 0; k < 3; ++k) {
+    const Motion turn{Eigen::Vector3d::Unit(k), Eigen::Vector3d::Zero()};
+    const Eigen::Matrix<double, 6, 1> expected = -I6 * cross(turn, a_g).vector();
+    EXPECT_LT((dq.col(k) - expected).cwiseAbs().maxCoeff(), 1e-13) << "rotation " << k;
+    EXPECT_LT(dq.col(3 + k).cwiseAbs().maxCoeff(), 1e-13) << "translation " << k;
+  }
+  EXPECT_LT(dqd.cwiseAbs().maxCoeff(), 1e-13);  // at rest
+}
+
+TEST(FloatingBase, MultiCoordinateDerivativePassEqualsTheFastPassOnSingleCoordinateJoints) {
+  // The column-by-column pass reduces to the single-coordinate equations where every joint has
+  // one coordinate: entry by entry against the fast pass, on the LWR and a random tree.
+  for (const Model& m : {io::load_urdf(model_path("kuka_lwr4.urdf")), random_test_robot(77u, 9, true).model}) {
+    Workspace ws(m);
+    detail::Scratch multi(m.num_bodies(), true);
+    std::mt19937 rng(3);
+    const int n = m.nv();
+    const Eigen::VectorXd q = random_configuration(m, rng), qd = random_vector(rng, n), qdd = random_vector(rng, n);
+    Eigen::MatrixXd dq(n, n), dqd(n, n), mq(n, n), mqd(n, n), M(n, n);
+    Eigen::VectorXd tau(n);
+    inverse_dynamics_derivatives(m, ws, q, qd, qdd, dq, dqd);
+    Eigen::Ref<Eigen::MatrixXd> Mref(M);
+    detail::multi_dof_rnea_derivatives(m, multi, q.data(), qd.data(), qdd.data(), m.parameters().data(),
+                                       mq, mqd, &Mref, tau.data());
+    EXPECT_LT(relative_error(mq, dq), 1e-13) << m.name();
+    EXPECT_LT(relative_error(mqd, dqd), 1e-13) << m.name();
+    EXPECT_LT(relative_error(M, mass_matrix(m, ws, q)), 1e-13) << m.name();
+    EXPECT_LT(relative_error(tau, inverse_dynamics(m, ws, q, qd, qdd)), 1e-13) << m.name();
+  }
+}
+
+TEST(FloatingBase, DerivativesRefuseNonUnitQuaternions) {
+  const Model m = floating_tree();
+  Workspace ws(m);
+  Eigen::VectorXd q = neutral_configuration(m);
+  q[m.joint_model(0).idx_q() + 6] = 1.1;  // the root's w
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv());
+  Eigen::MatrixXd dq(m.nv(), m.nv()), dqd(m.nv(), m.nv());
+  EXPECT_THROW(inverse_dynamics_derivatives(m, ws, q, v, v, dq, dqd), InvalidArgumentError);
+  Eigen::MatrixXd wrong(m.nq(), m.nq());
+  EXPECT_THROW(inverse_dynamics_derivatives(m, ws, neutral_configuration(m), v, v, wrong, dqd), DimensionError);
+}
+
 TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
   const Model m = floating_tree();
   Workspace ws(m);
@@ -599,8 +726,6 @@ TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
                                     "per coordinate of a revolute, continuous or prismatic joint"));
     EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
   }
-  Eigen::MatrixXd d(m.nv(), m.nv());
-  EXPECT_THROW(inverse_dynamics_derivatives(m, ws, q, v, v, d, d), ModelError);
   const ParameterLayout inertial = ParameterLayout::inertial(m);
   const BaseParameters base = compute_base_parameters(m, inertial);
   try {

@@ -217,6 +217,7 @@ TEST(NoAllocation, FloatingBaseDynamicsAndConfigurationDoNotAllocate) {
   const Eigen::VectorXd q1 = ardl::random_configuration(r, rng);
   const Eigen::VectorXd qd = Eigen::VectorXd::Constant(r.nv(), 0.3), qdd = Eigen::VectorXd::Constant(r.nv(), -0.2);
   Eigen::VectorXd out(r.nv());
+  Eigen::MatrixXd dq(r.nv(), r.nv()), dqd(r.nv(), r.nv()), dqdd(r.nv(), r.nv());
   const long n = allocations_during([&] {
     inverse_dynamics(r, ws, q, qd, qdd);
     inverse_dynamics_into(r, ws, q, qd, qdd, out);
@@ -236,6 +237,8 @@ TEST(NoAllocation, FloatingBaseDynamicsAndConfigurationDoNotAllocate) {
     inverse_dynamics_regressor(r, ws, layout, q, qd, qdd);
     slotine_li_regressor(r, ws, layout, q, qd, qd, qdd);
     slotine_li_regressor_times_and_transpose_times(r, ws, layout, q, qd, qd, qdd, theta, qd);
+    inverse_dynamics_derivatives(r, ws, q, qd, qdd, dq, dqd);
+    regressor_times_derivatives(r, ws, layout, q, qd, qdd, theta, dq, dqd, dqdd);
     integrate_into(r, q, qd, 0.01, q);
     difference_into(r, q, q1, out);
   });

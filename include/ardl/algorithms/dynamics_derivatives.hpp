@@ -24,13 +24,19 @@ namespace ardl {
 /// chain): O(n d) in all, no allocation. Every entry is written (zero for joints on different
 /// branches). dtau_dq and dtau_dqd must be different matrices.
 ///
+/// Column k of dtau_dq is the derivative along velocity coordinate k: d/dh tau(q (+) h e_k) at
+/// h = 0, with q (+) v = integrate(model, q, v, 1). For revolute, continuous and prismatic joints
+/// that is d / d q_k; for a spherical or floating joint it is the body-frame rotation or twist of
+/// docs/conventions.md (R exp(e_k h), T exp(e_k h)), so nv columns for nq coordinates. Models
+/// with spherical or floating joints take a textbook pass (Eigen spatial types, O(nv d)).
+///
 /// Shapes: q: model.nq(); qd, qdd: model.nv(); theta (model.parameters() in the first form):
-/// 10 * model.num_bodies(); dtau_dq, dtau_dqd: model.nv() x model.nv() (column k of dtau_dq is
-/// the derivative along velocity coordinate k, which is d / d q_k for the joint types of a Model,
-/// where nq == nv). The workspace's results are left as they were.
+/// 10 * model.num_bodies(); dtau_dq, dtau_dqd: model.nv() x model.nv(). The workspace's results
+/// are left as they were.
 /// @throws DimensionError if an argument or output has the wrong size or ws was made for a model
 ///         of another shape; NonFiniteError for NaN or infinity in q, qd, qdd or a caller's theta
-///         (unless ws.set_check_finite(false)).
+///         (unless ws.set_check_finite(false)); InvalidArgumentError for a quaternion in q that
+///         is not of unit norm.
 void inverse_dynamics_derivatives(const Model& model, Workspace& ws, const VectorRef& q,
                                   const VectorRef& qd, const VectorRef& qdd,
                                   Eigen::Ref<Eigen::MatrixXd> dtau_dq,
