@@ -75,7 +75,12 @@ std::string urdf_with_parameters(const std::string& urdf_path, const Model& mode
       throw PhysicalConsistencyError("urdf_with_parameters(): body '" + body.name + "' has mass " +
                                      exact(pi[0]) + ", a URDF inertial needs a positive mass");
     write_inertial(doc, find(links, body.name, "link"), inertia_from_parameters(pi));
-    const int fv = layout.joint_column(i, "Fv"), fc = layout.joint_column(i, "Fc");
+    const JointModel& J = model.joint_model(i);
+    const int fv = layout.joint_column(J.idx_v(), "Fv"), fc = layout.joint_column(J.idx_v(), "Fc");
+    if ((fv >= 0 || fc >= 0) && J.nv() > 1)
+      throw ModelError("urdf_with_parameters(): joint '" + body.joint_name + "' has " + std::to_string(J.nv()) +
+                       " velocity coordinates with a friction column each; a URDF joint has one damping and "
+                       "one friction");
     if (fv >= 0 || fc >= 0) {
       tinyxml2::XMLElement* dynamics = child(find(joints, body.joint_name, "joint"), "dynamics");
       if (fv >= 0) dynamics->SetAttribute("damping", exact(theta[fv]).c_str());

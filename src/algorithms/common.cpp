@@ -4,11 +4,6 @@
 
 namespace ardl::detail {
 
-void check_workspace(const char* function, const Model& model, const Workspace& ws) {
-  check_workspace_any_joints(function, model, ws);
-  if (model.has_multi_dof_joints()) throw_multi_dof_unsupported(function, model);
-}
-
 void check_workspace_any_joints(const char* function, const Model& model, const Workspace& ws) {
   if (ws.nv() == model.nv() && ws.num_bodies() == model.num_bodies()) return;
   std::ostringstream s;

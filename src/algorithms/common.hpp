@@ -12,10 +12,7 @@
 
 namespace ardl::detail {
 
-/// The workspace must have been made for a model of this shape; models with Spherical or
-/// Floating joints are refused (ModelError) by every function that calls this.
-void check_workspace(const char* function, const Model& model, const Workspace& ws);
-/// The same for the functions that take every joint kind (src/algorithms/multi_dof_dynamics.hpp).
+/// The workspace must have been made for a model of this shape (every joint kind).
 void check_workspace_any_joints(const char* function, const Model& model, const Workspace& ws);
 
 /// Size check (always) and finiteness check (when the workspace asks for it) of one argument.

@@ -60,8 +60,6 @@ Matrix6d inertia_matrix(const double* pi) {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-inline Vector6d as_vector(const Motion& m) { return m.vector(); }
-inline Vector6d as_vector(const Force& f) { return f.vector(); }
 inline Motion motion_row(const Eigen::Matrix<double, Eigen::Dynamic, 6>& A, int i) {
   return {A.row(i).head<3>().transpose(), A.row(i).tail<3>().transpose()};
 }

@@ -9,6 +9,29 @@
 
 namespace ardl {
 
+namespace {
+
+/// The body whose joint has velocity coordinate v.
+int body_of_coordinate(const Model& model, int v) {
+  int i = 0;
+  while (i + 1 < model.num_bodies() && model.joint_model(i + 1).idx_v() <= v) ++i;
+  return i;
+}
+
+/// "" for a single-coordinate joint; "_x", "_y", "_z" for a spherical joint's body-frame angular
+/// velocity; "_wx" ... "_vz" for a floating joint's body twist (angular, then linear).
+std::string coordinate_suffix(const JointModel& J, int c) {
+  static const char* spherical[3] = {"_x", "_y", "_z"};
+  static const char* floating[6] = {"_wx", "_wy", "_wz", "_vx", "_vy", "_vz"};
+  switch (J.type()) {
+    case JointType::Spherical: return spherical[c];
+    case JointType::Floating: return floating[c];
+    default: return "";
+  }
+}
+
+}  // namespace
+
 // Beside ParameterLayout: the workspace (below the regressors) knows only the column count.
 Workspace::Workspace(const Model& model, const ParameterLayout& layout) : Workspace(model, layout.size()) {}
 
@@ -19,13 +42,6 @@ ParameterLayout ParameterLayout::inertial(const Model& model) {
 ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
                                                        const JointParameterOptions& o) {
   const char* fn = "ParameterLayout::with_joint_parameters()";
-  // Joint columns are per velocity coordinate of a single-coordinate joint: a model with spherical
-  // or floating joints has the inertial columns only.
-  if (model.has_multi_dof_joints() && (o.viscous || o.coulomb || o.offset || o.armature))
-    detail::throw_multi_dof_unsupported(
-        "ParameterLayout::with_joint_parameters", model,
-        "joint columns are per coordinate of a revolute, continuous or prismatic joint (use "
-        "ParameterLayout::inertial())");
   if (o.coulomb && !(o.coulomb_width > 0.0 && std::isfinite(o.coulomb_width)))
     throw InvalidArgumentError(std::string(fn) + ": coulomb_width must be positive and finite");
   if (!o.coulomb_widths.empty() && static_cast<int>(o.coulomb_widths.size()) != model.nv())
@@ -35,7 +51,8 @@ ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
   for (std::size_t j = 0; j < o.coulomb_widths.size(); ++j)
     if (!(o.coulomb_widths[j] > 0.0 && std::isfinite(o.coulomb_widths[j])))
       throw InvalidArgumentError(std::string(fn) + ": coulomb_widths[" + std::to_string(j) + "] (joint '" +
-                                 model.body(static_cast<int>(j)).joint_name + "') must be positive and finite");
+                                 model.body(body_of_coordinate(model, static_cast<int>(j))).joint_name +
+                                 "') must be positive and finite");
   ParameterLayout l;
   l.widths_ = o.coulomb_widths.empty() ? std::vector<double>(model.nv(), o.coulomb_width) : o.coulomb_widths;
   l.nb_ = model.num_bodies();
@@ -46,9 +63,12 @@ ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
     if (on[k]) l.offset_[k] = l.per_joint_++;
   l.names_ = model.parameter_names();
   static const char* suffix[4] = {"Fv", "Fc", "Fo", "Ia"};
-  for (const auto& b : model.bodies())
-    for (int k = 0; k < 4; ++k)
-      if (on[k]) l.names_.push_back(b.joint_name + "." + suffix[k]);
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& J = model.joint_model(i);
+    for (int c = 0; c < J.nv(); ++c)
+      for (int k = 0; k < 4; ++k)
+        if (on[k]) l.names_.push_back(model.body(i).joint_name + "." + suffix[k] + coordinate_suffix(J, c));
+  }
   return l;
 }
 
@@ -79,10 +99,14 @@ Eigen::VectorXd ParameterLayout::parameters(const Model& model) const {
                          "than \"" + model.name() + "\"");
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(size());
   theta.head(num_inertial()) = model.parameters();
-  for (int j = 0; j < nv_ && per_joint_ > 0; ++j) {
-    const auto& d = model.body(j).dynamics;
-    if (offset_[0] >= 0) theta[joint_column(j, "Fv")] = d.damping;
-    if (offset_[1] >= 0) theta[joint_column(j, "Fc")] = d.friction;
+  // Per velocity coordinate: each coordinate of a joint has the joint's damping and friction.
+  if (offset_[0] >= 0) {
+    const Eigen::VectorXd damping = model.damping();
+    for (int v = 0; v < nv_; ++v) theta[joint_column(v, JointParameter::Viscous)] = damping[v];
+  }
+  if (offset_[1] >= 0) {
+    const Eigen::VectorXd friction = model.friction();
+    for (int v = 0; v < nv_; ++v) theta[joint_column(v, JointParameter::Coulomb)] = friction[v];
   }
   return theta;
 }

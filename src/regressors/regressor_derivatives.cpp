@@ -27,21 +27,20 @@ void regressor_times_derivatives(const Model& model, Workspace& ws, const Parame
   detail::check_arg(fn, "theta", theta, layout.size(), "layout.size()", model, ws);
   detail::rnea_derivatives(model, ws.scratch(), q, qd, qdd, theta.data(), dtau_dq, dtau_dqd,
                            &dtau_dqdd, tau.data());
-  // Joint columns exist for single-coordinate joints only (ParameterLayout refuses the others).
+  // The joint columns: one group per velocity coordinate v, on the diagonal.
   if (layout.per_joint() == 0) return;
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) {
+  for (int v = 0; v < model.nv(); ++v) {
+    if (int c = layout.joint_column(v, JointParameter::Viscous); c >= 0) {
       dtau_dqd(v, v) += theta[c];
       tau[v] += theta[c] * qd[v];
     }
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) {
-      const double width = layout.coulomb_width(j), t = std::tanh(qd[v] / width);
+    if (int c = layout.joint_column(v, JointParameter::Coulomb); c >= 0) {
+      const double width = layout.coulomb_width(v), t = std::tanh(qd[v] / width);
       dtau_dqd(v, v) += theta[c] * (1.0 - t * t) / width;
       tau[v] += theta[c] * t;
     }
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) tau[v] += theta[c];
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) {
+    if (int c = layout.joint_column(v, JointParameter::Offset); c >= 0) tau[v] += theta[c];
+    if (int c = layout.joint_column(v, JointParameter::Armature); c >= 0) {
       dtau_dqdd(v, v) += theta[c];
       tau[v] += theta[c] * qdd[v];
     }

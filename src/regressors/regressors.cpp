@@ -103,17 +103,17 @@ void assemble(const Model& model, Scratch& s, const VectorRef& q, const VectorRe
   assemble_blocks(model, s.Sw, s.blocks, Y, write_zeros);
 }
 
-/// The per-joint columns: Fv x, Fc tanh(x / width), Fo, Ia xdd.
+/// The per-joint columns, one group per velocity coordinate v (row v): Fv x, Fc tanh(x / width),
+/// Fo, Ia xdd.
 void joint_columns(const Model& model, const ParameterLayout& layout, const double* x,
                    const double* xdd, Eigen::Ref<Eigen::MatrixXd> Y, bool write_zeros) {
   if (layout.per_joint() == 0) return;
   if (write_zeros) Y.rightCols(layout.size() - layout.num_inertial()).setZero();
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) Y(v, c) = x[v];
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(j));
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) Y(v, c) = 1.0;
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) Y(v, c) = xdd[v];
+  for (int v = 0; v < model.nv(); ++v) {
+    if (int c = layout.joint_column(v, JointParameter::Viscous); c >= 0) Y(v, c) = x[v];
+    if (int c = layout.joint_column(v, JointParameter::Coulomb); c >= 0) Y(v, c) = std::tanh(x[v] / layout.coulomb_width(v));
+    if (int c = layout.joint_column(v, JointParameter::Offset); c >= 0) Y(v, c) = 1.0;
+    if (int c = layout.joint_column(v, JointParameter::Armature); c >= 0) Y(v, c) = xdd[v];
   }
 }
 
@@ -123,12 +123,11 @@ template <class F>
 void for_each_joint_entry(const Model& model, const ParameterLayout& layout, const double* x,
                           const double* xdd, F&& f) {
   if (layout.per_joint() == 0) return;
-  for (int j = 0; j < model.nv(); ++j) {
-    const int v = model.joint_model(j).idx_v();
-    if (int c = layout.joint_column(j, JointParameter::Viscous); c >= 0) f(v, c, x[v]);
-    if (int c = layout.joint_column(j, JointParameter::Coulomb); c >= 0) f(v, c, std::tanh(x[v] / layout.coulomb_width(j)));
-    if (int c = layout.joint_column(j, JointParameter::Offset); c >= 0) f(v, c, 1.0);
-    if (int c = layout.joint_column(j, JointParameter::Armature); c >= 0) f(v, c, xdd[v]);
+  for (int v = 0; v < model.nv(); ++v) {
+    if (int c = layout.joint_column(v, JointParameter::Viscous); c >= 0) f(v, c, x[v]);
+    if (int c = layout.joint_column(v, JointParameter::Coulomb); c >= 0) f(v, c, std::tanh(x[v] / layout.coulomb_width(v)));
+    if (int c = layout.joint_column(v, JointParameter::Offset); c >= 0) f(v, c, 1.0);
+    if (int c = layout.joint_column(v, JointParameter::Armature); c >= 0) f(v, c, xdd[v]);
   }
 }
 

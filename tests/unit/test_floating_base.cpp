@@ -712,20 +712,126 @@ TEST(FloatingBase, DerivativesRefuseNonUnitQuaternions) {
   EXPECT_THROW(inverse_dynamics_derivatives(m, ws, neutral_configuration(m), v, v, wrong, dqd), DimensionError);
 }
 
+TEST(FloatingBase, JointColumnsArePerVelocityCoordinate) {
+  // Friction, offset and armature columns on every coordinate: three on a spherical joint, six on
+  // the floating root, one on a hinge. Y theta is the rigid-body torque plus the joint terms on
+  // each coordinate, in the regressors, their O(n) products, the derivatives and the filter.
+  for (const JointType shoulder : {JointType::Spherical, JointType::Revolute}) {
+    SCOPED_TRACE(to_string(shoulder));
+    const Model m = floating_tree(shoulder);
+    JointParameterOptions o;
+    o.viscous = o.coulomb = o.offset = o.armature = true;
+    o.coulomb_width = 0.3;
+    const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
+    const int n = m.nv(), ni = layout.num_inertial();
+    ASSERT_EQ(layout.size(), ni + 4 * n);
+    EXPECT_EQ(layout.names()[ni], "root.Fv_wx");
+    EXPECT_EQ(layout.names()[ni + 4 * 5 + 3], "root.Ia_vz");
+    EXPECT_EQ(layout.column("elbow_l.Fc"), layout.joint_column(m.joint_model(m.joint_index("elbow_l")).idx_v(), "Fc"));
+    if (shoulder == JointType::Spherical) {
+      const int v = m.joint_model(m.joint_index("shoulder_r")).idx_v();
+      EXPECT_EQ(layout.column("shoulder_r.Fo_y"), layout.joint_column(v + 1, "Fo"));
+    }
+    Workspace ws(m, layout);
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> u(0.1, 1.0);
+    Eigen::VectorXd theta = layout.parameters(m);
+    for (int c = ni; c < layout.size(); ++c) theta[c] = u(rng);
+    const Eigen::VectorXd Fv = theta.segment(ni, 4 * n).reshaped(4, n).row(0).transpose();
+    const Eigen::VectorXd Fc = theta.segment(ni, 4 * n).reshaped(4, n).row(1).transpose();
+    const Eigen::VectorXd Fo = theta.segment(ni, 4 * n).reshaped(4, n).row(2).transpose();
+    const Eigen::VectorXd Ia = theta.segment(ni, 4 * n).reshaped(4, n).row(3).transpose();
+    auto joint_terms = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xdd) {
+      return Eigen::VectorXd(Fv.cwiseProduct(x) + Fc.cwiseProduct((x / 0.3).array().tanh().matrix()) + Fo +
+                             Ia.cwiseProduct(xdd));
+    };
+    const Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng);
+    const Eigen::VectorXd v_r = random_velocity(m, rng), a_r = random_velocity(m, rng, 2.0), s = random_velocity(m, rng);
+    const Eigen::VectorXd tau = inverse_dynamics(m, ws, q, v, a_r, theta.head(ni)) + joint_terms(v, a_r);
+    const double scale = 1.0 + tau.cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd Y = inverse_dynamics_regressor(m, ws, layout, q, v, a_r);
+    EXPECT_LT((Y * theta - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    EXPECT_LT((inverse_dynamics_regressor_times(m, ws, layout, q, v, a_r, theta) - tau).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    EXPECT_LT((inverse_dynamics_regressor_transpose_times(m, ws, layout, q, v, a_r, s) - Y.transpose() * s).cwiseAbs().maxCoeff(),
+              1e-13 * (1.0 + Y.cwiseAbs().maxCoeff()));
+    const Eigen::VectorXd sl = slotine_li_torques(m, ws, q, v, v_r, a_r, theta.head(ni)) + joint_terms(v_r, a_r);
+    const Eigen::MatrixXd Ysl = slotine_li_regressor(m, ws, layout, q, v, v_r, a_r);
+    EXPECT_LT((Ysl * theta - sl).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + sl.cwiseAbs().maxCoeff()));
+    EXPECT_LT((slotine_li_regressor_transpose_times(m, ws, layout, q, v, v_r, a_r, s) - Ysl.transpose() * s).cwiseAbs().maxCoeff(),
+              1e-13 * (1.0 + Ysl.cwiseAbs().maxCoeff()));
+    // The derivatives: the rigid-body ones plus the joint terms' diagonal (against central differences).
+    Eigen::MatrixXd dq(n, n), dqd(n, n), dqdd(n, n);
+    regressor_times_derivatives(m, ws, layout, q, v, a_r, theta, dq, dqd, dqdd);
+    Eigen::MatrixXd fd_qd(n, n);
+    for (int k = 0; k < n; ++k) {
+      const Eigen::VectorXd e = 1e-6 * Eigen::VectorXd::Unit(n, k);
+      const Eigen::VectorXd faster = inverse_dynamics_regressor_times(m, ws, layout, q, v + e, a_r, theta);
+      fd_qd.col(k) = (faster - inverse_dynamics_regressor_times(m, ws, layout, q, v - e, a_r, theta)) / 2e-6;
+    }
+    EXPECT_LT(relative_error(dqd, fd_qd), 1e-7);
+    Eigen::MatrixXd M_plus = mass_matrix(m, ws, q);
+    M_plus.diagonal() += Ia;
+    EXPECT_LT(relative_error(dqdd, M_plus), 1e-13);
+    // layout.parameters(): each coordinate of a joint takes the joint's damping.
+    ModelBuilder b("damped");
+    b.add_link(LinkSpec{"world"});
+    b.add_link("ball", 1.0, Eigen::Vector3d(0.0, 0.0, -0.2), Eigen::Matrix3d::Identity() * 0.01);
+    JointSpec j;
+    j.name = "ball_joint";
+    j.type = JointType::Spherical;
+    j.parent = "world";
+    j.child = "ball";
+    j.dynamics.damping = 0.7;
+    b.add_joint(j);
+    const Model damped = b.build();
+    const ParameterLayout damped_layout = ParameterLayout::with_joint_parameters(damped, o);
+    const Eigen::VectorXd damped_theta = damped_layout.parameters(damped);
+    for (const char* axis : {"_x", "_y", "_z"})
+      EXPECT_EQ(damped_theta[damped_layout.column(std::string("ball_joint.Fv") + axis)], 0.7);
+  }
+}
+
+TEST(FloatingBase, FilteredRegressorWithJointColumnsOnAFloatingTree) {
+  // W theta is the filtered torque of the rigid body plus the joint terms on every coordinate.
+  const Model m = floating_tree(JointType::Spherical);
+  JointParameterOptions o;
+  o.viscous = o.offset = o.armature = true;
+  const ParameterLayout layout = ParameterLayout::with_joint_parameters(m, o);
+  const int n = m.nv(), ni = layout.num_inertial();
+  Eigen::VectorXd theta = layout.parameters(m);
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.1, 1.0);
+  for (int c = ni; c < layout.size(); ++c) theta[c] = u(rng);
+  const Eigen::VectorXd Fv = theta.segment(ni, 3 * n).reshaped(3, n).row(0).transpose();
+  const Eigen::VectorXd Fo = theta.segment(ni, 3 * n).reshaped(3, n).row(1).transpose();
+  const Eigen::VectorXd Ia = theta.segment(ni, 3 * n).reshaped(3, n).row(2).transpose();
+  Workspace ws(m);
+  const double dt = 1e-3;
+  FilteredRegressor filter(m, layout, 5.0, dt);
+  Eigen::VectorXd q = random_configuration(m, rng), v = random_velocity(m, rng, 0.5);
+  Eigen::VectorXd tau_f = Eigen::VectorXd::Zero(n), p_previous;
+  double gap = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::MatrixXd& W = filter.update(q, v);
+    // The momentum with the armature, M qd + Ia qd, and its backward difference.
+    const Eigen::VectorXd p = mass_matrix(m, ws, q) * v + Ia.cwiseProduct(v);
+    if (k > 0) {
+      const Eigen::VectorXd tau = (p - p_previous) / dt + gravity_torques(m, ws, q) -
+                                  coriolis_transpose_times_velocity(m, ws, q, v) + Fv.cwiseProduct(v) + Fo;
+      tau_f = filter.pole() * tau_f + (1.0 - filter.pole()) * tau;
+    }
+    p_previous = p;
+    if (k > 0) gap = std::max(gap, relative_error(W * theta, tau_f));
+    q = integrate(m, q, v, dt);
+    v += dt * random_velocity(m, rng, 3.0);
+  }
+  EXPECT_LT(gap, 1e-10);
+}
+
 TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
   const Model m = floating_tree();
   Workspace ws(m);
   const Eigen::VectorXd q = neutral_configuration(m), v = Eigen::VectorXd::Zero(m.nv());
-  JointParameterOptions friction;
-  friction.viscous = true;
-  try {
-    ParameterLayout::with_joint_parameters(m, friction);
-    ADD_FAILURE() << "joint columns were made for a floating model";
-  } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("ParameterLayout::with_joint_parameters(): joint columns are "
-                                    "per coordinate of a revolute, continuous or prismatic joint"));
-    EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
-  }
   const ParameterLayout inertial = ParameterLayout::inertial(m);
   const BaseParameters base = compute_base_parameters(m, inertial);
   try {

@@ -11,8 +11,11 @@
 namespace ardl {
 
 /// Per-joint columns appended after the 10 inertial parameters of every body, in this order
-/// for each joint: viscous Fv (tau = Fv qd), Coulomb Fc (tau = Fc tanh(qd / coulomb_width)),
-/// offset Fo (tau = Fo), armature Ia (tau = Ia qdd).
+/// for each velocity coordinate: viscous Fv (tau = Fv qd), Coulomb Fc (tau = Fc tanh(qd /
+/// coulomb_width)), offset Fo (tau = Fo), armature Ia (tau = Ia qdd). A revolute, continuous or
+/// prismatic joint has one coordinate; a spherical joint three (its body-frame angular velocity,
+/// names "joint.Fv_x", "_y", "_z"), a floating joint six (its body twist, "joint.Fv_wx" ...
+/// "_vz"), as MuJoCo applies damping and armature per degree of freedom.
 struct JointParameterOptions {
   bool viscous = false;   ///< a column Fv per joint: tau = Fv qd ("joint.Fv")
   bool coulomb = false;   ///< a column Fc per joint: tau = Fc tanh(qd / width) ("joint.Fc")
@@ -21,7 +24,7 @@ struct JointParameterOptions {
   /// Width of the smooth sign tanh(qd / width) of the Coulomb column, in rad/s (m/s); positive
   /// and finite when `coulomb` is set.
   double coulomb_width = 0.01;
-  /// One width per joint instead (size model.nv(), joint order, each positive and finite): the
+  /// One width per coordinate instead (size model.nv(), each positive and finite): the
   /// best-fit width of real joints differs several times between joints. Empty: coulomb_width
   /// for every joint.
   std::vector<double> coulomb_widths;
@@ -36,8 +39,9 @@ enum class JointParameter : int {
 };
 
 /// The columns of a regressor: [10 per body (Model::parameters() order)] then the selected
-/// per-joint parameters, joint by joint. Every column has a name ("lwr_link_3.Ixz",
-/// "lwr_joint_2.Fv"); Y has exactly these columns and Y * parameters(model) is the torque.
+/// per-joint parameters, velocity coordinate by coordinate. Every column has a name
+/// ("lwr_link_3.Ixz", "lwr_joint_2.Fv"); Y has exactly these columns and Y * parameters(model)
+/// is the torque.
 ///
 /// Immutable after construction (any number of threads may read one); it keeps the model's
 /// shape and names, not the model. A default-constructed layout has no columns and fits only a
@@ -47,7 +51,7 @@ class ParameterLayout {
   /// Inertial parameters only (10 per body): size() = 10 nb. Allocates the names.
   static ParameterLayout inertial(const Model& model);
   /// Inertial parameters and the chosen per-joint friction/armature columns:
-  /// size() = 10 nb + per_joint() nv. Allocates the names.
+  /// size() = 10 nb + per_joint() nv (one group per velocity coordinate). Allocates the names.
   /// @throws InvalidArgumentError if options.coulomb is set and options.coulomb_width is not
   ///         positive and finite, or an entry of options.coulomb_widths is not; DimensionError if
   ///         options.coulomb_widths is neither empty nor of size model.nv().
@@ -61,12 +65,13 @@ class ParameterLayout {
   int per_joint() const { return per_joint_; }
   /// The options the layout was made with (default options for inertial()).
   const JointParameterOptions& options() const { return options_; }
-  /// Name of each column (size()): Model::parameter_names(), then "joint.Fv", ... per joint.
+  /// Name of each column (size()): Model::parameter_names(), then "joint.Fv", ... per coordinate.
   const std::vector<std::string>& names() const { return names_; }
   /// Column of a name, O(size()); throws InvalidArgumentError if it is not a column.
   int column(const std::string& name) const;
-  /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of joint j, or -1 if not in the
-  /// layout: 10 nb + per_joint() j + the parameter's place among the selected ones. O(1).
+  /// Column of a per-joint parameter ("Fv", "Fc", "Fo", "Ia") of velocity coordinate j (the
+  /// joint index where every joint has one coordinate), or -1 if not in the layout:
+  /// 10 nb + per_joint() j + the parameter's place among the selected ones. O(1).
   /// @throws InvalidArgumentError for j outside [0, nv()) or an unknown parameter.
   int joint_column(int joint, const char* which) const;
   /// The same by kind, without the name lookup (the regressors' per-step loops use it).
@@ -76,7 +81,7 @@ class ParameterLayout {
     const int offset = offset_[static_cast<int>(which)];
     return offset < 0 ? -1 : 10 * nb_ + per_joint_ * joint + offset;
   }
-  /// Width of joint j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
+  /// Width of coordinate j's smooth Coulomb sign (options().coulomb_widths[j] or coulomb_width).
   /// @throws InvalidArgumentError for j outside [0, nv()).
   double coulomb_width(int joint) const {
     if (joint < 0 || joint >= nv_) throw_joint_index("ParameterLayout::coulomb_width", joint);
@@ -84,7 +89,8 @@ class ParameterLayout {
   }
 
   /// theta for this layout (size()): the model's inertial parameters, Fv = damping and
-  /// Fc = friction from the model file, Fo = 0, Ia = 0. Allocates the result.
+  /// Fc = friction from the model file (Model::damping(), friction(): a joint's value on each of
+  /// its coordinates), Fo = 0, Ia = 0. Allocates the result.
   /// @throws DimensionError if the layout does not fit the model.
   Eigen::VectorXd parameters(const Model& model) const;
 
