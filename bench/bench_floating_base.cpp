@@ -6,7 +6,8 @@
 //   floating  the torso on a floating joint (position and unit quaternion): 30 DOF, the
 //             single-coordinate passes on the tree below the root (Model::floating_base_subtree()).
 // Benchmarks are named ARDL/<algorithm>/<root>: rnea (inverse_dynamics), crba (mass_matrix),
-// aba (forward_dynamics), regressor (inverse_dynamics_regressor, inertial layout). With ardl::sim
+// aba (forward_dynamics), regressor (inverse_dynamics_regressor, inertial layout), derivatives
+// (inverse_dynamics_derivatives: on a floating root the textbook pass). With ardl::sim
 // (ARDL_BENCH_MJCF_DIR), also ARDL/<algorithm>/<model>_mjcf_free and <model>_mjcf_welded for the
 // MJCF models of the floating-base tests (tests/data/mjcf): as written, and with the free joint
 // removed (the root body welded to the world, MuJoCo's reading of a body without joints).
@@ -90,11 +91,14 @@ struct Fixture {
     qd = Eigen::VectorXd::Random(model.nv());
     qdd = Eigen::VectorXd::Random(model.nv());
     tau = inverse_dynamics(model, ws, q, qd, qdd);
+    dtau_dq.resize(model.nv(), model.nv());
+    dtau_dqd.resize(model.nv(), model.nv());
   }
   Model model;
   ParameterLayout layout;
   Workspace ws;
   Eigen::VectorXd q, qd, qdd, tau;
+  Eigen::MatrixXd dtau_dq, dtau_dqd;
 };
 
 #ifdef ARDL_BENCH_MJCF_DIR
@@ -150,6 +154,13 @@ void regressor(benchmark::State& s, const Case& r) {
   });
 }
 
+void derivatives(benchmark::State& s, const Case& r) {
+  run(s, r, [](Fixture& x) -> const Eigen::MatrixXd& {
+    inverse_dynamics_derivatives(x.model, x.ws, x.q, x.qd, x.qdd, x.dtau_dq, x.dtau_dqd);
+    return x.dtau_dq;
+  });
+}
+
 const char* kRoots[] = {"fixed", "six_axis", "floating"};
 
 void register_case(const std::string& name, const Case& c) {
@@ -157,6 +168,7 @@ void register_case(const std::string& name, const Case& c) {
   benchmark::RegisterBenchmark(("ARDL/crba/" + name).c_str(), crba, c);
   benchmark::RegisterBenchmark(("ARDL/aba/" + name).c_str(), aba, c);
   benchmark::RegisterBenchmark(("ARDL/regressor/" + name).c_str(), regressor, c);
+  benchmark::RegisterBenchmark(("ARDL/derivatives/" + name).c_str(), derivatives, c);
 }
 
 const bool kRegistered = [] {

@@ -5,7 +5,6 @@
 
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
-#include "../model/check_inputs.hpp"
 
 namespace ardl {
 
