@@ -18,7 +18,8 @@ namespace ardl::app {
 /// else in the file is kept. Loading the result gives a model whose parameters are `theta`.
 /// @throws InvalidArgumentError if the file cannot be parsed, DimensionError if theta does not
 ///         have layout.size() entries, PhysicalConsistencyError for a body mass <= 0 (a URDF
-///         inertial needs a positive mass).
+///         inertial needs a positive mass), ModelError for friction columns on a spherical or
+///         floating joint (a URDF joint has one damping and one friction).
 std::string urdf_with_parameters(const std::string& urdf_path, const Model& model,
                                  const ParameterLayout& layout, const Eigen::VectorXd& theta);
 

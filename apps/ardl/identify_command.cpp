@@ -101,6 +101,12 @@ void write_fit_csv(const std::filesystem::path& path, const Model& model, const 
 
 int run_identify(const IdentifyOptions& o) {
   const Model model = io::load_urdf(o.model);
+  // The CSV has one column per joint coordinate (q, qd, qdd and tau alike).
+  for (int i = 0; i < model.num_bodies() && model.has_multi_dof_joints(); ++i)
+    if (!model.joint_model(i).single_dof())
+      throw ModelError("ardl identify: " + o.model + ": joint '" + model.body(i).joint_name + "' is " +
+                       to_string(model.joint_model(i).type()) +
+                       "; identification from a CSV takes revolute, continuous and prismatic joints only");
   const TrajectoryCsv csv = read_trajectory_csv(o.data, model);
   const int nv = model.nv();
   const Eigen::Index samples = csv.data.q.cols();

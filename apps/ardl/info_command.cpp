@@ -119,14 +119,9 @@ int run_info(const InfoOptions& o) {
   const Eigen::VectorXd g = gravity_torques(model, ws, q);
   const Eigen::VectorXd tau = inverse_dynamics(model, ws, q, qd, qdd);
   print_matrix("\nM(q) [kg m^2, kg m, kg]", M);
-  Eigen::VectorXd Cqd = coriolis_times_velocity(model, ws, q, qd);
-  if (model.has_multi_dof_joints()) {  // the Coriolis matrix takes single-coordinate joints only
-    print_matrix("\nC(q, qd) qd [N m, N]", Cqd.transpose());
-  } else {
-    const Eigen::MatrixXd C = coriolis_matrix(model, ws, q, qd);
-    print_matrix("\nC(q, qd) [kg m^2/s, ...]", C);
-    Cqd = C * qd;
-  }
+  const Eigen::MatrixXd C = coriolis_matrix(model, ws, q, qd);
+  print_matrix("\nC(q, qd) [kg m^2/s, ...]", C);
+  const Eigen::VectorXd Cqd = C * qd;
   print_matrix("\ng(q)^T [N m, N]", g.transpose());
   print_matrix("\ntau = M qdd + C qd + g (RNEA)^T [N m, N]", tau.transpose());
   const Pose flange = frame_pose(model, ws, q, static_cast<int>(model.frames().size()) - 1);

@@ -68,7 +68,9 @@ void bind_model(py::module_& m) {
              return names;
            })
       .def("body_index", &Model::body_index, py::arg("link_name"))
-      .def("joint_index", &Model::joint_index, py::arg("joint_name"), "= body index = velocity index")
+      .def("joint_index", &Model::joint_index, py::arg("joint_name"),
+           "the body index of the joint's child; also its velocity index where every joint has one "
+           "coordinate (spherical and floating joints have 3 and 6)")
       .def("frame_index", &Model::frame_index, py::arg("frame_name"))
       .def("body_parameters", &Model::body_parameters, py::arg("body"), "the 10 parameters of one body")
       .def("lower_position_limits", &Model::lower_position_limits)

@@ -32,8 +32,8 @@ void bind_regressors(py::module_& m) {
           py::arg("model"), py::kw_only(), py::arg("viscous") = false, py::arg("coulomb") = false,
           py::arg("offset") = false, py::arg("armature") = false, py::arg("coulomb_width") = 0.01,
           py::arg("coulomb_widths") = std::vector<double>{},
-          "Inertial columns plus, per joint, viscous Fv qd, Coulomb Fc tanh(qd / width), offset Fo, "
-          "armature Ia qdd.")
+          "Inertial columns plus, per velocity coordinate (three on a spherical joint, six on a floating "
+          "one), viscous Fv qd, Coulomb Fc tanh(qd / width), offset Fo, armature Ia qdd.")
       .def_property_readonly("size", &ParameterLayout::size)
       .def_property_readonly("num_inertial", &ParameterLayout::num_inertial)
       .def_property_readonly("names", &ParameterLayout::names)
@@ -41,7 +41,7 @@ void bind_regressors(py::module_& m) {
            "the model's parameters in this layout (per-joint ones from the file's damping and friction)")
       .def("column", &ParameterLayout::column, py::arg("name"))
       .def("joint_column", py::overload_cast<int, const char*>(&ParameterLayout::joint_column, py::const_), py::arg("joint"), py::arg("which"),
-           "column of 'Fv', 'Fc', 'Fo' or 'Ia' of a joint, -1 if not in the layout")
+           "column of 'Fv', 'Fc', 'Fo' or 'Ia' of velocity coordinate `joint`, -1 if not in the layout")
       .def("__len__", &ParameterLayout::size);
 
   m.def(

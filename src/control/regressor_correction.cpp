@@ -5,6 +5,7 @@
 #include "ardl/regressors/regressor_derivatives.hpp"
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
+#include "../model/check_inputs.hpp"
 
 namespace ardl::control {
 
@@ -36,6 +37,12 @@ struct CorrectionState {
 
 RegressorCorrection regressor_correction(const Model& model, const ParameterLayout& layout,
                                          const BaseParameters& base) {
+  // G = dh/dx linearises the mixture in x = [q; qd; qdd]: quaternion coordinates have no such
+  // derivative (the tangent columns of regressor_times_derivatives are nv, not nq).
+  if (model.has_multi_dof_joints())
+    detail::throw_multi_dof_unsupported(
+        "regressor_correction", model,
+        "differentiates in x = [q; qd; qdd], which needs single-coordinate joints");
   if (base.full_size() != layout.size())
     throw InvalidArgumentError("regressor_correction(): the base parameters have " +
                                std::to_string(base.full_size()) + " columns, the layout " +

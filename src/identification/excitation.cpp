@@ -112,6 +112,8 @@ void fit_into_limits(const Model& model, const ExcitationOptions& o, FourierTraj
 FourierTrajectory optimize_excitation(const Model& model, const ParameterLayout& layout,
                                       const BaseParameters& base, const ExcitationOptions& o) {
   const char* fn = "optimize_excitation";
+  // A Fourier series per coordinate of q: single-coordinate joints only.
+  if (model.has_multi_dof_joints()) detail::throw_multi_dof_unsupported(fn, model);
   if (o.harmonics < 1) detail::throw_invalid_value(fn, "options.harmonics", o.harmonics, ">= 1");
   detail::check_positive_finite(fn, "options.base_frequency_hz", o.base_frequency_hz);
   if (!(o.margin >= 0 && o.margin < 1))

@@ -78,7 +78,7 @@ r = run("info", str(root / "models" / "franka_panda.xml"))
 check(r.returncode == 0 and "panda_joint7" in r.stdout and "nv = 7" in r.stdout, f"info on an MJCF: {r.stdout!r}")
 r = run("info", "--floating-base", str(root / "models" / "kuka_lwr4.urdf"))
 check(r.returncode == 0 and "nq = 14, nv = 13" in r.stdout and "root_joint       floating" in r.stdout
-      and "C(q, qd) qd" in r.stdout, f"info --floating-base: {r.returncode} {r.stdout!r} {r.stderr!r}")
+      and "C(q, qd) [" in r.stdout, f"info --floating-base: {r.returncode} {r.stdout!r} {r.stderr!r}")
 r = run("info", str(mimic), "--mimic", "independent")
 check(r.returncode == 0 and "mimic joint" in r.stdout and "finger_joint2" in r.stdout,
       f"info --mimic independent: {r.returncode} {r.stdout!r}")

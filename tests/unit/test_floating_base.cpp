@@ -835,6 +835,19 @@ TEST(FloatingBase, FunctionsWithoutMultiCoordinateJointsSayWhich) {
   const ParameterLayout inertial = ParameterLayout::inertial(m);
   const BaseParameters base = compute_base_parameters(m, inertial);
   try {
+    control::regressor_correction(m, inertial, base);
+    ADD_FAILURE() << "a regressor correction was made for a floating model";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("regressor_correction(): differentiates in x = [q; qd; qdd]"));
+  }
+  try {
+    optimize_excitation(m, inertial, base);
+    ADD_FAILURE() << "an excitation was optimised for a floating model";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("optimize_excitation()"));
+    EXPECT_THAT(e.what(), HasSubstr("floating joint 'root'"));
+  }
+  try {
     control::SemiParametricController(m, inertial, base,
                                       control::TrackingGains::uniform(m.nv(), 1.0, 1.0), nullptr);
     ADD_FAILURE() << "semi-parametric control was set up for a floating model";

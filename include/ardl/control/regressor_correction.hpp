@@ -21,7 +21,9 @@ using RegressorCorrection = learning::ParametricCorrection;
 /// one pass of regressor_times_derivatives, O(n d) per call. The function owns copies of the model,
 /// layout and base parameters and its workspace, which copies of the function share; a call
 /// does not allocate, and calls must not overlap (one thread per function and its copies).
-/// @throws InvalidArgumentError if the layout or the base parameters were made for another model.
+/// @throws InvalidArgumentError if the layout or the base parameters were made for another model;
+///         ModelError for a model with spherical or floating joints (x holds q coordinate by
+///         coordinate).
 RegressorCorrection regressor_correction(const Model& model, const ParameterLayout& layout,
                                          const BaseParameters& base);
 

@@ -64,7 +64,8 @@ double excitation_condition_number(const Model& model, const ParameterLayout& la
 /// options.iterations + 1 evaluations of excitation_condition_number() with
 /// options.condition_samples states, each after scaling the trial into the limits on a grid of
 /// 4000 points per period; allocates.
-/// @throws InvalidArgumentError for an option outside its range, DimensionError (layout, base).
+/// @throws InvalidArgumentError for an option outside its range, DimensionError (layout, base),
+///         ModelError for a model with spherical or floating joints.
 FourierTrajectory optimize_excitation(const Model& model, const ParameterLayout& layout,
                                       const BaseParameters& base, const ExcitationOptions& options = {});
 

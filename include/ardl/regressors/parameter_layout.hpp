@@ -17,16 +17,16 @@ namespace ardl {
 /// names "joint.Fv_x", "_y", "_z"), a floating joint six (its body twist, "joint.Fv_wx" ...
 /// "_vz"), as MuJoCo applies damping and armature per degree of freedom.
 struct JointParameterOptions {
-  bool viscous = false;   ///< a column Fv per joint: tau = Fv qd ("joint.Fv")
-  bool coulomb = false;   ///< a column Fc per joint: tau = Fc tanh(qd / width) ("joint.Fc")
-  bool offset = false;    ///< a column Fo per joint: tau = Fo ("joint.Fo")
-  bool armature = false;  ///< a column Ia per joint: tau = Ia qdd ("joint.Ia")
+  bool viscous = false;   ///< a column Fv per coordinate: tau = Fv qd ("joint.Fv")
+  bool coulomb = false;   ///< a column Fc per coordinate: tau = Fc tanh(qd / width) ("joint.Fc")
+  bool offset = false;    ///< a column Fo per coordinate: tau = Fo ("joint.Fo")
+  bool armature = false;  ///< a column Ia per coordinate: tau = Ia qdd ("joint.Ia")
   /// Width of the smooth sign tanh(qd / width) of the Coulomb column, in rad/s (m/s); positive
   /// and finite when `coulomb` is set.
   double coulomb_width = 0.01;
   /// One width per coordinate instead (size model.nv(), each positive and finite): the
   /// best-fit width of real joints differs several times between joints. Empty: coulomb_width
-  /// for every joint.
+  /// for every coordinate.
   std::vector<double> coulomb_widths;
 };
 
@@ -61,7 +61,7 @@ class ParameterLayout {
   int size() const { return static_cast<int>(names_.size()); }
   /// Number of inertial columns, 10 nb (the first ones).
   int num_inertial() const { return 10 * nb_; }
-  /// Number of per-joint columns per joint (0 to 4).
+  /// Number of per-joint columns per velocity coordinate (0 to 4).
   int per_joint() const { return per_joint_; }
   /// The options the layout was made with (default options for inertial()).
   const JointParameterOptions& options() const { return options_; }
@@ -106,7 +106,7 @@ class ParameterLayout {
   int offset_[4] = {-1, -1, -1, -1};  // position of Fv, Fc, Fo, Ia within a joint's group
   JointParameterOptions options_;
   std::vector<std::string> names_;
-  std::vector<double> widths_;  // per joint
+  std::vector<double> widths_;  // per velocity coordinate
   [[noreturn]] void throw_joint_index(const char* function, int joint) const;
 };
 

@@ -28,7 +28,8 @@ namespace ardl {
 /// columns are not used); its results are left as they were.
 /// @throws DimensionError if an argument or output has the wrong size, the layout was made for
 ///         another model, or ws was made for a model of another shape; NonFiniteError for NaN or
-///         infinity in q, qd, qdd or theta (unless ws.set_check_finite(false)).
+///         infinity in q, qd, qdd or theta (unless ws.set_check_finite(false));
+///         InvalidArgumentError for a quaternion in q that is not of unit norm.
 void regressor_times_derivatives(const Model& model, Workspace& ws, const ParameterLayout& layout,
                                  const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
                                  const VectorRef& theta, Eigen::Ref<Eigen::MatrixXd> dtau_dq,
