@@ -74,13 +74,12 @@ Eigen::VectorXd mass_normalized_adaptation_gains(const Model& model, const Param
   for (Eigen::Index k = 0; k < q.cols(); ++k) {
     const Eigen::VectorXd m = mass_matrix(model, ws, q.col(k)).diagonal();
     for (Eigen::Index j = 0; j < m.size(); ++j)
-      if (!(m[j] > 0.0)) {
-        int body = 0;  // the body whose joint has velocity coordinate j
-        while (body + 1 < model.num_bodies() && model.idx_vs()[body + 1] <= j) ++body;
-        throw PhysicalConsistencyError(std::string(fn) + "(): M(" + std::to_string(j) + ", " + std::to_string(j) +
-                                       ") = " + std::to_string(m[j]) + " at sample " + std::to_string(k) +
-                                       ": joint '" + model.body(body).joint_name + "' moves no mass");
-      }
+      if (!(m[j] > 0.0))
+        throw PhysicalConsistencyError(
+            std::string(fn) + "(): M(" + std::to_string(j) + ", " + std::to_string(j) + ") = " +
+            std::to_string(m[j]) + " at sample " + std::to_string(k) + ": joint '" +
+            model.body(ardl::detail::body_of_coordinate(model, static_cast<int>(j))).joint_name +
+            "' moves no mass");
     const Eigen::MatrixXd Yb = base.reduce(slotine_li_regressor(model, ws, layout, q.col(k), qd.col(k),
                                                                 qd.col(k), qdd.col(k)));
     scale += (m.cwiseInverse().asDiagonal() * Yb.cwiseAbs2()).colwise().sum().transpose();

@@ -25,6 +25,12 @@ void throw_non_unit_quaternion(const char* function, const char* argument, const
   throw InvalidArgumentError(s.str());
 }
 
+int body_of_coordinate(const Model& model, int v) {
+  int i = 0;
+  while (i + 1 < model.num_bodies() && model.idx_vs()[i + 1] <= v) ++i;
+  return i;
+}
+
 void throw_multi_dof_unsupported(const char* function, const Model& model, const char* what) {
   std::string joint;
   for (const Body& b : model.bodies())

@@ -78,6 +78,9 @@ inline void check_quaternions(const char* function, const char* argument, const 
     const char* function, const Model& model,
     const char* what = "supports revolute, continuous and prismatic joints only");
 
+/// The body whose joint has velocity coordinate v (0 <= v < model.nv()), for messages.
+int body_of_coordinate(const Model& model, int v);
+
 /// value > 0 and finite; InvalidArgumentError otherwise.
 inline void check_positive_finite(const char* function, const char* argument, double value) {
   if (!(value > 0.0 && std::isfinite(value)))

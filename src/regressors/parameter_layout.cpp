@@ -5,17 +5,11 @@
 
 #include "ardl/core/errors.hpp"
 #include "ardl/core/workspace.hpp"
+#include "../model/check_inputs.hpp"
 
 namespace ardl {
 
 namespace {
-
-/// The body whose joint has velocity coordinate v.
-int body_of_coordinate(const Model& model, int v) {
-  int i = 0;
-  while (i + 1 < model.num_bodies() && model.joint_model(i + 1).idx_v() <= v) ++i;
-  return i;
-}
 
 /// "" for a single-coordinate joint; "_x", "_y", "_z" for a spherical joint's body-frame angular
 /// velocity; "_wx" ... "_vz" for a floating joint's body twist (angular, then linear).
@@ -50,7 +44,7 @@ ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
   for (std::size_t j = 0; j < o.coulomb_widths.size(); ++j)
     if (!(o.coulomb_widths[j] > 0.0 && std::isfinite(o.coulomb_widths[j])))
       throw InvalidArgumentError(std::string(fn) + ": coulomb_widths[" + std::to_string(j) + "] (joint '" +
-                                 model.body(body_of_coordinate(model, static_cast<int>(j))).joint_name +
+                                 model.body(detail::body_of_coordinate(model, static_cast<int>(j))).joint_name +
                                  "') must be positive and finite");
   ParameterLayout l;
   l.widths_ = o.coulomb_widths.empty() ? std::vector<double>(model.nv(), o.coulomb_width) : o.coulomb_widths;

@@ -712,6 +712,13 @@ TEST(FloatingBase, DerivativesRefuseNonUnitQuaternions) {
   EXPECT_THROW(inverse_dynamics_derivatives(m, ws, neutral_configuration(m), v, v, wrong, dqd), DimensionError);
 }
 
+/// Entry `place` of every coordinate's group of joint columns in theta (the documented order:
+/// after the 10 nb inertial columns, per_joint() entries per velocity coordinate).
+Eigen::VectorXd joint_group(const ParameterLayout& layout, const Eigen::VectorXd& theta, int place) {
+  const int per = layout.per_joint(), n = layout.nv();
+  return theta.segment(layout.num_inertial(), per * n).reshaped(per, n).row(place).transpose();
+}
+
 TEST(FloatingBase, JointColumnsArePerVelocityCoordinate) {
   // Friction, offset and armature columns on every coordinate: three on a spherical joint, six on
   // the floating root, one on a hinge. Y theta is the rigid-body torque plus the joint terms on
@@ -737,10 +744,8 @@ TEST(FloatingBase, JointColumnsArePerVelocityCoordinate) {
     std::uniform_real_distribution<double> u(0.1, 1.0);
     Eigen::VectorXd theta = layout.parameters(m);
     for (int c = ni; c < layout.size(); ++c) theta[c] = u(rng);
-    const Eigen::VectorXd Fv = theta.segment(ni, 4 * n).reshaped(4, n).row(0).transpose();
-    const Eigen::VectorXd Fc = theta.segment(ni, 4 * n).reshaped(4, n).row(1).transpose();
-    const Eigen::VectorXd Fo = theta.segment(ni, 4 * n).reshaped(4, n).row(2).transpose();
-    const Eigen::VectorXd Ia = theta.segment(ni, 4 * n).reshaped(4, n).row(3).transpose();
+    const Eigen::VectorXd Fv = joint_group(layout, theta, 0), Fc = joint_group(layout, theta, 1);
+    const Eigen::VectorXd Fo = joint_group(layout, theta, 2), Ia = joint_group(layout, theta, 3);
     auto joint_terms = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xdd) {
       return Eigen::VectorXd(Fv.cwiseProduct(x) + Fc.cwiseProduct((x / 0.3).array().tanh().matrix()) + Fo +
                              Ia.cwiseProduct(xdd));
@@ -802,9 +807,8 @@ TEST(FloatingBase, FilteredRegressorWithJointColumnsOnAFloatingTree) {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u(0.1, 1.0);
   for (int c = ni; c < layout.size(); ++c) theta[c] = u(rng);
-  const Eigen::VectorXd Fv = theta.segment(ni, 3 * n).reshaped(3, n).row(0).transpose();
-  const Eigen::VectorXd Fo = theta.segment(ni, 3 * n).reshaped(3, n).row(1).transpose();
-  const Eigen::VectorXd Ia = theta.segment(ni, 3 * n).reshaped(3, n).row(2).transpose();
+  const Eigen::VectorXd Fv = joint_group(layout, theta, 0), Fo = joint_group(layout, theta, 1);
+  const Eigen::VectorXd Ia = joint_group(layout, theta, 2);
   Workspace ws(m);
   const double dt = 1e-3;
   FilteredRegressor filter(m, layout, 5.0, dt);
