@@ -43,7 +43,9 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
       ->delimiter(',')
       ->check(CLI::IsMember(kControllers))
       ->capture_default_str();
-  demo->add_option("--model", o.model, "URDF of the robot for ARDL")->check(CLI::ExistingFile)->capture_default_str();
+  demo->add_option("--model", o.model, "URDF of the robot for ARDL, or an MJCF (.xml) read through MuJoCo's "
+                                       "compiler (free and ball joints too; --mjcf then defaults to it)")
+      ->check(CLI::ExistingFile)->capture_default_str();
   demo->add_option("--mjcf", o.mjcf, "MJCF (or URDF) of the same robot for MuJoCo")
       ->check(CLI::ExistingFile)->capture_default_str();
   demo->add_option("-o,--output", o.output, "output folder")->capture_default_str();
@@ -171,6 +173,10 @@ CLI::App* add_identify_command(CLI::App& app, IdentifyOptions& o) {
   return identify;
 }
 
+bool is_mjcf_path(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
+}
+
 std::string demo_options_problem(const DemoOptions& o) {
   if (!(o.feedback_end > 0 && o.feedback_end < o.learning_end && o.learning_end < o.end))
     return "need 0 < --feedback-end < --learning-end < --end, got " + sig(o.feedback_end) + ", " +
@@ -214,6 +220,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     return fail(where + ": " + e.what() + " (see " + where + " --help)");
   }
   if (demo->parsed()) {
+    if (is_mjcf_path(result.demo.model) && demo->count("--mjcf") == 0) result.demo.mjcf = result.demo.model;
     if (const std::string problem = demo_options_problem(result.demo); !problem.empty())
       return fail("ardl demo: " + problem + " (see ardl demo --help)");
     result.command = CommandLine::Command::Demo;

@@ -4,6 +4,7 @@
 #include <ardl/learning/semi_parametric_gaussian_mixture.hpp>
 #include <ardl/learning/semi_parametric_rbf_network.hpp>
 #include <ardl/sim/experiment.hpp>
+#include <ardl/sim/mjcf.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -38,9 +39,9 @@ struct ReferenceSamples {
   Eigen::MatrixXd q, qd, qdd;
 };
 
-ReferenceSamples sample_reference(const sim::Trajectory& reference, double period, int n) {
-  const int count = 200;
-  ReferenceSamples r{Eigen::MatrixXd(n, count), Eigen::MatrixXd(n, count), Eigen::MatrixXd(n, count)};
+ReferenceSamples sample_reference(const sim::Trajectory& reference, double period) {
+  const int count = 200, nq = reference.configuration_size(), n = reference.size();
+  ReferenceSamples r{Eigen::MatrixXd(nq, count), Eigen::MatrixXd(n, count), Eigen::MatrixXd(n, count)};
   for (int k = 0; k < count; ++k) reference.evaluate(period * k / count, r.q.col(k), r.qd.col(k), r.qdd.col(k));
   return r;
 }
@@ -182,7 +183,7 @@ void print_table(const std::vector<sim::RunSummary>& runs) {
 
 int run_demo(const DemoOptions& o) {
   if (const std::string problem = demo_options_problem(o); !problem.empty()) throw InvalidArgumentError(problem);
-  const Model model = io::load_urdf(o.model);
+  const Model model = is_mjcf_path(o.model) ? sim::load_mjcf(o.model) : io::load_urdf(o.model);
   JointParameterOptions joint;
   joint.viscous = joint.coulomb = o.learn_friction;
   joint.coulomb_width = 0.05;
@@ -204,11 +205,12 @@ int run_demo(const DemoOptions& o) {
   to.seed = o.seed;
   const sim::FourierTrajectory reference(model, to);
 
-  const ReferenceSamples samples = sample_reference(reference, o.period, model.nv());
+  const ReferenceSamples samples = sample_reference(reference, o.period);
   const control::TrackingGains gains = tracking_gains(model, samples, 1.0 / o.rate_hz, o);
   std::filesystem::create_directories(o.output);
   if (!o.quiet)
-    std::cout << "ARDL demo: " << model.name() << " (" << model.nv() << " joints, " << base.size()
+    std::cout << "ARDL demo: " << model.name() << " (" << model.nv()
+              << (model.has_multi_dof_joints() ? " velocity coordinates, " : " joints, ") << base.size()
               << " base parameters), MuJoCo joint damping and friction loss "
               << (o.no_friction ? "off" : "on") << ", " << sig(o.rate_hz) << " Hz; feedback only "
               << "0-" << sig(o.feedback_end) << " s, learning to " << sig(o.learning_end)
@@ -216,6 +218,12 @@ int run_demo(const DemoOptions& o) {
   std::vector<sim::RunSummary> runs;
   bool all_completed = true;
   for (const std::string& name : o.controllers) {
+    // The residual models low-pass q coordinate by coordinate, which needs single-coordinate
+    // joints (SemiParametricController refuses the others).
+    if (model.has_multi_dof_joints() && name.rfind("semi_parametric", 0) == 0) {
+      if (!o.quiet) std::cout << "  skipped " << name << ": it needs single-coordinate joints\n";
+      continue;
+    }
     auto controller = make_controller(name, model, layout, base, theta_true, gains, samples, o);
     sim::ExperimentOptions eo;
     eo.feedback_end = o.feedback_end;

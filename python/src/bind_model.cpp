@@ -126,6 +126,9 @@ void bind_model(py::module_& m) {
   // Configuration-space operations (docs/conventions.md, "Configurations").
   m.def("neutral_configuration", [](const Model& model) { return to_numpy(neutral_configuration(model)); },
         py::arg("model"), "q with every joint at its zero (nq,)");
+  m.def("velocity_coordinate_names", &velocity_coordinate_names, py::arg("model"),
+        "a name per velocity coordinate (nv): the joint's, with _x/_y/_z on a spherical joint and "
+        "_wx ... _vz on a floating one");
   m.def(
       "integrate",
       [](const Model& model, const VectorArg& q, const VectorArg& v, double dt) {

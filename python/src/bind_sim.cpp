@@ -68,7 +68,7 @@ void bind_sim(py::module_& m) {
       .def(
           "evaluate",
           [](const FourierTrajectory& f, double t) {
-            Eigen::VectorXd q(f.size()), qd(f.size()), qdd(f.size());
+            Eigen::VectorXd q(f.configuration_size()), qd(f.size()), qdd(f.size());
             f.evaluate(t, q, qd, qdd);
             return py::make_tuple(q, qd, qdd);
           },

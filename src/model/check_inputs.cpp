@@ -25,6 +25,16 @@ void throw_non_unit_quaternion(const char* function, const char* argument, const
   throw InvalidArgumentError(s.str());
 }
 
+const char* coordinate_suffix(const JointModel& J, int c) {
+  static const char* const spherical[3] = {"_x", "_y", "_z"};
+  static const char* const floating[6] = {"_wx", "_wy", "_wz", "_vx", "_vy", "_vz"};
+  switch (J.type()) {
+    case JointType::Spherical: return spherical[c];
+    case JointType::Floating: return floating[c];
+    default: return "";
+  }
+}
+
 int body_of_coordinate(const Model& model, int v) {
   int i = 0;
   while (i + 1 < model.num_bodies() && model.idx_vs()[i + 1] <= v) ++i;

@@ -78,6 +78,11 @@ inline void check_quaternions(const char* function, const char* argument, const 
     const char* function, const Model& model,
     const char* what = "supports revolute, continuous and prismatic joints only");
 
+/// The suffix of velocity coordinate c of joint J in names: "" for a single-coordinate joint;
+/// "_x", "_y", "_z" for a spherical joint's body-frame angular velocity; "_wx" ... "_vz" for a
+/// floating joint's body twist (angular, then linear).
+const char* coordinate_suffix(const JointModel& J, int c);
+
 /// The body whose joint has velocity coordinate v (0 <= v < model.nv()), for messages.
 int body_of_coordinate(const Model& model, int v);
 

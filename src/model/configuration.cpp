@@ -299,4 +299,14 @@ Eigen::VectorXd normalize(const Model& model, const VectorRef& q) {
   return out;
 }
 
+std::vector<std::string> velocity_coordinate_names(const Model& model) {
+  std::vector<std::string> names;
+  names.reserve(static_cast<std::size_t>(model.nv()));
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& J = model.joint_model(i);
+    for (int c = 0; c < J.nv(); ++c) names.push_back(model.body(i).joint_name + detail::coordinate_suffix(J, c));
+  }
+  return names;
+}
+
 }  // namespace ardl

@@ -9,22 +9,6 @@
 
 namespace ardl {
 
-namespace {
-
-/// "" for a single-coordinate joint; "_x", "_y", "_z" for a spherical joint's body-frame angular
-/// velocity; "_wx" ... "_vz" for a floating joint's body twist (angular, then linear).
-std::string coordinate_suffix(const JointModel& J, int c) {
-  static const char* spherical[3] = {"_x", "_y", "_z"};
-  static const char* floating[6] = {"_wx", "_wy", "_wz", "_vx", "_vy", "_vz"};
-  switch (J.type()) {
-    case JointType::Spherical: return spherical[c];
-    case JointType::Floating: return floating[c];
-    default: return "";
-  }
-}
-
-}  // namespace
-
 // Beside ParameterLayout: the workspace (below the regressors) knows only the column count.
 Workspace::Workspace(const Model& model, const ParameterLayout& layout) : Workspace(model, layout.size()) {}
 
@@ -60,7 +44,7 @@ ParameterLayout ParameterLayout::with_joint_parameters(const Model& model,
     const JointModel& J = model.joint_model(i);
     for (int c = 0; c < J.nv(); ++c)
       for (int k = 0; k < 4; ++k)
-        if (on[k]) l.names_.push_back(model.body(i).joint_name + "." + suffix[k] + coordinate_suffix(J, c));
+        if (on[k]) l.names_.push_back(model.body(i).joint_name + "." + suffix[k] + detail::coordinate_suffix(J, c));
   }
   return l;
 }

@@ -8,7 +8,7 @@
 #include <limits>
 #include <system_error>
 
-#include "../model/check_inputs.hpp"
+#include "ardl/model/configuration.hpp"
 #include "csv_writer.hpp"
 #include "phase_statistics.hpp"
 
@@ -64,11 +64,14 @@ void write_parameters_csv(const std::string& path, const control::Controller& co
   if (!os) throw Error("cannot write " + path);
 }
 
-void write_header(detail::CsvWriter& csv, int n, Eigen::Index parameters) {
+/// q and q_d have nq columns, the other groups nv.
+void write_header(detail::CsvWriter& csv, int nq, int nv, Eigen::Index parameters) {
   csv.field("t");
   csv.field("phase");
-  for (const char* group : {"q", "qd", "q_d", "qd_d", "e", "ed", "tau_ff", "tau_fb", "tau"})
+  for (const char* group : {"q", "qd", "q_d", "qd_d", "e", "ed", "tau_ff", "tau_fb", "tau"}) {
+    const int n = group == std::string("q") || group == std::string("q_d") ? nq : nv;
     for (int j = 0; j < n; ++j) csv.field((std::string(group) + "_" + std::to_string(j)).c_str());
+  }
   for (Eigen::Index i = 0; i < parameters; ++i) csv.field(("theta_" + std::to_string(i)).c_str());
   csv.end_row();
 }
@@ -83,19 +86,33 @@ void check_output_size(const char* what, const Eigen::VectorXd& v, int n) {
                          std::to_string(v.size()) + ", expected " + std::to_string(n));
 }
 
+/// e = q - q_d on single-coordinate joints (as the controllers, without wrapping continuous
+/// joints), difference(q_d, q) on spherical and floating ones; no allocation.
+void position_error(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& q_d, Eigen::VectorXd& e) {
+  if (!model.has_multi_dof_joints()) {
+    e = q - q_d;
+    return;
+  }
+  difference_into(model, q_d, q, e);
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const JointModel& J = model.joint_model(i);
+    if (J.single_dof()) e[J.idx_v()] = q[J.idx_q()] - q_d[J.idx_q()];
+  }
+}
+
 }  // namespace
 
 RunSummary run_experiment(Simulation& sim, control::Controller& controller, const Trajectory& reference,
                           const ExperimentOptions& o, const Eigen::VectorXd* theta_true,
                           const std::function<void(double)>& progress) {
-  // The errors, logs and summaries are per joint coordinate: q - q_d needs nq = nv.
-  if (sim.model().has_multi_dof_joints())
-    ardl::detail::throw_multi_dof_unsupported("run_experiment", sim.model());
-  const int n = sim.nv();
+  const Model& model = sim.model();
+  const int n = sim.nv(), nq = sim.nq();
   const double rate = sim.options().control_rate_hz;
-  if (reference.size() != n)
+  if (reference.size() != n || reference.configuration_size() != nq)
     throw DimensionError("run_experiment: the trajectory has " + std::to_string(reference.size()) +
-                         " joints, the simulation " + std::to_string(n));
+                         " velocity and " + std::to_string(reference.configuration_size()) +
+                         " configuration coordinates, the simulation " + std::to_string(n) + " and " +
+                         std::to_string(nq));
   // Phase p covers ticks [phase_begin[p], phase_begin[p + 1]).
   const long long phase_begin[4] = {0, ticks("feedback_end", o.feedback_end, rate),
                                     ticks("learning_end", o.learning_end, rate), ticks("end", o.end, rate)};
@@ -125,7 +142,7 @@ RunSummary run_experiment(Simulation& sim, control::Controller& controller, cons
   run.controller = controller.name();
   run.control_rate_hz = rate;
   run.log_rate_hz = o.log_rate_hz;
-  run.joints = sim.model().joint_names();
+  run.joints = velocity_coordinate_names(model);
 
   detail::CsvWriter csv;
   std::string summary_path;
@@ -140,12 +157,12 @@ RunSummary run_experiment(Simulation& sim, control::Controller& controller, cons
     summary_path = stem + "_summary.json";
     write_parameters_csv(run.parameters_path, controller, theta_true);
     csv.open(run.csv_path);
-    write_header(csv, n, theta.size());
+    write_header(csv, nq, n, theta.size());
     csv.flush();
   }
 
   // The tick's measurement is copied: sim.q() and sim.qd() change with the step, before logging.
-  Eigen::VectorXd q(n), qd(n), q_d(n), qd_d(n), qdd_d(n), e(n), ed(n), ff(n), fb(n), applied(n);
+  Eigen::VectorXd q(nq), qd(n), q_d(nq), qd_d(n), qdd_d(n), e(n), ed(n), ff(n), fb(n), applied(n);
   reference.evaluate(0.0, q_d, qd_d, qdd_d);
   sim.reset(q_d, qd_d);
 
@@ -171,7 +188,7 @@ RunSummary run_experiment(Simulation& sim, control::Controller& controller, cons
     q = sim.q();
     qd = sim.qd();
     reference.evaluate(t, q_d, qd_d, qdd_d);
-    e = q - q_d;
+    position_error(model, q, q_d, e);
     ed = qd - qd_d;
     Eigen::Index worst = 0;
     if (e.cwiseAbs().maxCoeff(&worst) > o.divergence_threshold) {

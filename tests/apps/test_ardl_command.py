@@ -121,6 +121,28 @@ for name, run_ in runs.items():
                   f"{name} {phase['name']}: feed-forward not zero")
 check("composite_adaptive" in r.stdout and "param. error" in r.stdout, "comparison table printed")
 
+# A floating robot from its MJCF (the free-flying arm of the tests: free, hinge and ball joints):
+# the semi-parametric controllers are skipped with a note, the others run on the group errors;
+# the CSV has nq columns for q and q_d, nv for the rest, named per velocity coordinate.
+space_robot = pathlib.Path(__file__).resolve().parent.parent / "data" / "mjcf" / "space_robot.xml"
+out = work / "floating"
+r = run("demo", "--model", str(space_robot), "-c", "composite_adaptive,semi_parametric_rbf_network",
+        "--amplitude", "0.2", "--feedback-end", "1", "--learning-end", "3", "--end", "4", "-o", str(out))
+check(r.returncode == 0, f"floating demo exit code {r.returncode}: {r.stderr}")
+check("skipped semi_parametric_rbf_network" in r.stdout and "11 velocity coordinates" in r.stdout,
+      f"floating demo output: {r.stdout!r}")
+summary = json.loads((out / "summary.json").read_text())["runs"]
+check([run_["controller"] for run_ in summary] == ["composite_adaptive"], f"floating runs {summary}")
+run_ = summary[0]
+check(run_["status"] == "completed", f"floating demo: {run_['status']}")
+check(run_["joints"][:2] == ["base_wx", "base_wy"] and run_["joints"][-1] == "wrist_z" and len(run_["joints"]) == 11,
+      f"floating demo coordinates {run_['joints']}")
+with open(run_["csv"], newline="") as f:
+    header = next(csv.reader(f))
+check("q_12" in header and "q_d_12" in header and "q_13" not in header and "e_10" in header and "e_11" not in header,
+      "floating demo CSV: q with nq = 13 columns, e with nv = 11")
+check((out / "composite_adaptive_all_joints.png").stat().st_size > 10000, "floating demo plot")
+
 # identify on bad input: one line naming what is wrong; 2 for options, 1 for the data.
 r = run("identify", "/nonexistent.csv")
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"identify missing file: {r.stderr!r}")

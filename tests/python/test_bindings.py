@@ -55,6 +55,8 @@ class Dynamics(unittest.TestCase):
     def test_floating_base(self):
         m = ardl.load_urdf(str(MODELS / "kuka_lwr4.urdf"), root_joint="floating")
         self.assertEqual((m.nq, m.nv, m.has_multi_dof_joints), (14, 13, True))
+        names = ardl.velocity_coordinate_names(m)
+        self.assertEqual((len(names), names[0], names[5], names[6]), (13, "root_joint_wx", "root_joint_vz", "lwr_joint_1"))
         ws = ardl.Workspace(m)
         q = ardl.neutral_configuration(m)
         np.testing.assert_array_equal(q[3:7], [0, 0, 0, 1])  # quaternion (x, y, z, w)
@@ -79,6 +81,18 @@ class Dynamics(unittest.TestCase):
             ardl.mass_matrix(m, ws, q)
         with self.assertRaises(ardl.InvalidArgumentError):
             ardl.load_urdf(str(MODELS / "kuka_lwr4.urdf"), root_joint="planar")
+        if hasattr(ardl, "FourierTrajectory"):
+            # The experiment's reference on the floating LWR: q_d of size nq with a unit quaternion,
+            # qd_d the body velocity of the motion (central differences through difference()).
+            options = ardl.FourierTrajectoryOptions()
+            options.max_amplitude = 0.3
+            reference = ardl.FourierTrajectory(m, options)
+            q_d, qd_d, qdd_d = reference.evaluate(1.3)
+            self.assertEqual((q_d.shape, qd_d.shape, qdd_d.shape), ((m.nq,), (m.nv,), (m.nv,)))
+            self.assertAlmostEqual(np.linalg.norm(q_d[3:7]), 1.0, delta=1e-15)
+            h = 1e-5
+            rate = ardl.difference(m, reference.evaluate(1.3 - h)[0], reference.evaluate(1.3 + h)[0]) / (2 * h)
+            np.testing.assert_allclose(rate, qd_d, atol=1e-8)
 
     def test_forward_dynamics_inverts_inverse_dynamics(self):
         q, qd, qdd = random_state(self.model, self.rng)

@@ -17,6 +17,7 @@
 #include "ardl/control/computed_torque_controller.hpp"
 #include "ardl/control/direct_adaptive_controller.hpp"
 #include "ardl/control/feedback_controller.hpp"
+#include "ardl/sim/experiment.hpp"
 #include "ardl/sim/mjcf.hpp"
 #include "sim_test_support.hpp"
 
@@ -293,10 +294,86 @@ TEST(FloatingBaseControl, ControllersTrackAFreeFlyingArmInMujoco) {
   EXPECT_LT(composite_parameters, 0.1 * wrong_parameters);
 }
 
+TEST(FloatingBaseControl, RunExperimentAdaptsOnAFreeFlyingArm) {
+  // The experiment runner on the space robot: a Fourier reference on the group (base, hinges
+  // and ball), feedback only for 1 s, composite adaptation from a model 30 % too light to 9 s,
+  // frozen to 10 s; beside it the light model and the true one, fixed, through the same runs.
+  const Model& model = space_robot().model;
+  sim::Simulation simulation(model, space_robot().path, rigid_options());
+  const ParameterLayout layout = ParameterLayout::inertial(model);
+  const BaseParameters base = compute_base_parameters(model, layout);
+  const Eigen::VectorXd theta_true = base.project(layout.parameters(model));
+  sim::FourierTrajectoryOptions to;
+  to.max_amplitude = 0.3;
+  to.period = 4.0;
+  to.center = simulation.true_q();
+  const sim::FourierTrajectory reference(model, to);
+  // K_D = 10 M_ii(q_c): a feedback bandwidth of 10 1/s on the heavy base as on the wrist, so
+  // that the error left by the feedback-only second decays within the learning window.
+  Workspace ws(model);
+  control::TrackingGains gains = control::TrackingGains::uniform(model.nv(), 5.0, 1.0);
+  gains.kd = 10.0 * mass_matrix(model, ws, to.center).diagonal();
+  control::CompositeAdaptiveOptions co;
+  co.initial_estimate = 0.7 * theta_true;
+  co.p0 = 10.0;
+  control::CompositeAdaptiveController composite(model, layout, base, gains, co);
+  sim::ExperimentOptions eo;
+  eo.feedback_end = 1.0;
+  eo.learning_end = 9.0;
+  eo.end = 10.0;
+  eo.output_dir = ::testing::TempDir() + "floating_experiment";
+  const sim::RunSummary run = sim::run_experiment(simulation, composite, reference, eo, &theta_true);
+  ASSERT_TRUE(run.completed) << run.status;
+  ASSERT_EQ(run.phases.size(), 3u);
+  EXPECT_EQ(run.joints, velocity_coordinate_names(model));
+  EXPECT_EQ(run.joints.front(), "base_wx");
+  EXPECT_EQ(run.joints.back(), "wrist_z");
+  // The light model fixed, through the same protocol.
+  control::ComputedTorqueController light(model, layout, base, co.initial_estimate, gains);
+  sim::ExperimentOptions quiet = eo;
+  quiet.output_dir.clear();
+  const sim::RunSummary light_run = sim::run_experiment(simulation, light, reference, quiet, &theta_true);
+  ASSERT_TRUE(light_run.completed) << light_run.status;
+  control::ComputedTorqueController exact(model, layout, base, theta_true, gains);
+  const sim::RunSummary exact_run = sim::run_experiment(simulation, exact, reference, quiet, &theta_true);
+  const double exact_error = exact_run.phases[2].rms_position_error_all;
+  const sim::PhaseSummary &feedback = run.phases[0], &frozen = run.phases[2];
+  const double light_error = light_run.phases[2].rms_position_error_all;
+  std::printf("[ space robot ] run_experiment, composite: RMS |e| %.2e (feedback only) -> %.2e "
+              "(frozen; the light model fixed %.2e, the true one %.2e), parameter error %.3f -> %.3f\n",
+              feedback.rms_position_error_all, frozen.rms_position_error_all, light_error, exact_error,
+              feedback.parameter_error, frozen.parameter_error);
+  // The true model leaves the zero-order hold of the torque; the adapted one comes within a
+  // few times that, far below the light model it started from.
+  EXPECT_LT(exact_error, 2e-4);
+  EXPECT_LT(frozen.rms_position_error_all, 0.05 * feedback.rms_position_error_all);
+  EXPECT_LT(frozen.rms_position_error_all, 0.1 * light_error);
+  EXPECT_LT(frozen.parameter_error, 0.1 * feedback.parameter_error);
+  // The log: q and q_d with nq columns, the other groups with nv; e is the group error
+  // difference(q_d, q), read back from the row's own q and q_d.
+  const CsvTable csv = read_csv(run.csv_path);
+  const int nq = model.nq(), nv = model.nv();
+  ASSERT_EQ(static_cast<int>(csv.header.size()), 2 + 2 * nq + 7 * nv + static_cast<int>(base.size()));
+  csv.column("q_" + std::to_string(nq - 1));
+  csv.column("tau_" + std::to_string(nv - 1));
+  double worst = 0.0;
+  for (std::size_t row = 0; row < csv.rows.size(); row += 97) {
+    Eigen::VectorXd q(nq), q_d(nq), e(nv);
+    for (int j = 0; j < nq; ++j) {
+      q[j] = csv.number(row, "q_" + std::to_string(j));
+      q_d[j] = csv.number(row, "q_d_" + std::to_string(j));
+    }
+    for (int j = 0; j < nv; ++j) e[j] = csv.number(row, "e_" + std::to_string(j));
+    worst = std::max(worst, (e - difference(model, q_d, q)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(FloatingBaseControl, JointSpaceToolsRefuseFloatingModels) {
   const Model& model = space_robot().model;
   sim::Simulation simulation(model, space_robot().path, rigid_options());
   control::FeedbackController feedback(model, control::TrackingGains::uniform(model.nv(), 1.0, 1.0));
+  // A trajectory of nv configuration coordinates where nq are due.
   struct Hold : sim::Trajectory {
     Eigen::VectorXd q;
     int size() const override { return static_cast<int>(q.size()); }
@@ -305,16 +382,14 @@ TEST(FloatingBaseControl, JointSpaceToolsRefuseFloatingModels) {
       q_d = q, qd_d.setZero(), qdd_d.setZero();
     }
   } hold;
-  hold.q = simulation.true_q();
+  hold.q = Eigen::VectorXd::Zero(model.nv());
   try {
     sim::run_experiment(simulation, feedback, hold, sim::ExperimentOptions{});
-    ADD_FAILURE() << "run_experiment ran a floating model";
-  } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("run_experiment(): supports revolute"));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("floating joint 'base'"));
+    ADD_FAILURE() << "run_experiment took a trajectory of nv configuration coordinates";
+  } catch (const DimensionError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the simulation 11 and 13"));
   }
   EXPECT_THROW(sim::compare_with_mujoco(model, space_robot().path), ModelError);
-  EXPECT_THROW(sim::FourierTrajectory{model}, ModelError);
   // A quaternion off the unit sphere in q or q_d is named, not tracked.
   Eigen::VectorXd q = simulation.true_q();
   q[6] *= 1.01;

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -77,5 +79,11 @@ Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng);
 /// is. Throws DimensionError for a wrong size, NonFiniteError for a NaN or infinite entry and
 /// InvalidArgumentError for a quaternion of norm below 1e-6 (no rotation).
 Eigen::VectorXd normalize(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// A name per velocity coordinate (size nv, in velocity order): the joint's name for a
+/// single-coordinate joint; "<joint>_x", "_y", "_z" for a spherical joint (its body-frame
+/// angular velocity); "<joint>_wx", "_wy", "_wz", "_vx", "_vy", "_vz" for a floating joint (its
+/// body twist, angular then linear). Allocates.
+std::vector<std::string> velocity_coordinate_names(const Model& model);
 
 }  // namespace ardl

@@ -45,13 +45,19 @@ struct ExperimentOptions {
 /// CSV (one row every control_rate / log_rate ticks, numbers as the shortest text that reads back
 /// exactly), columns:
 /// @code{.unparsed}
-///   t, phase (feedback | learning | frozen), then for each j = 0..nv-1 in ARDL joint order, in
-///   groups: q_j, qd_j, q_d_j, qd_d_j, e_j = q_j - q_d_j, ed_j = qd_j - qd_d_j,
-///   tau_ff_j, tau_fb_j (the feed-forward and feedback parts of the applied torque: tau_ff = 0
-///   in the feedback-only window), tau_j (the torque the simulation applied: tau_ff + tau_fb,
-///   clipped when the simulation clips), then theta_0.. (controller.parameters() after the
-///   tick's learning step). q and qd are the measured values.
+///   t, phase (feedback | learning | frozen), then in groups: q_j and q_d_j for each
+///   configuration coordinate j = 0..nq-1, qd_j, qd_d_j, e_j, ed_j, tau_ff_j, tau_fb_j, tau_j
+///   for each velocity coordinate j = 0..nv-1 (ARDL's order; nq = nv without spherical and
+///   floating joints), then theta_0.. (controller.parameters() after the tick's learning step).
+///   e = q - q_d (difference(q_d, q) on spherical and floating joints: the rotation, and the
+///   motion in the desired body frame, that takes q_d to q), ed = qd - qd_d (on spherical and
+///   floating joints the difference of the body velocities, each in its own body's frame),
+///   tau_ff and tau_fb the feed-forward and feedback parts of the applied torque (tau_ff = 0 in
+///   the feedback-only window), tau the torque the simulation applied (tau_ff + tau_fb, clipped
+///   when the simulation clips). q and qd are the measured values.
 /// @endcode
+/// RunSummary::joints names the velocity coordinates (velocity_coordinate_names()), and the
+/// phase figures are per velocity coordinate.
 /// `<run_name>_parameters.csv`: index,name,true_value (true_value empty when theta_true is
 /// null).
 /// The CSV is flushed every second of logged time and when the run ends.
@@ -66,14 +72,13 @@ struct ExperimentOptions {
 ///
 /// @param sim the simulation (its model and options decide nv and the control rate)
 /// @param controller any Controller of the same robot; reset and run in place
-/// @param reference the desired trajectory q_d(t) (size() = sim.nv())
+/// @param reference the desired trajectory q_d(t) (size() = sim.nv(), configuration_size() =
+///        sim.nq())
 /// @param options phase times, logging and output files
 /// @param theta_true the true parameters in the controller's parameterisation (nullptr:
 ///        unknown) for PhaseSummary::parameter_error.
 /// @param progress called with the fraction of the run done, about 200 times per run.
-/// @throws ModelError for a model with spherical or floating joints (the logs are per joint
-///         coordinate: drive such a model with Simulation and a Controller directly),
-///         InvalidArgumentError (phase times, log rate, divergence_threshold not positive),
+/// @throws InvalidArgumentError (phase times, log rate, divergence_threshold not positive),
 ///         DimensionError (sizes of the trajectory, the controller's outputs or theta_true; a
 ///         DimensionError from the controller is passed on), Error (a file cannot be written);
 ///         std::filesystem::filesystem_error if output_dir cannot be created.

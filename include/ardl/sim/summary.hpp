@@ -10,8 +10,8 @@
 namespace ardl::sim {
 
 /// Statistics of one phase of a run, computed from the rows logged in that phase (so that they
-/// can be recomputed from the CSV): per joint (size nv) and over all joints ("all": RMS over
-/// every joint and row, max over every joint and row).
+/// can be recomputed from the CSV): per velocity coordinate (size nv) and over all of them
+/// ("all": RMS over every coordinate and row, max over every coordinate and row).
 struct PhaseSummary {
   std::string name;      ///< "feedback", "learning" or "frozen"
   double start = 0.0;    ///< s
@@ -19,15 +19,17 @@ struct PhaseSummary {
   bool completed = false;  ///< false if the run stopped inside this phase
   int rows = 0;          ///< logged rows the figures come from
   ///@{
-  /// RMS and maximum of |q - q_d| per joint (size nv), rad or m.
+  /// RMS and maximum of |e| per velocity coordinate (size nv; e as in run_experiment's CSV),
+  /// rad or m.
   Eigen::VectorXd rms_position_error, max_position_error;
   ///@}
   ///@{
-  /// RMS and maximum of |qd - qd_d| per joint (size nv).
+  /// RMS and maximum of |qd - qd_d| per velocity coordinate (size nv).
   Eigen::VectorXd rms_velocity_error, max_velocity_error;
   ///@}
   ///@{
-  /// RMS of the feedback and feed-forward parts of the applied torque per joint (size nv).
+  /// RMS of the feedback and feed-forward parts of the applied torque per velocity coordinate
+  /// (size nv).
   Eigen::VectorXd rms_feedback, rms_feedforward;
   ///@}
   ///@{
@@ -67,7 +69,9 @@ struct RunSummary {
   /// The control rate of the simulation and the rate of the CSV rows, in Hz.
   double control_rate_hz = 0.0, log_rate_hz = 0.0;
   ///@}
-  std::vector<std::string> joints;  ///< joint names in ARDL joint order (the CSV's j indices)
+  /// Names of the velocity coordinates (velocity_coordinate_names(): the joint names when every
+  /// joint has one coordinate), in ARDL's order: the CSV's j indices of the nv-sized groups.
+  std::vector<std::string> joints;
   ///@{
   /// The CSV log and the parameter names file; empty when nothing was written.
   std::string csv_path, parameters_path;
