@@ -1,5 +1,6 @@
 #include "command_line.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -174,7 +175,10 @@ CLI::App* add_identify_command(CLI::App& app, IdentifyOptions& o) {
 }
 
 bool is_mjcf_path(const std::string& path) {
-  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
+  if (path.size() < 4) return false;
+  std::string ending = path.substr(path.size() - 4);
+  for (char& c : ending) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ending == ".xml";
 }
 
 std::string demo_options_problem(const DemoOptions& o) {

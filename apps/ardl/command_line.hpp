@@ -39,7 +39,7 @@ CLI::App* add_identify_command(CLI::App& app, IdentifyOptions& options);
 /// Parses argv (argv[0] is the program name) with the defaults the program uses.
 CommandLine parse_command_line(int argc, const char* const* argv);
 
-/// Whether `path` names an MJCF file (ends in ".xml"): `ardl demo --model` loads it through
+/// Whether `path` names an MJCF file (ends in ".xml", any case): `ardl demo --model` loads it through
 /// MuJoCo's compiler instead of the URDF parser.
 bool is_mjcf_path(const std::string& path);
 

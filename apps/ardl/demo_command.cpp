@@ -198,7 +198,7 @@ int run_demo(const DemoOptions& o) {
   so.qd_noise_std = o.qd_noise;
   so.tau_noise_std = o.tau_noise;
   so.seed = o.seed;
-  sim::Simulation simulation(model, o.mjcf, so);
+  sim::Simulation simulation(model, o.mjcf.empty() && is_mjcf_path(o.model) ? o.model : o.mjcf, so);
   sim::FourierTrajectoryOptions to;
   to.period = o.period;
   to.max_amplitude = o.amplitude;

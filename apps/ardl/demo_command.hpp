@@ -12,8 +12,11 @@ struct DemoOptions {
   std::vector<std::string> controllers{"feedback", "computed_torque", "direct_adaptive",
                                        "composite_adaptive", "semi_parametric_rbf_network",
                                        "semi_parametric_gaussian_mixture"};
-  std::string model;  ///< URDF for ARDL
-  std::string mjcf;   ///< MJCF (or URDF) for MuJoCo
+  /// URDF for ARDL, or an MJCF (a path ending in .xml, any case) read through MuJoCo's compiler.
+  std::string model;
+  /// MJCF (or URDF) for MuJoCo; empty: `model` when that is an MJCF (the command line also
+  /// makes --mjcf default to an MJCF --model).
+  std::string mjcf;
   std::string output = "ardl_demo_output";
   double feedback_end = 16, learning_end = 96, end = 112;  ///< s
   double rate_hz = 1000, log_rate_hz = 100;
@@ -29,7 +32,7 @@ struct DemoOptions {
   double sample_cutoff_hz = 0.0;         ///< semi-parametric: low-pass of the learning samples (0: none)
   std::string residual_input = "desired";  ///< semi-parametric: where the residual model is evaluated
   double period = 10.0;                  ///< reference period, s
-  double amplitude = 0.5;                ///< largest |q_d - centre| per joint, rad
+  double amplitude = 0.5;                ///< largest |q_d - centre| per series, rad or m
   double q_noise = 0, qd_noise = 0, tau_noise = 0;
   unsigned seed = 1;
   bool no_friction = false;              ///< MuJoCo joint damping and friction loss off

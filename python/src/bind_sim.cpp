@@ -72,7 +72,8 @@ void bind_sim(py::module_& m) {
             f.evaluate(t, q, qd, qdd);
             return py::make_tuple(q, qd, qdd);
           },
-          py::arg("t"), "(q_d, qd_d, qdd_d) at time t");
+          py::arg("t"), "(q_d, qd_d, qdd_d) at time t: q_d of size nq, qd_d the velocity (nv; the "
+                        "body velocity on spherical and floating joints) and qdd_d its rate");
 
   py::class_<MujocoParity>(m, "MujocoParity")
       .def_readonly("samples", &MujocoParity::samples)
@@ -90,10 +91,9 @@ void bind_sim(py::module_& m) {
         return load_mjcf(path, o);
       },
       py::arg("path"), py::kw_only(), py::arg("strict") = false,
-      "Loads an MJCF file through MuJoCo's compiler (hinge and slide joints; bodies, inertias, "
-      "limits, damping, friction loss, armature and sites as MuJoCo compiled them). Raises "
-      "ModelError naming what ARDL cannot represent (free and ball joints, tendons, equality "
-      "constraints).");
+      "Loads an MJCF file through MuJoCo's compiler (hinge, slide, ball and free joints; bodies, "
+      "inertias, limits, damping, friction loss, armature and sites as MuJoCo compiled them). "
+      "Raises ModelError naming what ARDL cannot represent (tendons, equality constraints).");
 }
 
 }  // namespace ardl::python

@@ -118,8 +118,11 @@ FourierTrajectory::FourierTrajectory(const Model& model, Eigen::VectorXd center,
   const char* fn = "FourierTrajectory";
   if (center_.size() != model.nq() || amplitude_.rows() != model.nv() || phase_.rows() != model.nv() ||
       phase_.cols() != amplitude_.cols())
-    throw DimensionError(std::string(fn) + ": center must have size nq = " + std::to_string(model.nq()) +
-                         ", amplitude and phase both nv x K, nv = " + std::to_string(model.nv()));
+    throw DimensionError(std::string(fn) + ": center has size " + std::to_string(center_.size()) +
+                         ", amplitude " + std::to_string(amplitude_.rows()) + " x " +
+                         std::to_string(amplitude_.cols()) + ", phase " + std::to_string(phase_.rows()) +
+                         " x " + std::to_string(phase_.cols()) + "; expected nq = " +
+                         std::to_string(model.nq()) + " and nv x K with nv = " + std::to_string(model.nv()));
   if (!std::isfinite(w0) || !center_.allFinite() || !amplitude_.allFinite() || !phase_.allFinite())
     throw InvalidArgumentError(std::string(fn) + ": coefficients and w0 must be finite");
   detail::check_quaternions(fn, "center", center_.data(), model);

@@ -27,8 +27,8 @@ TEST(SimNoAllocation, StepAndReferenceDoNotAllocate) {
   EXPECT_GT(allocations_during([] { Eigen::VectorXd x(100); x.setZero(); }), 0);  // it counts
 }
 
-// The floating-base loop: the simulation's coordinate maps (free and ball joints, position noise
-// through integrate()) and the controllers' group errors.
+// The floating-base loop: the Fourier reference on the group, the simulation's coordinate maps
+// (free and ball joints, position noise through integrate()) and the controllers' group errors.
 TEST(SimNoAllocation, FloatingRobotStepAndControllersDoNotAllocate) {
   const std::string path = space_robot_mjcf();
   const Model model = sim::load_mjcf(path);
@@ -45,9 +45,14 @@ TEST(SimNoAllocation, FloatingRobotStepAndControllersDoNotAllocate) {
                                              base.project(layout.parameters(model)), gains);
   const Eigen::VectorXd q_d = simulation.true_q(), zero = Eigen::VectorXd::Zero(model.nv());
   Eigen::VectorXd qd_d = Eigen::VectorXd::Constant(model.nv(), 0.1);
+  sim::FourierTrajectoryOptions to;
+  to.max_amplitude = 0.3;
+  const sim::FourierTrajectory reference(model, to);
+  Eigen::VectorXd reference_q(model.nq()), reference_qd(model.nv()), reference_qdd(model.nv());
   simulation.step(zero);
   const long n = allocations_during([&] {
     for (int k = 0; k < 100; ++k) {
+      reference.evaluate(0.001 * k, reference_q, reference_qd, reference_qdd);
       computed.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
       adaptive.compute(0.001 * k, simulation.q(), simulation.qd(), q_d, qd_d, zero);
       adaptive.learn(simulation.tau());

@@ -143,7 +143,10 @@ TEST(FourierTrajectory, SphericalAndFloatingJointsMoveOnTheirGroups) {
   o.period = 5.0;
   std::mt19937_64 rng(3);
   o.center = random_configuration(model, rng);
+  o.center.segment<4>(9) *= 1.0 + 5e-7;  // within kQuaternionNormTolerance: rescaled
   const FourierTrajectory tr(model, o);
+  EXPECT_NEAR(tr.center().segment<4>(9).norm(), 1.0, 1e-15);
+  o.center.segment<4>(9).normalize();
   ASSERT_EQ(tr.configuration_size(), model.nq());
   ASSERT_EQ(tr.size(), model.nv());
   EXPECT_LT((tr.center() - o.center).cwiseAbs().maxCoeff(), 1e-15);  // quaternions rescaled
@@ -197,6 +200,9 @@ TEST(FourierTrajectory, SphericalAndFloatingJointsMoveOnTheirGroups) {
   EXPECT_THROW(FourierTrajectory(model, o), InvalidArgumentError);
   o.center = Eigen::VectorXd::Zero(nv);  // nv entries where nq are due
   EXPECT_THROW(FourierTrajectory(model, o), DimensionError);
+  o.center = still.center();
+  o.center[7] = std::nan("");
+  EXPECT_THROW(FourierTrajectory(model, o), InvalidArgumentError);
   EXPECT_THROW(tr.evaluate(0.0, v, v, a), DimensionError);
   // Without position or velocity limits the ball and the base need max_amplitude.
   EXPECT_THROW(FourierTrajectory{model}, InvalidArgumentError);

@@ -45,10 +45,10 @@ struct ExperimentOptions {
 /// CSV (one row every control_rate / log_rate ticks, numbers as the shortest text that reads back
 /// exactly), columns:
 /// @code{.unparsed}
-///   t, phase (feedback | learning | frozen), then in groups: q_j and q_d_j for each
-///   configuration coordinate j = 0..nq-1, qd_j, qd_d_j, e_j, ed_j, tau_ff_j, tau_fb_j, tau_j
-///   for each velocity coordinate j = 0..nv-1 (ARDL's order; nq = nv without spherical and
-///   floating joints), then theta_0.. (controller.parameters() after the tick's learning step).
+///   t, phase (feedback | learning | frozen), then in groups, in this order: q_j (j < nq), qd_j
+///   (j < nv), q_d_j (j < nq), then qd_d_j, e_j, ed_j, tau_ff_j, tau_fb_j, tau_j (j < nv), in
+///   ARDL's coordinate order (nq = nv without spherical and floating joints), then theta_0..
+///   (controller.parameters() after the tick's learning step).
 ///   e = q - q_d (difference(q_d, q) on spherical and floating joints: the rotation, and the
 ///   motion in the desired body frame, that takes q_d to q), ed = qd - qd_d (on spherical and
 ///   floating joints the difference of the body velocities, each in its own body's frame),
@@ -78,7 +78,9 @@ struct ExperimentOptions {
 /// @param theta_true the true parameters in the controller's parameterisation (nullptr:
 ///        unknown) for PhaseSummary::parameter_error.
 /// @param progress called with the fraction of the run done, about 200 times per run.
-/// @throws InvalidArgumentError (phase times, log rate, divergence_threshold not positive),
+/// @throws InvalidArgumentError (phase times, log rate, divergence_threshold not positive; a
+///         quaternion of the reference's q_d off the unit sphere), NonFiniteError (a NaN or
+///         infinite q_d from the reference),
 ///         DimensionError (sizes of the trajectory, the controller's outputs or theta_true; a
 ///         DimensionError from the controller is passed on), Error (a file cannot be written);
 ///         std::filesystem::filesystem_error if output_dir cannot be created.

@@ -59,23 +59,25 @@ struct FourierTrajectoryOptions {
 /// centre's frame, T_d = T_c Trans(theta_vx, theta_vy, theta_vz) Rot(theta_wx, theta_wy,
 /// theta_wz). qd_d is then the body velocity (twist) and qdd_d its time derivative, as Model
 /// defines these joints' velocities. These joints have no position limits, so max_amplitude
-/// bounds each series; each series' rate is held to a third of margin times the smallest
+/// bounds each series; each series' rate is held to at most a third of margin times the smallest
 /// velocity limit of its three coordinates, which keeps every body-frame velocity coordinate
 /// within margin times its limit.
 class FourierTrajectory : public Trajectory {
  public:
   /// The series for `model` with the options' period, harmonics, margins and seed.
-  /// @throws InvalidArgumentError (options out of range, a centre outside the limits or with a
-  ///         non-unit quaternion, a joint with neither limits nor max_amplitude),
-  ///         DimensionError (center size), NonFiniteError (a NaN in center).
+  /// @throws InvalidArgumentError (options out of range; a centre with a NaN or infinite entry,
+  ///         outside the limits or with a quaternion whose norm is off 1 by more than
+  ///         kQuaternionNormTolerance; a joint with neither limits nor max_amplitude),
+  ///         DimensionError (center size).
   explicit FourierTrajectory(const Model& model, const FourierTrajectoryOptions& options = {});
   /// Explicit coefficients on single-coordinate joints: center of size nv, amplitude and phase
   /// nv x K, w0 in rad/s.
   /// @throws DimensionError if amplitude and phase are not both nv x K, InvalidArgumentError if
   ///         a coefficient or w0 is not finite.
   FourierTrajectory(Eigen::VectorXd center, Eigen::MatrixXd amplitude, Eigen::MatrixXd phase, double w0);
-  /// Explicit coefficients for `model`: center a configuration (size nq), amplitude and phase
-  /// nv x K (one series per velocity coordinate, as above), w0 in rad/s.
+  /// Explicit coefficients for `model`: center a configuration (size nq; its quaternions are
+  /// rescaled to unit norm), amplitude and phase nv x K (one series per velocity coordinate, as
+  /// above), w0 in rad/s.
   /// @throws DimensionError (sizes), InvalidArgumentError (a coefficient or w0 not finite, a
   ///         non-unit quaternion in center).
   FourierTrajectory(const Model& model, Eigen::VectorXd center, Eigen::MatrixXd amplitude,
@@ -86,8 +88,9 @@ class FourierTrajectory : public Trajectory {
   /// nq: the size of center() and q_d.
   int configuration_size() const override { return static_cast<int>(center_.size()); }
   /// q_d, qd_d, qdd_d at time t (sizes configuration_size(), size(), size()). O(nv K), no
-  /// allocation; t is not checked (a non-finite t gives non-finite outputs).
-  /// @throws DimensionError if an output has the wrong size.
+  /// allocation.
+  /// @throws DimensionError if an output has the wrong size, NonFiniteError for a NaN or
+  ///         infinite t.
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
                 Eigen::Ref<Eigen::VectorXd> qdd) const override;
 
