@@ -89,12 +89,12 @@ void recursion(const Model& model, MassMatrixScratch& d, const JointSines& js, c
 
 /// Pass (3): c = m p + R h_b and Ibar = R Ibar_b R^T + 2 (p . cr) 1 - cr p^T - p cr^T +
 /// m ((p . p) 1 - p p^T) with cr = R h_b, for every body (the padding bodies give zero).
-void inertias_about_base_origin(MassMatrixScratch& d) {
+void inertias_about_base_origin(MassMatrixScratch& d, Eigen::Index lanes) {
   const Eigen::Index n = d.stride;
   const double* pose = d.pose.data();
   const double* par = d.parameters.data();
   double* out = d.composite.data();
-  for (Eigen::Index i = 0; i < n; i += 8) {
+  for (Eigen::Index i = 0; i < lanes; i += 8) {
     auto get = [&](const double* a, int e) -> Lanes { return Eigen::Map<const Lanes>(a + e * n + i); };
     auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
     Lanes R[3][3], p[3];
@@ -148,12 +148,12 @@ void subtree_sums(const Model& model, double* C, Eigen::Index n, int rows) {
 }
 
 /// Pass (5): F = IC S = (Ibar Sa + c x Sl, m Sl - c x Sa).
-void composite_times_axes(MassMatrixScratch& d) {
+void composite_times_axes(MassMatrixScratch& d, Eigen::Index lanes) {
   const Eigen::Index n = d.stride;
   const double* C = d.composite.data();
   const double* Scol = d.S.data();
   double* Fcol = d.F.data();
-  for (Eigen::Index i = 0; i < n; i += 8) {
+  for (Eigen::Index i = 0; i < lanes; i += 8) {
     auto get = [&](const double* a, int e) -> Lanes { return Eigen::Map<const Lanes>(a + e * n + i); };
     const Lanes m = get(C, kM), c[3] = {get(C, kC), get(C, kC + 1), get(C, kC + 2)};
     const Lanes Ixx = get(C, kI), Ixy = get(C, kI + 1), Iyy = get(C, kI + 2), Ixz = get(C, kI + 3),
@@ -286,7 +286,7 @@ void base_frame_stage(const Model& model, Scratch& s, const double* q, const dou
     recursion<true>(model, d, s.sines, q, theta);
   else
     recursion<false>(model, d, s.sines, q, theta);
-  inertias_about_base_origin(d);
+  inertias_about_base_origin(d, lane_count(model));
 }
 
 void subtree_sums(const Model& model, double* rows_data, Eigen::Index stride, int rows) {
@@ -301,7 +301,7 @@ void mass_matrix_base_frame(const Model& model, Scratch& s, const double* q, con
   MassMatrixScratch& d = s.crba;
   base_frame_stage(model, s, q, theta);
   subtree_sums(model, d.composite.data(), d.stride, 10);
-  composite_times_axes(d);
+  composite_times_axes(d, lane_count(model));
   if (model.is_chain())
     chain_entries<4>(model.num_bodies(), d, M);
   else

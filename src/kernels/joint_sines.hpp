@@ -18,12 +18,17 @@ struct JointSines {
   Eigen::VectorXd angle, sin, cos;
 };
 
+/// The bodies of `model` padded to a multiple of eight: the lanes a pass over a structure of
+/// arrays computes. A workspace's stride can be larger (the subtree of a floating root runs in
+/// the whole model's workspace), and lanes beyond these are never read.
+inline Eigen::Index lane_count(const Model& model) { return (model.num_bodies() + 7) / 8 * 8; }
+
 /// Fills js for the configuration q (size model.nq()).
 inline void compute_joint_sines(const Model& model, JointSines& js, const double* q) {
   const auto& joints = model.joint_models();
   for (int i = 0; i < model.num_bodies(); ++i)
     js.angle[i] = joints[i].rotational() ? q[joints[i].idx_q()] : 0.0;
-  for (Eigen::Index i = 0; i < js.stride; i += 8) {
+  for (Eigen::Index i = 0; i < lane_count(model); i += 8) {
     Lanes sin_q, cos_q;
     lane_sincos(Eigen::Map<const Lanes>(js.angle.data() + i), sin_q, cos_q);
     Eigen::Map<Lanes>(js.sin.data() + i) = sin_q;

@@ -179,13 +179,13 @@ __attribute__((always_inline)) inline void cross(const Lanes* a, const Lanes* b,
 /// The blocks from the kinematics, every body independently. kStandard: w_r = w (the symmetrised
 /// terms collapse); kMomentum: no quadratic terms (w = w_r = 0).
 template <BlockKind kKind>
-void blocks_from_kinematics(BodyForceBlocks& blocks) {
+void blocks_from_kinematics(BodyForceBlocks& blocks, Eigen::Index lanes) {
   constexpr bool kSame = kKind == BlockKind::kStandard;
   constexpr bool kLinear = kKind == BlockKind::kMomentum;
   const Eigen::Index n = blocks.stride;
   const double* in = blocks.kinematics.data();
   double* out = blocks.K.data();
-  for (Eigen::Index i = 0; i < n; i += 8) {
+  for (Eigen::Index i = 0; i < lanes; i += 8) {
     auto get = [&](int e) -> Lanes { return Eigen::Map<const Lanes>(in + e * n + i); };
     auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
     Lanes R[3][3];  // R[row][col]
@@ -288,7 +288,7 @@ void gravity_force_blocks(const Model& model, const Scratch& s, BodyForceBlocks&
   const Eigen::Index n = s.blocks.stride;
   const double* in = s.blocks.kinematics.data();
   double* out = gravity.K.data();
-  for (Eigen::Index i = 0; i < n; i += 8) {
+  for (Eigen::Index i = 0; i < lane_count(model); i += 8) {
     auto get = [&](int e) -> Lanes { return Eigen::Map<const Lanes>(in + e * n + i); };
     auto put = [&](int e, const Lanes& value) { Eigen::Map<Lanes>(out + e * n + i) = value; };
     const Lanes p[3] = {get(kP), get(kP + 1), get(kP + 2)};
@@ -311,13 +311,13 @@ void base_frame_force_blocks(BlockKind kind, const Model& model, Scratch& s, con
   switch (kind) {
     case BlockKind::kStandard:
       forward_pass<BlockKind::kStandard>(model, s, q, qd, nullptr, qdd_r, base);
-      return blocks_from_kinematics<BlockKind::kStandard>(s.blocks);
+      return blocks_from_kinematics<BlockKind::kStandard>(s.blocks, lane_count(model));
     case BlockKind::kSlotineLi:
       forward_pass<BlockKind::kSlotineLi>(model, s, q, qd, qd_r, qdd_r, base);
-      return blocks_from_kinematics<BlockKind::kSlotineLi>(s.blocks);
+      return blocks_from_kinematics<BlockKind::kSlotineLi>(s.blocks, lane_count(model));
     case BlockKind::kMomentum:
       forward_pass<BlockKind::kMomentum>(model, s, q, qd, nullptr, nullptr, base);
-      return blocks_from_kinematics<BlockKind::kMomentum>(s.blocks);
+      return blocks_from_kinematics<BlockKind::kMomentum>(s.blocks, lane_count(model));
   }
 }
 
