@@ -296,51 +296,11 @@ __attribute__((always_inline)) inline void store_lanes(double* p, const Lanes& x
 #endif
 }
 
-/// One body of the forward pass: pose, axis, motion, u, w, and its own composite terms.
-__attribute__((always_inline)) inline void forward_body(const JointModel& joint, const DerivativeKinematics& P,
-                                                        double q, double c, double s, double qd,
-                                                        double qdd, const double* pi,
-                                                        DerivativeKinematics& x,
-                                                        DerivativeJoint& J,
-                                                        DerivativeComposite& C) {
-  double z[3];
-  detail::compose_joint_pose(joint, P.R, P.p, q, c, s, x.R, x.p, z);
-  const bool revolute = joint.rotational();
-  double* Sa = J.S;
-  double* Sl = J.S + 3;
-  if (revolute) {
-    for (int k = 0; k < 3; ++k) Sa[k] = z[k];
-    cross3(x.p, z, Sl);
-  } else {
-    for (int k = 0; k < 3; ++k) Sa[k] = 0.0, Sl[k] = z[k];
-  }
-  // u = S x v_p; v = v_p + S qd; a = a_p + S qdd - u qd; w = u x v_p - S x a_p.
-  double t0[3], t1[3];
-  cross3(Sa, P.w, J.u);
-  cross3(Sa, P.v, t0);
-  cross3(Sl, P.w, t1);
-  for (int k = 0; k < 3; ++k) J.u[3 + k] = t0[k] + t1[k];
-  const double* ua = J.u;
-  const double* ul = J.u + 3;
-  {
-    double a[3], b2[3], c2[3], d[3], e[3];
-    cross3(ua, P.w, a);
-    cross3(Sa, P.al, b2);
-    cross3(ua, P.v, c2);
-    cross3(ul, P.w, d);
-    cross3(Sa, P.a0, e);
-    cross3(Sl, P.al, t0);
-    for (int k = 0; k < 3; ++k) {
-      J.w[k] = a[k] - b2[k];
-      J.w[3 + k] = (c2[k] + d[k]) - (e[k] + t0[k]);
-    }
-  }
-  for (int k = 0; k < 3; ++k) {
-    x.w[k] = P.w[k] + Sa[k] * qd;
-    x.v[k] = P.v[k] + Sl[k] * qd;
-    x.al[k] = P.al[k] + Sa[k] * qdd - ua[k] * qd;
-    x.a0[k] = P.a0[k] + Sl[k] * qdd - ul[k] * qd;
-  }
+/// What a body with kinematics x (pose, velocity, acceleration in base coordinates) and
+/// parameters pi adds to its ancestors' composites: its inertia about the base origin, momentum,
+/// force and T.
+__attribute__((always_inline)) inline void body_terms(const DerivativeKinematics& x, const double* pi,
+                                                      DerivativeComposite& C) {
   // Inertia about the base origin: c = m p + R h_b, I = R Ibar_b R^T + 2 (p . cr) 1 - cr p^T -
   // p cr^T + m ((p . p) 1 - p p^T), cr = R h_b.
   const double m = pi[0];
@@ -409,6 +369,55 @@ __attribute__((always_inline)) inline void forward_body(const JointModel& joint,
   }
 }
 
+
+/// One body of the forward pass: pose, axis, motion, u, w, and its own composite terms.
+__attribute__((always_inline)) inline void forward_body(const JointModel& joint, const DerivativeKinematics& P,
+                                                        double q, double c, double s, double qd,
+                                                        double qdd, const double* pi,
+                                                        DerivativeKinematics& x,
+                                                        DerivativeJoint& J,
+                                                        DerivativeComposite& C) {
+  double z[3];
+  detail::compose_joint_pose(joint, P.R, P.p, q, c, s, x.R, x.p, z);
+  const bool revolute = joint.rotational();
+  double* Sa = J.S;
+  double* Sl = J.S + 3;
+  if (revolute) {
+    for (int k = 0; k < 3; ++k) Sa[k] = z[k];
+    cross3(x.p, z, Sl);
+  } else {
+    for (int k = 0; k < 3; ++k) Sa[k] = 0.0, Sl[k] = z[k];
+  }
+  // u = S x v_p; v = v_p + S qd; a = a_p + S qdd - u qd; w = u x v_p - S x a_p.
+  double t0[3], t1[3];
+  cross3(Sa, P.w, J.u);
+  cross3(Sa, P.v, t0);
+  cross3(Sl, P.w, t1);
+  for (int k = 0; k < 3; ++k) J.u[3 + k] = t0[k] + t1[k];
+  const double* ua = J.u;
+  const double* ul = J.u + 3;
+  {
+    double a[3], b2[3], c2[3], d[3], e[3];
+    cross3(ua, P.w, a);
+    cross3(Sa, P.al, b2);
+    cross3(ua, P.v, c2);
+    cross3(ul, P.w, d);
+    cross3(Sa, P.a0, e);
+    cross3(Sl, P.al, t0);
+    for (int k = 0; k < 3; ++k) {
+      J.w[k] = a[k] - b2[k];
+      J.w[3 + k] = (c2[k] + d[k]) - (e[k] + t0[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    x.w[k] = P.w[k] + Sa[k] * qd;
+    x.v[k] = P.v[k] + Sl[k] * qd;
+    x.al[k] = P.al[k] + Sa[k] * qdd - ua[k] * qd;
+    x.a0[k] = P.a0[k] + Sl[k] * qdd - ul[k] * qd;
+  }
+  body_terms(x, pi, C);
+}
+
 /// Joint j of the backward pass (its composite complete): IC S, PC^T S, D, E.
 __attribute__((always_inline)) inline void backward_joint(const DerivativeComposite& C,
                                                           DerivativeJoint& J, double* R2) {
@@ -443,11 +452,14 @@ __attribute__((always_inline)) inline void add_composite(const DerivativeComposi
   for (int e = 0; e < 28; ++e) b[e] += a[e];
 }
 
-/// The passes and the entries (kM: M(q; theta) into *M too).
+/// The passes and the entries (kM: M(q; theta) into *M too). The base is fixed with the
+/// acceleration -a_g, or (moving_base not null) has that motion: the root of a floating model,
+/// with the subtree as `model`.
 template <bool kM>
 void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, const double* qd,
                            const double* qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd>& dq,
-                           Eigen::Ref<Eigen::MatrixXd>& dqd, Eigen::Ref<Eigen::MatrixXd>* M) {
+                           Eigen::Ref<Eigen::MatrixXd>& dqd, Eigen::Ref<Eigen::MatrixXd>* M,
+                           const DerivativeKinematics* moving_base = nullptr) {
   static_assert(sizeof(DerivativeComposite) == 28 * sizeof(double), "composite layout");
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
@@ -462,6 +474,7 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
 
   DerivativeKinematics base{};
   for (int k = 0; k < 3; ++k) base.R[k][k] = 1.0, base.a0[k] = -model.gravity()[k];
+  if (moving_base) base = *moving_base;
   for (int i = 0; i < nb; ++i) {
     const Body& b = bodies[i];
     const JointModel& J = model.joint_model(i);
@@ -588,6 +601,95 @@ void rnea_derivatives_fast(const Model& model, Scratch& s, const double* q, cons
   }
 }
 
+// A floating root over single-coordinate joints (Model::floating_base_subtree()). In the inertial
+// frame that coincides with the root's frame at this instant, the root's velocity is its body
+// twist and its acceleration the twist's rate, so the subtree runs the fast pass above with the
+// root as a moving base (acceleration qdd_root - a_g in root coordinates). A change of the root
+// along its coordinate r (integrate: T exp(e_r h)) moves everything rigidly by S_r = e_r with the
+// world, at rest, as its parent: u_r = 0 and w_r = -e_r x a_world, so only gravity turns (the
+// linear coordinates give zero columns). In the qd derivatives the root's own coordinates take
+// u_r = e_r x (v_world + v_root) / 2 = e_r x v_root / 2 (docs/algorithms.md §3.5, "Spherical and
+// floating joints"). The six root coordinates are ancestors of every joint of the subtree, so
+//   root rows, column k of the subtree:  D_k, E_k and IC_k S_k (all six components);
+//   rows j of the subtree, root column r: R1_j . w_r, R2_j . e_r - 2 R1_j . u_r, (R1_j)_r;
+//   the root's 6 x 6 block:               IC w_r, PC e_r - 2 IC u_r, IC e_r,
+// with IC and PC the composites of the whole tree (the root body's own terms added to those of
+// its children's subtrees).
+template <bool kM>
+void floating_base_rnea_derivatives(const Model& model, Scratch& s, const double* q, const double* qd,
+                                    const double* qdd, const double* theta,
+                                    Eigen::Ref<Eigen::MatrixXd>& dq, Eigen::Ref<Eigen::MatrixXd>& dqd,
+                                    Eigen::Ref<Eigen::MatrixXd>* M, double* tau) {
+  const Model& sub = *model.floating_base_subtree();
+  const int n = sub.nv();
+  DerivativeScratch& d = s.derivatives;
+  const Motion a_world = model.joint_model(0).transform(q).apply(base_acceleration(model));
+  DerivativeKinematics root{};
+  for (int k = 0; k < 3; ++k) {
+    root.R[k][k] = 1.0;
+    root.w[k] = qd[k], root.v[k] = qd[3 + k];
+    root.al[k] = qdd[k] + a_world.angular[k];
+    root.a0[k] = qdd[3 + k] + a_world.linear[k];
+  }
+  Eigen::Ref<Eigen::MatrixXd> dq_sub = dq.bottomRightCorner(n, n), dqd_sub = dqd.bottomRightCorner(n, n);
+  if constexpr (kM) {
+    Eigen::Ref<Eigen::MatrixXd> M_sub = M->bottomRightCorner(n, n);
+    rnea_derivatives_fast<true>(sub, s, q + 7, qd + 6, qdd + 6, theta + 10, dq_sub, dqd_sub, &M_sub, &root);
+  } else {
+    rnea_derivatives_fast<false>(sub, s, q + 7, qd + 6, qdd + 6, theta + 10, dq_sub, dqd_sub, nullptr, &root);
+  }
+  DerivativeComposite C;  // of the whole tree
+  body_terms(root, theta, C);
+  for (int c = 0; c < n; ++c)
+    if (sub.parents()[c] < 0) add_composite(d.composite[c], C);
+  for (int k = 0; k < n; ++k) {
+    const DerivativeJoint& J = d.joint[k];
+    for (int r = 0; r < 6; ++r) {
+      dq(r, 6 + k) = J.D[r];
+      dqd(r, 6 + k) = J.E[r];
+      if constexpr (kM) (*M)(r, 6 + k) = J.R1[r];
+    }
+  }
+  const double* colR2 = d.columns.data() + 12 * d.stride;  // PC_j^T S_j, angular part
+  for (int r = 0; r < 6; ++r) {
+    double e[6] = {}, w[6] = {}, u[6] = {};
+    e[r] = 1.0;
+    const double* axis = e + (r < 3 ? 0 : 3);
+    if (r < 3) {
+      double t[3];
+      cross3(axis, a_world.linear.data(), t);
+      for (int k = 0; k < 3; ++k) w[3 + k] = -t[k];
+      cross3(axis, root.w, u);
+      cross3(axis, root.v, u + 3);
+    } else {
+      cross3(axis, root.w, u + 3);
+    }
+    for (double& x : u) x *= 0.5;
+    for (int j = 0; j < n; ++j) {
+      const double* R1 = d.joint[j].R1;
+      double a = 0.0, b = r < 3 ? colR2[r * d.stride + j] : 0.0;
+      for (int c = 0; c < 6; ++c) a += R1[c] * w[c], b -= 2.0 * R1[c] * u[c];
+      dq(6 + j, r) = a;
+      dqd(6 + j, r) = b;
+      if constexpr (kM) (*M)(6 + j, r) = R1[r];
+    }
+    double Iw[6], Pe[6], Iu[6], Ie[6];
+    inertia_apply(C, w, Iw);
+    p_apply(C, e, Pe);
+    inertia_apply(C, u, Iu);
+    inertia_apply(C, e, Ie);
+    for (int k = 0; k < 6; ++k) {
+      dq(k, r) = Iw[k];
+      dqd(k, r) = Pe[k] - 2.0 * Iu[k];
+      if constexpr (kM) (*M)(k, r) = Ie[k];
+    }
+  }
+  if (tau) {
+    for (int k = 0; k < 6; ++k) tau[k] = C.f[k];
+    for (int j = 0; j < n; ++j) tau[6 + j] = d.tau[j];
+  }
+}
+
 }  // namespace
 
 /// The argument checks both entry points share (theta is checked by the caller).
@@ -603,10 +705,18 @@ void check_state_and_outputs(const char* fn, const Model& model, Workspace& ws, 
   check_output(fn, "dtau_dqd", dqd.rows(), dqd.cols(), model.nv(), model.nv(), model);
 }
 
-/// The fast pass, or the multi-coordinate one for a model with Spherical or Floating joints.
+/// The fast pass (on the subtree of a floating root over single-coordinate joints too), or the
+/// multi-coordinate one for other models with Spherical or Floating joints.
 void rnea_derivatives(const Model& model, Scratch& s, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& qdd, const double* theta, Eigen::Ref<Eigen::MatrixXd> dq,
                       Eigen::Ref<Eigen::MatrixXd> dqd, Eigen::Ref<Eigen::MatrixXd>* M, double* tau) {
+  if (model.floating_base_subtree()) {
+    if (M)
+      floating_base_rnea_derivatives<true>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M, tau);
+    else
+      floating_base_rnea_derivatives<false>(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M, tau);
+    return;
+  }
   if (model.has_multi_dof_joints()) {
     multi_dof_rnea_derivatives(model, s, q.data(), qd.data(), qdd.data(), theta, dq, dqd, M, tau);
     return;
