@@ -5,6 +5,7 @@
 // tests/sim/test_floating_base_mujoco.cpp.
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -703,17 +704,20 @@ TEST(FloatingBase, MultiCoordinateDerivativePassEqualsTheFastPassOnSingleCoordin
 TEST(FloatingBase, SubtreeDerivativesOfAFloatingRootEqualTheTextbookPass) {
   // A floating root over single-coordinate joints runs the fast pass on the subtree with the root
   // as a moving base, and the root's rows and columns from the composites: entry by entry against
-  // the column-by-column pass, with M and tau, on the LWR (a chain) and random trees of every
-  // padding of the scratch.
+  // the column-by-column pass, with M and tau, on the LWR and random trees and chains of every
+  // padding of the scratch (the chain branch writes eight rows at a time into the blocks).
   ModelCheckOptions floating;
   floating.root_joint = JointType::Floating;
   std::vector<Model> models{io::load_urdf(model_path("kuka_lwr4.urdf"), floating)};
-  for (const int joints : {5, 8, 9, 16, 17}) {
-    RandomRobotOptions o;
-    o.moving_joints = joints;
-    models.push_back(io::load_urdf_string(make_random_robot(500u + static_cast<unsigned>(joints), o).urdf,
-                                          "random.urdf", floating));
-  }
+  for (const bool trees : {true, false})
+    for (const int joints : {5, 8, 9, 16, 17}) {
+      RandomRobotOptions o;
+      o.moving_joints = joints;
+      o.trees = trees;
+      models.push_back(io::load_urdf_string(
+          make_random_robot(500u + static_cast<unsigned>(joints) + (trees ? 0u : 50u), o).urdf, "random.urdf",
+          floating));
+    }
   for (const Model& m : models) {
     ASSERT_NE(m.floating_base_subtree(), nullptr);
     Workspace ws(m);
@@ -723,12 +727,15 @@ TEST(FloatingBase, SubtreeDerivativesOfAFloatingRootEqualTheTextbookPass) {
     for (int trial = 0; trial < 3; ++trial) {
       const Eigen::VectorXd q = random_configuration(m, rng), qd = random_velocity(m, rng, 1.5);
       const Eigen::VectorXd qdd = random_velocity(m, rng, 2.0);
-      Eigen::MatrixXd dq(n, n), dqd(n, n), tq(n, n), tqd(n, n), M(n, n), tM(n, n);
-      Eigen::VectorXd tau(n), ttau(n);
+      // NaN where nothing is written: every entry of the outputs must be.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      Eigen::MatrixXd dq = Eigen::MatrixXd::Constant(n, n, nan), dqd = dq, M = dq, tq(n, n), tqd(n, n), tM(n, n);
+      Eigen::VectorXd tau = Eigen::VectorXd::Constant(n, nan), ttau(n);
       Eigen::Ref<Eigen::MatrixXd> Mref(M), tMref(tM);
       detail::rnea_derivatives(m, ws.scratch(), q, qd, qdd, m.parameters().data(), dq, dqd, &Mref, tau.data());
       detail::multi_dof_rnea_derivatives(m, textbook, q.data(), qd.data(), qdd.data(), m.parameters().data(),
                                          tq, tqd, &tMref, ttau.data());
+      ASSERT_TRUE(dq.allFinite() && dqd.allFinite() && M.allFinite() && tau.allFinite()) << n;
       EXPECT_LT(relative_error(dq, tq), 1e-12) << m.name() << " " << n;
       EXPECT_LT(relative_error(dqd, tqd), 1e-12) << m.name() << " " << n;
       EXPECT_LT(relative_error(M, tM), 1e-12) << m.name() << " " << n;
