@@ -15,21 +15,17 @@ namespace {
 
 bool positive(double x) { return x > 0.0 && !std::isnan(x); }
 
-/// The rotation of a joint's unit quaternion (x, y, z, w) at c.
-Eigen::Quaterniond quaternion_at(const double* c) { return Eigen::Quaterniond(c[3], c[0], c[1], c[2]); }
-
-void put_quaternion(const Eigen::Quaterniond& Q, double* c) {
-  c[0] = Q.x(), c[1] = Q.y(), c[2] = Q.z(), c[3] = Q.w();
-}
+/// A joint's quaternion in q: (x, y, z, w), Eigen's coefficient order.
+using QuaternionView = Eigen::Map<Eigen::Quaterniond>;
+using ConstQuaternionView = Eigen::Map<const Eigen::Quaterniond>;
 
 /// The centre with the quaternions of spherical and floating joints rescaled to unit norm
 /// (after check_quaternions: off by at most kQuaternionNormTolerance); angles stay as given.
 Eigen::VectorXd unit_quaternions(const Model& model, Eigen::VectorXd c) {
   for (int i = 0; i < model.num_bodies(); ++i) {
     const JointModel& J = model.joint_model(i);
-    if (J.type() != JointType::Spherical && J.type() != JointType::Floating) continue;
-    double* at = c.data() + J.idx_q() + (J.type() == JointType::Floating ? 3 : 0);
-    put_quaternion(quaternion_at(at).normalized(), at);
+    if (J.single_dof()) continue;
+    QuaternionView(c.data() + J.idx_q() + (J.type() == JointType::Floating ? 3 : 0)).normalize();
   }
   return c;
 }
@@ -75,7 +71,7 @@ FourierTrajectory::FourierTrajectory(const Model& model, const FourierTrajectory
   for (int i = 0; i < model.num_bodies(); ++i) {
     const JointSlot& J = joints_[i];
     const std::string& joint = model.body(i).joint_name;
-    if (J.type == JointType::Spherical || J.type == JointType::Floating) {
+    if (!is_single_dof(J.type)) {
       // Three series per group (angular; linear): |rate| <= margin vmax / 3 on each keeps the sum
       // of the three, which bounds each body-frame velocity coordinate, within margin vmax.
       for (int group = 0; group < (J.type == JointType::Floating ? 2 : 1); ++group) {
@@ -156,7 +152,7 @@ void FourierTrajectory::evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen:
                          ", qd and qdd size " + std::to_string(size()));
   if (!std::isfinite(t)) throw NonFiniteError("FourierTrajectory::evaluate: t is " + std::to_string(t));
   for (const JointSlot& J : joints_) {
-    if (J.type != JointType::Spherical && J.type != JointType::Floating) {
+    if (is_single_dof(J.type)) {
       double p, v, a;
       series(J.idx_v, t, p, v, a);
       q[J.idx_q] = center_[J.idx_q] + p;
@@ -184,8 +180,8 @@ void FourierTrajectory::evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen:
     }
     const bool floating = J.type == JointType::Floating;
     const int rotation_at = J.idx_q + (floating ? 3 : 0);
-    const Eigen::Quaterniond Q_c = quaternion_at(center_.data() + rotation_at);
-    put_quaternion((Q_c * Q).normalized(), q.data() + rotation_at);
+    const Eigen::Quaterniond Q_c = ConstQuaternionView(center_.data() + rotation_at);
+    QuaternionView(q.data() + rotation_at) = (Q_c * Q).normalized();
     qd.segment<3>(J.idx_v) = w;
     qdd.segment<3>(J.idx_v) = dw;
     if (!floating) continue;
@@ -206,7 +202,7 @@ Eigen::VectorXd FourierTrajectory::velocity_bound() const {
   Eigen::VectorXd b = Eigen::VectorXd::Zero(size());
   for (int k = 0; k < amplitude_.cols(); ++k) b += (k + 1) * w0_ * amplitude_.col(k).cwiseAbs();
   for (const JointSlot& J : joints_) {
-    if (J.type != JointType::Spherical && J.type != JointType::Floating) continue;
+    if (is_single_dof(J.type)) continue;
     for (int group = 0; group < (J.type == JointType::Floating ? 2 : 1); ++group) {
       const int first = J.idx_v + 3 * group;
       b.segment<3>(first).setConstant(b.segment<3>(first).sum());
